@@ -308,6 +308,10 @@ diameter = {D:.9g}
 height = {H:.9g}
 wall_material = "steel"
 grid_material = "steel"
+# A lid at the pot's rim, above the pour zone: a fine granule squeezed out of the bed
+# (tens of m/s with the full distribution's 1/80 fines) bounces back instead of leaving.
+top_plane = true
+top_material = "steel"
 
 [particles]
 material = "{mat}"

@@ -2,6 +2,7 @@
 """The validation suite (what `sinterbed validate` runs).
 
   validate.py glass-beads|calibration|all --sinterbed BIN --out DIR [--full] [--seeds N] [--threads N]
+              [--only PART,...]
 
 glass-beads  3 mm, 6 mm and the 75/25, 50/50, 25/75 mixtures (by mass), each poured with
              several seeds, run at the published air velocity (answer: pressure drop), at the
@@ -16,6 +17,9 @@ calibration  the base-case sinter mixture: Young's-modulus sweep, adhesion force
 Default (the CI suite): reduced columns and one or two seeds, asserting physics (ordering of
 the bead beds, Ergun within 5 %, monotonic fall of the pressure drop with E, full PSD above
 truncated). --full: the published geometry (140 mm pot, 535 mm beds; 70 x 200 mm column).
+--only runs a part of a suite (to spread the full suite over several calls; runs already
+in DIR are reused): bed names 3mm, 6mm, 75/25, 50/50, 25/75 and flask for glass-beads;
+young, force-fraction, psd, recovery for calibration. Checks across beds need all five beds.
 Writes DIR/results.json, DIR/report.md, DIR/report.html and PNG plots; exits non-zero when
 an assertion fails.
 """
@@ -155,7 +159,7 @@ def glass_beads(R, a):
         "both readings and compares with the measured value only where a reading is self-consistent (Ergun within "
         "25 % of the set point).")
     say()
-    beds = PUB["glass_beads"]["beds"]
+    beds = [b for b in PUB["glass_beads"]["beds"] if wanted(b["bed"])]
     results = []
     for b in beds:
         x3 = b["mass_fraction_3mm"]
@@ -221,15 +225,18 @@ def glass_beads(R, a):
     at = 1.41
     by_x = sorted(common, key=lambda s: s["x3"])
     scaled = [(s["x3"], s["grad"] * ergun(at, s["eps"], s["d32"], mu, rho) / s["ergun"]) for s in by_x]
-    check("bead beds ordered: the pressure gradient at 1.41 m/s rises with the 3 mm share",
-          all(b2 > b1 for (_, b1), (_, b2) in zip(scaled, scaled[1:])),
-          ", ".join(f"{100 * x:g} % 3 mm: {g:,.0f} Pa/m" for x, g in scaled))
+    if len(by_x) == len(PUB["glass_beads"]["beds"]):
+        check("bead beds ordered: the pressure gradient at 1.41 m/s rises with the 3 mm share",
+              all(b2 > b1 for (_, b1), (_, b2) in zip(scaled, scaled[1:])),
+              ", ".join(f"{100 * x:g} % 3 mm: {g:,.0f} Pa/m" for x, g in scaled))
     for s in summary:
         if s["consistent"] and full:
             check(f"{s['bed']} at {s['velocity']:.2f} m/s: within 10 % of the measured set point",
                   abs(s["grad"] * scale / s["measured"] - 1) < 0.10, f"{100 * (s['grad'] * scale / s['measured'] - 1):+.1f} %")
-    plot_glass(summary, results, D, mu, rho, scale)
-    flask(R, a)
+    if summary:
+        plot_glass(summary, results, D, mu, rho, scale)
+    if wanted("flask"):
+        flask(R, a)
     return summary
 
 
@@ -357,6 +364,8 @@ def calibration(R, a):
     # Reduced: the ends of the published range only; between 2e5 and 1e6 Pa our change (a few %)
     # is below the seed scatter of a 50 x 80 mm column.
     E_points = [p["E_Pa"] for p in bc["young_modulus_sweep"]] if full else [1.0e5, 1.0e6]
+    if not wanted("young"):
+        E_points = []
     rows = []
     for E in E_points:
         runs = [run_base_case(R, f"E{E:g}_s{s}", E=E, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
@@ -368,11 +377,12 @@ def calibration(R, a):
             f"| {pub['granules'] if pub else ''} | {pub['model_Pa'] if pub else ''} |")
         rows.append(dict(E=E, n=n[0], eps=eps[0], dp=dp[0], dp_sd=dp[1]))
     sweeps["E"] = rows
-    check("pressure drop falls monotonically with Young's modulus", all(b["dp"] < a_["dp"] for a_, b in zip(rows, rows[1:])),
-          ", ".join(f"{r['E']:.3g} Pa: {r['dp']:,.0f} Pa" for r in rows))
-    check("granule count falls with Young's modulus (published trend)", all(b["n"] <= a_["n"] for a_, b in zip(rows, rows[1:])),
-          ", ".join(f"{r['n']:,.0f}" for r in rows))
-    if full:
+    if rows:
+        check("pressure drop falls monotonically with Young's modulus", all(b["dp"] < a_["dp"] for a_, b in zip(rows, rows[1:])),
+              ", ".join(f"{r['E']:.3g} Pa: {r['dp']:,.0f} Pa" for r in rows))
+        check("granule count falls with Young's modulus (published trend)", all(b["n"] <= a_["n"] for a_, b in zip(rows, rows[1:])),
+              ", ".join(f"{r['n']:,.0f}" for r in rows))
+    if full and wanted("force-fraction"):
         say()
         say("### Adhesion force fraction (E 1.05e5 Pa)")
         say()
@@ -411,6 +421,41 @@ def calibration(R, a):
           f_["dp"] > t["dp"], f"{100 * (f_['dp'] / t['dp'] - 1):+.1f} %")
     sweeps["psd"] = psd
     return sweeps
+
+
+def wanted(part):
+    return not A.only or part in A.only.split(",")
+
+
+def recovery(R, a):
+    """The calibration command run backwards: a pressure drop computed at a known E, then
+    `sinterbed calibrate` asked for the E that gives it, with the same seeds."""
+    D, H, E_true, seeds = 0.050, 0.080, 3.0e5, a.seeds or 3
+    say()
+    say("### Calibration recovers a known Young's modulus")
+    say()
+    truth = [run_base_case(R, f"E{E_true:g}_s{s}", E=E_true, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
+    target, target_sd = mean_sd([r["flow"]["dp_bed_Pa"] for r in truth])
+    base = base_case_recipe(R, "recovery_base", seed=1, D=D, H=H)
+    out = os.path.join(R.a.out, "recovery")
+    R.run(["calibrate", base, "--target-dp-pa", f"{target:.6g}", "--range", "1e5", "1e6", "--seeds", seeds,
+           "-o", out, "--threads", R.a.threads], out + ".log")
+    c = json.load(open(os.path.join(out, "calibration.json")))
+    say(f"Column {D * 1e3:g} x {H * 1e3:g} mm, seeds 1-{seeds}. Truth: E = {E_true:.3g} Pa gives dP = {target:.1f} +- "
+        f"{target_sd:.1f} Pa. `sinterbed calibrate --target-dp-pa {target:.1f} --range 1e5 1e6 --seeds {seeds}` "
+        f"({len(c['evaluations'])} evaluations, {c['status']}):")
+    say()
+    say("| E (Pa) | dP mean (Pa) | sd over seeds |")
+    say("|---|---|---|")
+    for e in c["evaluations"]:
+        say(f"| {e['value']:.4g} | {e['mean']:.1f} | {e['sd']:.1f} |")
+    say()
+    say(f"Recovered E = {c['value']:.3g} +- {c['sd']:.2g} Pa (d ln dP / d ln E = {c['log_slope']:.3f}); truth {E_true:.3g} Pa. "
+        "The weak dependence of our pressure drop on E (a few % per decade) makes the uncertainty wide: the "
+        "identifiability of E from one pressure drop is itself a result.")
+    check("calibration recovers the known Young's modulus within the seed spread",
+          abs(c["value"] - E_true) <= c["sd"], f"{c['value']:.3g} +- {c['sd']:.2g} Pa vs {E_true:.3g} Pa")
+    return dict(truth=E_true, target=target, target_sd=target_sd, calibration=c)
 
 
 def write_html():
@@ -452,6 +497,7 @@ if __name__ == "__main__":
     ap.add_argument("--full", action="store_true", help="the published geometry (hours on 2 cores)")
     ap.add_argument("--seeds", type=int, default=0)
     ap.add_argument("--threads", default="1")
+    ap.add_argument("--only", default="", help="comma-separated parts: 3mm,6mm,75/25,50/50,25/75,flask,young,force-fraction,psd,recovery")
     A = ap.parse_args()
     t0 = time.time()
     R = Runner(A)
@@ -462,6 +508,8 @@ if __name__ == "__main__":
         results["glass_beads"] = glass_beads(R, A)
     if A.suite in ("calibration", "all"):
         results["calibration"] = calibration(R, A)
+        if A.full and wanted("recovery"):
+            results["recovery"] = recovery(R, A)
     say()
     say(f"Run time {time.time() - t0:.0f} s; {len(failures)} failed check(s).")
     with open(os.path.join(A.out, "report.md"), "w") as f:

@@ -20,7 +20,7 @@ int main(int argc, char** argv)
     const std::uint64_t N = argc > 2 ? std::atoll(argv[2]) : std::llround(0.6 * M_PI * 0.25 * D * D * 0.150 / Vp);
     if (argc > 3) omp_set_num_threads(std::atoi(argv[3]));
     DemSystem sys;
-    // SINTERBED_DEM_FUSED=1: the fused hertz + history loop instead of the (default) batched law path.
+    // SINTERBED_DEM_FUSED=0: the generic batched law path instead of the (default) fused hertz + history loop.
     if (const char* g = std::getenv("SINTERBED_DEM_FUSED")) sys.fusedKernel = std::atoi(g) != 0;
     sys.materials.push_back(Material{"glass", rho, E, nu, 0});
     sys.interactions.resize(1);

@@ -50,11 +50,9 @@ public:
     int checkInterval = 50;           ///< steps between blow-up checks
     std::size_t parallelMin = 2000;   ///< below this many particles a thread team costs more than it saves
     /// When every interaction is hertz + history without rolling or adhesion, run the
-    /// fused force loop (same arithmetic, same order, bit-identical to the generic path).
-    /// Off by default: on the 2-core EPYC test machine it executes 18 % fewer instructions
-    /// but runs ~15 % slower than the batched generic path (long per-contact dependency
-    /// chains leave less overlap of the square roots and divisions); see dem/README.md.
-    bool fusedKernel = false;
+    /// fused force loop (same arithmetic, same order, bit-identical to the generic path;
+    /// 1.3x faster on the quiet 2-core EPYC test machine, see dem/README.md).
+    bool fusedKernel = true;
 
     /// Add a particle; mass and inertia follow from its material and the shape.
     std::uint32_t addParticle(std::uint16_t material, double radius, const Vec3& x, const Vec3& v = Vec3::Zero());
