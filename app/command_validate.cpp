@@ -6,6 +6,10 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
@@ -14,7 +18,7 @@
 void addValidateCommand(CLI::App& app)
 {
     struct Options {
-        std::string suite = "all", out = "sinterbed-validation";
+        std::string suite = "all", out = "sinterbed-validation", only;
         bool full = false;
         int seeds = 0, threads = 1;
     };
@@ -27,12 +31,30 @@ void addValidateCommand(CLI::App& app)
     cmd->add_flag("--full", o->full, "the published geometry: 140 mm pot with 535 mm beds, 70 x 200 mm column (hours)");
     cmd->add_option("--seeds", o->seeds, "random packings per bed (default 1 reduced, 3 full)")->check(CLI::Range(1, 100));
     cmd->add_option("--threads", o->threads, "DEM threads per pack")->check(CLI::Range(1, 256))->capture_default_str();
+    cmd->add_option("--only", o->only,
+                    "parts, comma-separated: 3mm,6mm,75/25,50/50,25/75,flask (glass beads); young,force-fraction,psd,"
+                    "recovery (calibration). Runs already in the output folder are reused")
+        ->check([](const std::string& v) {
+            static const std::vector<std::string> parts{"3mm", "6mm", "75/25", "50/50", "25/75", "flask", "young",
+                                                        "force-fraction", "psd", "recovery"};
+            std::size_t b = 0;
+            while (b <= v.size()) {
+                const std::size_t e = std::min(v.find(',', b), v.size());
+                const std::string p = v.substr(b, e - b);
+                if (std::find(parts.begin(), parts.end(), p) == parts.end())
+                    return fmt::format("unknown part '{}'; allowed: 3mm, 6mm, 75/25, 50/50, 25/75, flask, young, "
+                                       "force-fraction, psd, recovery", p);
+                b = e + 1;
+            }
+            return std::string();
+        });
     cmd->callback([o] {
         std::string c = fmt::format("/usr/bin/python3 '{}/validation/validate.py' {} --sinterbed '{}/bin/sinterbed' --out '{}' "
                                     "--threads {}",
                                     SINTERBED_SOURCE_DIR, o->suite, (buildDirOfThisProgram()).string(), o->out, o->threads);
         if (o->full) c += " --full";
         if (o->seeds > 0) c += fmt::format(" --seeds {}", o->seeds);
+        if (!o->only.empty()) c += fmt::format(" --only '{}'", o->only);
         std::fflush(stdout);
         if (std::system(c.c_str()) != 0) throw std::runtime_error("validation failed (see " + o->out + "/report.md)");
     });

@@ -396,6 +396,8 @@ def calibration(R, a):
             dp = mean_sd([r["flow"]["dp_bed_Pa"] for r in runs])
             say(f"| {p['force_fraction']:g} | {n[0]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
                 f"| {p['model_Pa']:,} |")
+    if not wanted("psd"):
+        return sweeps
     say()
     say("### Full versus truncated size distribution (E 1.05e5 Pa)")
     say()
