@@ -72,6 +72,7 @@ TEST(NeighborSearch, FortyToOneSizeRatioListEqualsBruteForce)
         }
     ASSERT_GT(expected, 2000u); // the set really has neighbours,
     ASSERT_GT(disparate, 200u); // many of them more than 10:1 in size
+    std::printf("%zu pairs within the cut-off, %zu of them more than 10:1 in size\n", expected, disparate);
     EXPECT_EQ(missing, 0u);
     EXPECT_EQ(found.size(), expected); // and nothing beyond the cut-off
 }
