@@ -174,7 +174,7 @@ def glass_beads(R, a):
             s_alt = s_pub if v_alt == v_pub else R.flow(name + "_valt", h5, D, "--velocity", v_alt,
                                                         "--cell-size-mm", round(cells * 1e3, 2))
             s_set = R.flow(name + "_set", h5, D, "--drive", "suction", "--cell-size-mm", round(cells * 1e3, 2))
-            rows.append(dict(seed=seed, bed=bed, pub=s_pub, alt=s_alt, set=s_set))
+            rows.append(dict(seed=seed, bed=bed, h5=h5, pub=s_pub, alt=s_alt, set=s_set))
         results.append(dict(spec=b, v_alt=v_alt, rows=rows))
 
     say("### Beds (mean +- sd over seeds)")
@@ -235,6 +235,7 @@ def glass_beads(R, a):
                   abs(s["grad"] * scale / s["measured"] - 1) < 0.10, f"{100 * (s['grad'] * scale / s['measured'] - 1):+.1f} %")
     if summary:
         plot_glass(summary, results, D, mu, rho, scale)
+        plot_profiles(results)
     if wanted("flask"):
         flask(R, a)
     return summary
@@ -318,6 +319,76 @@ def plot_glass(summary, results, D, mu, rho, scale):
     say("![pressure drop against velocity](glass_dp_velocity.png) ![parity](glass_parity.png)")
 
 
+def plot_profiles(results):
+    """Radial and axial porosity profiles of every bead bed (first seed), from the packer's report."""
+    import h5py
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, axs = plt.subplots(1, 2, figsize=(10, 4.5))
+    for k, res in enumerate(results):
+        with h5py.File(res["rows"][0]["h5"], "r") as f:
+            rad = f["/report/radial_porosity"][...]
+            axi = f["/report/axial_porosity"][...]
+            dmean = float(f["/report"].attrs["mean_diameter"])
+        label = res["spec"]["bed"]
+        axs[0].plot(rad[:, 0] / dmean, rad[:, 1], "-", color=f"C{k}", lw=1, label=label)
+        axs[1].plot(axi[:, 1], axi[:, 0] / dmean, "-", color=f"C{k}", lw=1, label=label)
+    axs[0].set_xlabel("distance from the wall / mean diameter")
+    axs[0].set_ylabel("porosity (annulus)")
+    axs[0].set_title("radial profiles: first minimum about d/2 from the wall", fontsize=9)
+    axs[1].set_xlabel("porosity (slab)")
+    axs[1].set_ylabel("height / mean diameter")
+    axs[1].set_title("axial profiles (grid at 0)", fontsize=9)
+    for ax in axs:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(A.out, "glass_porosity_profiles.png"), dpi=110)
+    plt.close(fig)
+    say()
+    say("![porosity profiles](glass_porosity_profiles.png)")
+
+
+def plot_sweep(png, xlabel, logx, ours, published, x_ref, D, H):
+    """A one-at-a-time study: pressure drop and granule count against the parameter, ours and the
+    published model's, each relative to its own value at x_ref (our column and the published one
+    differ in size, so the trends are compared, the absolute values are in the table)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    def rel(rows, col):
+        ref = next((r[col] for r in rows if abs(r[0] - x_ref) <= 1e-9 * max(1.0, x_ref)), None)
+        return [(r[0], r[col] / ref) for r in rows if ref and r[col] is not None]
+    fig, axs = plt.subplots(1, 2, figsize=(10, 4.5))
+    o_ref = next((r for r in ours if abs(r[0] - x_ref) <= 1e-9 * max(1.0, x_ref)), ours[0])
+    ours_dp = [(r[0], r[1] / o_ref[1], r[2] / o_ref[1]) for r in ours]
+    axs[0].errorbar([r[0] for r in ours_dp], [r[1] for r in ours_dp], yerr=[r[2] for r in ours_dp], fmt="o-",
+                    label=f"sinterbed ({D * 1e3:g} x {H * 1e3:g} mm; {o_ref[1]:,.0f} Pa at {o_ref[0]:.3g})")
+    pub_dp = rel(published, 1)
+    axs[0].plot([r[0] for r in pub_dp], [r[1] for r in pub_dp], "s--",
+                label=f"published model (70 x 200 mm; {next(r[1] for r in published if abs(r[0] - x_ref) < 1e-9 * max(1, x_ref)):,} Pa)")
+    axs[0].set_ylabel(f"pressure drop / value at {x_ref:g}")
+    ours_n = [(r[0], r[3] / o_ref[3]) for r in ours]
+    axs[1].plot([r[0] for r in ours_n], [r[1] for r in ours_n], "o-", label="sinterbed")
+    pub_n = rel(published, 2)
+    if pub_n:
+        axs[1].plot([r[0] for r in pub_n], [r[1] for r in pub_n], "s--", label="published model")
+    axs[1].set_ylabel(f"granule count / value at {x_ref:g}")
+    for ax in axs:
+        ax.set_xlabel(xlabel)
+        if logx:
+            ax.set_xscale("log")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(A.out, png), dpi=110)
+    plt.close(fig)
+    say()
+    say(f"![{xlabel} sweep]({png})")
+
+
 # ----------------------------------------------------------------------------- calibration
 def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None):
     lines_ = ["[granulation]", 'blend = "base_case"', 'material = "base_case_sinter"', f"cut_mm = {cut}", f"seed = {seed}",
@@ -378,6 +449,9 @@ def calibration(R, a):
         rows.append(dict(E=E, n=n[0], eps=eps[0], dp=dp[0], dp_sd=dp[1]))
     sweeps["E"] = rows
     if rows:
+        plot_sweep("calibration_young.png", "Young's modulus (Pa)", True,
+                   [(r["E"], r["dp"], r["dp_sd"], r["n"]) for r in rows],
+                   [(p["E_Pa"], p["model_Pa"], p["granules"]) for p in bc["young_modulus_sweep"]], 1.0e5, D, H)
         check("pressure drop falls monotonically with Young's modulus", all(b["dp"] < a_["dp"] for a_, b in zip(rows, rows[1:])),
               ", ".join(f"{r['E']:.3g} Pa: {r['dp']:,.0f} Pa" for r in rows))
         check("granule count falls with Young's modulus (published trend)", all(b["n"] <= a_["n"] for a_, b in zip(rows, rows[1:])),
@@ -388,6 +462,7 @@ def calibration(R, a):
         say()
         say("| force fraction | granules | porosity | dP (Pa) | published dP (Pa) |")
         say("|---|---|---|---|---|")
+        ff_rows = []
         for p in bc["force_fraction_sweep"]:
             runs = [run_base_case(R, f"ff{p['force_fraction']:g}_s{s}", ff=p["force_fraction"], seed=s, D=D, H=H)
                     for s in range(1, seeds + 1)]
@@ -396,6 +471,10 @@ def calibration(R, a):
             dp = mean_sd([r["flow"]["dp_bed_Pa"] for r in runs])
             say(f"| {p['force_fraction']:g} | {n[0]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
                 f"| {p['model_Pa']:,} |")
+            ff_rows.append((p["force_fraction"], dp[0], dp[1], n[0]))
+        sweeps["force_fraction"] = ff_rows
+        plot_sweep("calibration_force_fraction.png", "adhesion force fraction", False, ff_rows,
+                   [(p["force_fraction"], p["model_Pa"], None) for p in bc["force_fraction_sweep"]], 0.1, D, H)
     if not wanted("psd"):
         return sweeps
     say()
