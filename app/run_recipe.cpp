@@ -347,8 +347,11 @@ safety_contact = 0.15
 
 [checks]
 # Soft granules (E ~ 0.1 MPa): a fine granule under a coarse one is squashed by far more
-# than half its radius (10 mm on 0.5 mm alone: 0.2 mm at rest); the spring model allows it,
-# and with fines of 1/40 of the top size (the full distribution) by several radii.
+# than half its radius (10 mm on 0.5 mm alone: 0.2 mm at rest); the spring model allows it.
+# Caught in an impact between two coarse granules it is squashed through: two 10 mm
+# granules meeting at 1.6 m/s overlap by ~1 mm (v sqrt(m*/k), k = E d / 2), 4 radii of a
+# 0.5 mm fine. So the limit is 5 radii when the size ratio exceeds 10; energy creation is
+# still caught by the speed check.
 max_overlap_ratio = {overlapLimit:g}
 {speedLimit}
 [neighbor]
@@ -368,7 +371,7 @@ vtp = true
         fmt::arg("H", potHeight), fmt::arg("sieve", sieve), fmt::arg("zr", R - 0.6 * dmax),
         fmt::arg("zb", potHeight - r.dropHeight), fmt::arg("zt", potHeight - 0.6 * dmax), fmt::arg("rate", r.pourRate),
         fmt::arg("hbed", r.bedHeight), fmt::arg("gap", 1e3 * kFollowGap), fmt::arg("gapm", kFollowGap), fmt::arg("tsettle", r.settleTime),
-        fmt::arg("overlapLimit", dmax / smallestSizeWithMass(g.distribution) > 25 ? 5.0 : 2.0),
+        fmt::arg("overlapLimit", dmax / smallestSizeWithMass(g.distribution) > 10 ? 5.0 : 2.0),
         // A squeezed fine granule (size ratio 80 in the full distribution) is shot out fast
         // when the coarse ones around it shift: allow it rather than stop the pour.
         fmt::arg("speedLimit", dmax / smallestSizeWithMass(g.distribution) > 25 ? "max_speed = 60.0\n" : ""), fmt::arg("skin", std::clamp(1.5e-3 / smallestSizeWithMass(g.distribution), 0.25, 10.0)), fmt::arg("tmax", std::max(1.0, 4 * r.settleTime)));
