@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <unordered_map>
+#include <vector>
 
 namespace sinterbed::dem {
 
@@ -24,14 +25,33 @@ double PourSettle::bedHeight() const
 {
     // At rest: slower than 0.5 m/s and at least 1 cm below the zone, where a particle
     // released from rest (initial_velocity = 0) already falls at 0.44 m/s; so a freshly
-    // inserted particle is never taken for the bed.
-    double h = 0;
+    // inserted particle is never taken for the bed. The top is the highest particle at
+    // rest in the highest slab (one largest diameter thick) that the particles at rest
+    // fill to at least 5 % of the zone's cross-section: a lone particle at the top of its
+    // flight or sliding down the wall (a 10 mm granule fills 2 % of a 70 mm pot's slab)
+    // is not a bed. Without this, one such granule at the target height stopped a pour
+    // of a 70 mm pot at 38 mm of its 80.
     const auto& p = sys_.p;
     const double below = pour_.zoneBottom - 0.01;
-    for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.x[i].z() < below && p.v[i].squaredNorm() < (p.x[i].z() < below - 0.01 ? 0.25 : 0.04))
-            h = std::max(h, p.x[i].z() + p.radius[i]);
-    return h;
+    const double slab = sizes_->maxDiameter();
+    const double slabVolume = M_PI * pour_.zoneRadius * pour_.zoneRadius * slab;
+    std::vector<double> solid;
+    std::vector<double> top;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double z = p.x[i].z();
+        if (!(z < below && p.v[i].squaredNorm() < (z < below - 0.01 ? 0.25 : 0.04))) continue;
+        const std::size_t k = static_cast<std::size_t>(std::max(0.0, z / slab));
+        if (k >= solid.size()) {
+            solid.resize(k + 1, 0.0);
+            top.resize(k + 1, 0.0);
+        }
+        const double r = p.radius[i];
+        solid[k] += 4.0 / 3.0 * M_PI * r * r * r;
+        top[k] = std::max(top[k], z + r);
+    }
+    for (std::size_t k = solid.size(); k-- > 0;)
+        if (solid[k] >= 0.05 * slabVolume) return top[k];
+    return 0.0;
 }
 
 bool PourSettle::targetReached() const
