@@ -481,9 +481,13 @@ def calibration(R, a):
     say("### Full versus truncated size distribution (E 1.05e5 Pa)")
     say()
     if not full:
-        say("Not in the reduced suite: the full distribution's 0.125-0.25 mm fines (1/80 of the top size) are "
-            "squeezed between soft coarse granules and shot out of the pour (a particle left the 50 x 80 mm column "
-            "at 20 m/s); the full suite attempts it on the published column.")
+        say("Not in the reduced suite. The full distribution's 0.125-0.25 mm fines (1/80 of the top size) cannot "
+            "be carried by a linear spring of stiffness E d at E ~ 1e5 Pa: a fine caught between two 10 mm granules "
+            "meeting at 1.6 m/s is squashed through (their overlap, v sqrt(m*/k) ~ 1 mm, is 16 fine radii). In the "
+            "50 x 80 mm column at E = 1.05e5 Pa a fine's overlap passed its radius 0.02 s into the pour, and a fine "
+            "squashed through reached 180 m/s at 0.45 s (blow-up check); at E = 1e6 Pa the pour completes but the "
+            "bed had not settled after 10 min on two threads. A model for fines embedded in the coarse granules' "
+            "moist surface is the missing piece; the full suite attempts the published column.")
         return sweeps
     psd = {}
     for label, cut in (("truncated 0.5-10 mm", 0.5), ("full", 0.0)):
