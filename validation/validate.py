@@ -538,8 +538,13 @@ def recovery(R, a):
     say(f"Recovered E = {c['value']:.3g} +- {c['sd']:.2g} Pa (d ln dP / d ln E = {c['log_slope']:.3f}); truth {E_true:.3g} Pa. "
         "The weak dependence of our pressure drop on E (a few % per decade) makes the uncertainty wide: the "
         "identifiability of E from one pressure drop is itself a result.")
-    check("calibration recovers the known Young's modulus within the seed spread",
-          abs(c["value"] - E_true) <= c["sd"], f"{c['value']:.3g} +- {c['sd']:.2g} Pa vs {E_true:.3g} Pa")
+    # A recovery only counts when the answer is informative: an uncertainty as wide as the
+    # search range would "recover" any E.
+    informative = c["sd"] < 0.5 * E_true
+    check("calibration recovers the known Young's modulus within the seed spread, with an uncertainty below "
+          "half of it", informative and abs(c["value"] - E_true) <= c["sd"],
+          f"{c['value']:.3g} +- {c['sd']:.2g} Pa vs {E_true:.3g} Pa"
+          + ("" if informative else " (the seed spread through our weak dP(E) makes E unidentifiable here)"))
     return dict(truth=E_true, target=target, target_sd=target_sd, calibration=c)
 
 
