@@ -12,7 +12,9 @@ regula falsi on log(parameter) against log(answer), which is close to linear for
 parameters, started from the two ends of the range (which must bracket the target). The
 uncertainty is the seed spread carried through the local slope: sd(parameter) =
 sd(answer) / |d answer / d parameter| at the solution. A JPU target runs the recipe at the
-1000 mm H2O set point (suction); a pressure-drop target at the recipe's velocity.
+1000 mm H2O set point (suction); a pressure-drop target at the recipe's velocity, compared with
+the simulated drop scaled to the recipe's fill height (gradient x fill height: a bed of 10 mm
+granules ends a few mm off its fill height, seed by seed, and the pot is filled to its rim).
 Writes DIR/calibration.json and prints the table of evaluations.
 """
 import argparse
@@ -57,7 +59,16 @@ def evaluate(a, base, value, seed):
         if res.returncode != 0:
             sys.exit(f"calibrate: the run for {a.parameter} = {value:g}, seed {seed} failed (log {out}.log)")
     s = json.load(open(summary))
-    return s["flow"]["jpu"] if a.target_jpu is not None else s["flow"]["dp_bed_Pa"], s
+    return s["flow"]["jpu"] if a.target_jpu is not None else dp_at_fill_height(s), s
+
+
+def dp_at_fill_height(s):
+    """The bed pressure drop scaled to the recipe's fill height (what the pot filled to its rim
+    shows): a poured bed of coarse granules ends a few mm off its fill height, seed by seed."""
+    f = s["flow"]
+    if "dp_at_fill_height_Pa" in f:
+        return f["dp_at_fill_height_Pa"]
+    return f["dp_bed_Pa"] * s["inputs"]["fill_height_m"] / s["bed"]["bed_height_m"]
 
 
 def mean_sd(xs):

@@ -34,6 +34,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import bead_recipe  # noqa: E402
+import calibrate  # noqa: E402
 
 PUB = json.load(open(os.path.join(HERE, "reference", "pot_grate_study.json")))
 SET_POINT = PUB["set_point_Pa"]
@@ -430,6 +431,9 @@ def calibration(R, a):
     sweeps = {}
     say("### Young's modulus (force fraction 0.1, PSD cut at 0.5 mm)")
     say()
+    say("Pressure drops are scaled to the fill height (gradient x fill height), as the pot is filled to its rim: "
+        "a poured bed of 10 mm granules ends a few mm off it, seed by seed.")
+    say()
     say("| E (Pa) | granules | porosity | dP (Pa) | published granules | published dP (Pa) |")
     say("|---|---|---|---|---|---|")
     # Reduced: the ends of the published range only; between 2e5 and 1e6 Pa our change (a few %)
@@ -442,7 +446,7 @@ def calibration(R, a):
         runs = [run_base_case(R, f"E{E:g}_s{s}", E=E, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
         n = mean_sd([r["bed"]["particles"] for r in runs])
         eps = mean_sd([r["bed"]["porosity_overall"] for r in runs])
-        dp = mean_sd([r["flow"]["dp_bed_Pa"] for r in runs])
+        dp = mean_sd([calibrate.dp_at_fill_height(r) for r in runs])
         pub = next((p for p in bc["young_modulus_sweep"] if abs(p["E_Pa"] / E - 1) < 1e-6), None)
         say(f"| {E:.3g} | {n[0]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
             f"| {pub['granules'] if pub else ''} | {pub['model_Pa'] if pub else ''} |")
@@ -468,7 +472,7 @@ def calibration(R, a):
                     for s in range(1, seeds + 1)]
             n = mean_sd([r["bed"]["particles"] for r in runs])
             eps = mean_sd([r["bed"]["porosity_overall"] for r in runs])
-            dp = mean_sd([r["flow"]["dp_bed_Pa"] for r in runs])
+            dp = mean_sd([calibrate.dp_at_fill_height(r) for r in runs])
             say(f"| {p['force_fraction']:g} | {n[0]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
                 f"| {p['model_Pa']:,} |")
             ff_rows.append((p["force_fraction"], dp[0], dp[1], n[0]))
@@ -494,7 +498,7 @@ def calibration(R, a):
         runs = [run_base_case(R, f"psd{cut:g}_s{s}", cut=cut, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
         psd[label] = dict(n=mean_sd([r["bed"]["particles"] for r in runs])[0],
                           eps=mean_sd([r["bed"]["porosity_overall"] for r in runs])[0],
-                          dp=mean_sd([r["flow"]["dp_bed_Pa"] for r in runs])[0],
+                          dp=mean_sd([calibrate.dp_at_fill_height(r) for r in runs])[0],
                           pack=mean_sd([r["seconds"].get("pack_seconds", 0) for r in runs])[0])
     say("| PSD | granules | porosity | dP (Pa) | pack time (s) | published granules | published dP (Pa) |")
     say("|---|---|---|---|---|---|---|")
@@ -520,7 +524,7 @@ def recovery(R, a):
     say("### Calibration recovers a known Young's modulus")
     say()
     truth = [run_base_case(R, f"E{E_true:g}_s{s}", E=E_true, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
-    target, target_sd = mean_sd([r["flow"]["dp_bed_Pa"] for r in truth])
+    target, target_sd = mean_sd([calibrate.dp_at_fill_height(r) for r in truth])
     base = base_case_recipe(R, "recovery_base", seed=1, D=D, H=H)
     out = os.path.join(R.a.out, "recovery")
     R.run(["calibrate", base, "--target-dp-pa", f"{target:.6g}", "--range", "1e5", "1e6", "--seeds", seeds,

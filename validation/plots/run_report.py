@@ -128,6 +128,11 @@ summary = {
                                   "flow_m3_per_min", "jpu", "mean_bed_porosity") if k in flow},
     "seconds": timings,
 }
+# The pot is filled to its nominal height; a poured bed of 10 mm granules ends a few mm off it
+# (73-84 mm for an 80 mm fill over three seeds), which moves dP by as much. The gradient times
+# the fill height takes that out: what the pot filled to its rim would show.
+if run.get("fill_height_m") and rep["bed_height"] > 0 and "dp_bed_Pa" in flow:
+    summary["flow"]["dp_at_fill_height_Pa"] = flow["dp_bed_Pa"] * run["fill_height_m"] / float(rep["bed_height"])
 bc = published["base_case"]
 is_base_case = run.get("blend") == bc["blend"] and abs(run.get("velocity_m_s", 0) - bc["velocity_m_s"]) < 1e-9 \
     and not run.get("suction", False)
@@ -155,6 +160,10 @@ lines += ["| quantity | value |", "|---|---|",
           f"| superficial velocity | {flow['superficial_velocity_m_per_s']:.4f} m/s |",
           f"| air flow | {flow['flow_m3_per_min']:.5f} m3/min |",
           f"| permeability | {flow['jpu']:.2f} JPU |"]
+if "dp_at_fill_height_Pa" in summary["flow"]:
+    lines.insert(lines.index(next(l for l in lines if l.startswith("| bed pressure drop |"))) + 1,
+                 f"| bed pressure drop scaled to the fill height ({run['fill_height_m']*1e3:g} mm) "
+                 f"| {summary['flow']['dp_at_fill_height_Pa']:.0f} Pa |")
 for k, v in timings.items():
     lines.append(f"| time: {k.replace('_seconds', '')} | {v:.1f} s |")
 if is_base_case:
