@@ -434,8 +434,8 @@ def calibration(R, a):
     say("Pressure drops are scaled to the fill height (gradient x fill height), as the pot is filled to its rim: "
         "a poured bed of 10 mm granules ends a few mm off it, seed by seed.")
     say()
-    say("| E (Pa) | granules | porosity | dP (Pa) | published granules | published dP (Pa) |")
-    say("|---|---|---|---|---|---|")
+    say("| E (Pa) | granules | porosity | dP (Pa) | dP per seed (Pa) | published granules | published dP (Pa) |")
+    say("|---|---|---|---|---|---|---|")
     # Reduced: the ends of the published range only; between 2e5 and 1e6 Pa our change (a few %)
     # is below the seed scatter of a 50 x 80 mm column.
     E_points = [p["E_Pa"] for p in bc["young_modulus_sweep"]] if full else [1.0e5, 1.0e6]
@@ -446,20 +446,29 @@ def calibration(R, a):
         runs = [run_base_case(R, f"E{E:g}_s{s}", E=E, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
         n = mean_sd([r["bed"]["particles"] for r in runs])
         eps = mean_sd([r["bed"]["porosity_overall"] for r in runs])
-        dp = mean_sd([calibrate.dp_at_fill_height(r) for r in runs])
+        per_seed = [calibrate.dp_at_fill_height(r) for r in runs]
+        dp = mean_sd(per_seed)
         pub = next((p for p in bc["young_modulus_sweep"] if abs(p["E_Pa"] / E - 1) < 1e-6), None)
-        say(f"| {E:.3g} | {n[0]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
-            f"| {pub['granules'] if pub else ''} | {pub['model_Pa'] if pub else ''} |")
-        rows.append(dict(E=E, n=n[0], eps=eps[0], dp=dp[0], dp_sd=dp[1]))
+        say(f"| {E:.3g} | {n[0]:,.0f} +- {n[1]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
+            f"| {' / '.join(f'{x:.0f}' for x in per_seed)} | {pub['granules'] if pub else ''} | {pub['model_Pa'] if pub else ''} |")
+        rows.append(dict(E=E, n=n[0], n_sd=n[1], eps=eps[0], dp=dp[0], dp_sd=dp[1], per_seed=per_seed))
     sweeps["E"] = rows
     if rows:
         plot_sweep("calibration_young.png", "Young's modulus (Pa)", True,
                    [(r["E"], r["dp"], r["dp_sd"], r["n"]) for r in rows],
                    [(p["E_Pa"], p["model_Pa"], p["granules"]) for p in bc["young_modulus_sweep"]], 1.0e5, D, H)
-        check("pressure drop falls monotonically with Young's modulus", all(b["dp"] < a_["dp"] for a_, b in zip(rows, rows[1:])),
+        # Mean and every seed: a seed is the same sequence of granules at every E (paired).
+        falls = all(b["dp"] < a_["dp"] for a_, b in zip(rows, rows[1:])) and all(
+            all(y < x for x, y in zip(a_["per_seed"], b["per_seed"])) for a_, b in zip(rows, rows[1:]))
+        check("pressure drop falls monotonically with Young's modulus, in the mean and for every seed", falls,
               ", ".join(f"{r['E']:.3g} Pa: {r['dp']:,.0f} Pa" for r in rows))
-        check("granule count falls with Young's modulus (published trend)", all(b["n"] <= a_["n"] for a_, b in zip(rows, rows[1:])),
-              ", ".join(f"{r['n']:,.0f}" for r in rows))
+        counts = ", ".join(f"{r['n']:,.0f} +- {r['n_sd']:,.0f}" for r in rows)
+        if full:
+            check("granule count falls with Young's modulus (published trend)",
+                  all(b["n"] <= a_["n"] for a_, b in zip(rows, rows[1:])), counts)
+        else:
+            say(f"- granule counts {counts}: in the 50 x 80 mm column the fill height of 10 mm granules varies by "
+                "+-5 mm seed to seed, more than E changes the count, so the count trend is asserted in the full suite only")
     if full and wanted("force-fraction"):
         say()
         say("### Adhesion force fraction (E 1.05e5 Pa)")
