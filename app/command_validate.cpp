@@ -34,6 +34,7 @@ void addValidateCommand(CLI::App& app)
     cmd->add_option("--only", o->only,
                     "parts, comma-separated: 3mm,6mm,75/25,50/50,25/75,flask (glass beads); young,force-fraction,psd,"
                     "recovery (calibration). Runs already in the output folder are reused")
+        // Checked here too (validate.py has the same list, PARTS): the value goes into a shell command.
         ->check([](const std::string& v) {
             static const std::vector<std::string> parts{"3mm", "6mm", "75/25", "50/50", "25/75", "flask", "young",
                                                         "force-fraction", "psd", "recovery"};

@@ -261,10 +261,22 @@ def flask(R, a):
         + ("" if a.full else " Reduced: 60 mm tall beds (their loose top and bottom layers weigh more)."))
 
 
-def plot_glass(summary, results, D, mu, rho, scale):
+def pyplot():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    return plt
+
+
+def save_figure(fig, png):
+    """Write a report figure into the output folder and close it."""
+    fig.tight_layout()
+    fig.savefig(os.path.join(A.out, png), dpi=110)
+    pyplot().close(fig)
+
+
+def plot_glass(summary, results, D, mu, rho, scale):
+    plt = pyplot()
     import numpy as np
     fig, ax = plt.subplots(figsize=(7, 5))
     us = np.linspace(0.3, 2.5, 50)
@@ -284,9 +296,7 @@ def plot_glass(summary, results, D, mu, rho, scale):
     ax.legend(fontsize=7)
     ax.set_yscale("log")
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(A.out, "glass_dp_velocity.png"), dpi=110)
-    plt.close(fig)
+    save_figure(fig, "glass_dp_velocity.png")
     fig, axs = plt.subplots(1, 2, figsize=(10, 5))
     ax = axs[0]
     for s in summary:
@@ -313,9 +323,7 @@ def plot_glass(summary, results, D, mu, rho, scale):
     ax.set_ylabel("sinterbed over 535 mm (Pa)")
     ax.set_title("against the measured set point", fontsize=9)
     ax.legend(fontsize=6)
-    fig.tight_layout()
-    fig.savefig(os.path.join(A.out, "glass_parity.png"), dpi=110)
-    plt.close(fig)
+    save_figure(fig, "glass_parity.png")
     say()
     say("![pressure drop against velocity](glass_dp_velocity.png) ![parity](glass_parity.png)")
 
@@ -323,10 +331,7 @@ def plot_glass(summary, results, D, mu, rho, scale):
 def plot_profiles(results):
     """Radial and axial porosity profiles of every bead bed (first seed), from the packer's report."""
     import h5py
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axs = plt.subplots(1, 2, figsize=(10, 4.5))
+    fig, axs = pyplot().subplots(1, 2, figsize=(10, 4.5))
     for k, res in enumerate(results):
         with h5py.File(res["rows"][0]["h5"], "r") as f:
             rad = f["/report/radial_porosity"][...]
@@ -344,9 +349,7 @@ def plot_profiles(results):
     for ax in axs:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(A.out, "glass_porosity_profiles.png"), dpi=110)
-    plt.close(fig)
+    save_figure(fig, "glass_porosity_profiles.png")
     say()
     say("![porosity profiles](glass_porosity_profiles.png)")
 
@@ -355,21 +358,20 @@ def plot_sweep(png, xlabel, logx, ours, published, x_ref, D, H):
     """A one-at-a-time study: pressure drop and granule count against the parameter, ours and the
     published model's, each relative to its own value at x_ref (our column and the published one
     differ in size, so the trends are compared, the absolute values are in the table)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    def at_ref(rows):
+        return next((r for r in rows if abs(r[0] - x_ref) <= 1e-9 * max(1.0, x_ref)), None)
 
     def rel(rows, col):
-        ref = next((r[col] for r in rows if abs(r[0] - x_ref) <= 1e-9 * max(1.0, x_ref)), None)
-        return [(r[0], r[col] / ref) for r in rows if ref and r[col] is not None]
-    fig, axs = plt.subplots(1, 2, figsize=(10, 4.5))
-    o_ref = next((r for r in ours if abs(r[0] - x_ref) <= 1e-9 * max(1.0, x_ref)), ours[0])
+        ref = at_ref(rows)
+        return [(r[0], r[col] / ref[col]) for r in rows if ref and r[col] is not None]
+    fig, axs = pyplot().subplots(1, 2, figsize=(10, 4.5))
+    o_ref = at_ref(ours) or ours[0]
     ours_dp = [(r[0], r[1] / o_ref[1], r[2] / o_ref[1]) for r in ours]
     axs[0].errorbar([r[0] for r in ours_dp], [r[1] for r in ours_dp], yerr=[r[2] for r in ours_dp], fmt="o-",
                     label=f"sinterbed ({D * 1e3:g} x {H * 1e3:g} mm; {o_ref[1]:,.0f} Pa at {o_ref[0]:.3g})")
     pub_dp = rel(published, 1)
     axs[0].plot([r[0] for r in pub_dp], [r[1] for r in pub_dp], "s--",
-                label=f"published model (70 x 200 mm; {next(r[1] for r in published if abs(r[0] - x_ref) < 1e-9 * max(1, x_ref)):,} Pa)")
+                label=f"published model (70 x 200 mm; {at_ref(published)[1]:,} Pa)")
     axs[0].set_ylabel(f"pressure drop / value at {x_ref:g}")
     ours_n = [(r[0], r[3] / o_ref[3]) for r in ours]
     axs[1].plot([r[0] for r in ours_n], [r[1] for r in ours_n], "o-", label="sinterbed")
@@ -383,9 +385,7 @@ def plot_sweep(png, xlabel, logx, ours, published, x_ref, D, H):
             ax.set_xscale("log")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(A.out, png), dpi=110)
-    plt.close(fig)
+    save_figure(fig, png)
     say()
     say(f"![{xlabel} sweep]({png})")
 
@@ -413,6 +413,13 @@ def run_base_case(R, name, **kw):
     if not os.path.exists(os.path.join(out, "summary.json")):
         R.run(["run", base_case_recipe(R, name, **kw), "-o", out, "--threads", R.a.threads], out + ".log")
     return json.load(open(os.path.join(out, "summary.json")))
+
+
+def run_stats(runs):
+    """Granule count, porosity and pressure drop (scaled to the fill height) over seeds: (mean, sd) each."""
+    per_seed = [calibrate.dp_at_fill_height(r) for r in runs]
+    return dict(n=mean_sd([r["bed"]["particles"] for r in runs]), eps=mean_sd([r["bed"]["porosity_overall"] for r in runs]),
+                dp=mean_sd(per_seed), per_seed=per_seed)
 
 
 def calibration(R, a):
@@ -444,10 +451,8 @@ def calibration(R, a):
     rows = []
     for E in E_points:
         runs = [run_base_case(R, f"E{E:g}_s{s}", E=E, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
-        n = mean_sd([r["bed"]["particles"] for r in runs])
-        eps = mean_sd([r["bed"]["porosity_overall"] for r in runs])
-        per_seed = [calibrate.dp_at_fill_height(r) for r in runs]
-        dp = mean_sd(per_seed)
+        st = run_stats(runs)
+        n, eps, dp, per_seed = st["n"], st["eps"], st["dp"], st["per_seed"]
         pub = next((p for p in bc["young_modulus_sweep"] if abs(p["E_Pa"] / E - 1) < 1e-6), None)
         say(f"| {E:.3g} | {n[0]:,.0f} +- {n[1]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
             f"| {' / '.join(f'{x:.0f}' for x in per_seed)} | {pub['granules'] if pub else ''} | {pub['model_Pa'] if pub else ''} |")
@@ -479,9 +484,8 @@ def calibration(R, a):
         for p in bc["force_fraction_sweep"]:
             runs = [run_base_case(R, f"ff{p['force_fraction']:g}_s{s}", ff=p["force_fraction"], seed=s, D=D, H=H)
                     for s in range(1, seeds + 1)]
-            n = mean_sd([r["bed"]["particles"] for r in runs])
-            eps = mean_sd([r["bed"]["porosity_overall"] for r in runs])
-            dp = mean_sd([calibrate.dp_at_fill_height(r) for r in runs])
+            st = run_stats(runs)
+            n, eps, dp = st["n"], st["eps"], st["dp"]
             say(f"| {p['force_fraction']:g} | {n[0]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
                 f"| {p['model_Pa']:,} |")
             ff_rows.append((p["force_fraction"], dp[0], dp[1], n[0]))
@@ -505,9 +509,8 @@ def calibration(R, a):
     psd = {}
     for label, cut in (("truncated 0.5-10 mm", 0.5), ("full", 0.0)):
         runs = [run_base_case(R, f"psd{cut:g}_s{s}", cut=cut, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
-        psd[label] = dict(n=mean_sd([r["bed"]["particles"] for r in runs])[0],
-                          eps=mean_sd([r["bed"]["porosity_overall"] for r in runs])[0],
-                          dp=mean_sd([calibrate.dp_at_fill_height(r) for r in runs])[0],
+        st = run_stats(runs)
+        psd[label] = dict(n=st["n"][0], eps=st["eps"][0], dp=st["dp"][0],
                           pack=mean_sd([r["seconds"].get("pack_seconds", 0) for r in runs])[0])
     say("| PSD | granules | porosity | dP (Pa) | pack time (s) | published granules | published dP (Pa) |")
     say("|---|---|---|---|---|---|---|")
@@ -519,6 +522,9 @@ def calibration(R, a):
           f_["dp"] > t["dp"], f"{100 * (f_['dp'] / t['dp'] - 1):+.1f} %")
     sweeps["psd"] = psd
     return sweeps
+
+
+PARTS = ("3mm", "6mm", "75/25", "50/50", "25/75", "flask", "young", "force-fraction", "psd", "recovery")
 
 
 def wanted(part):
@@ -533,7 +539,7 @@ def recovery(R, a):
     say("### Calibration recovers a known Young's modulus")
     say()
     truth = [run_base_case(R, f"E{E_true:g}_s{s}", E=E_true, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
-    target, target_sd = mean_sd([calibrate.dp_at_fill_height(r) for r in truth])
+    target, target_sd = run_stats(truth)["dp"]
     base = base_case_recipe(R, "recovery_base", seed=1, D=D, H=H)
     out = os.path.join(R.a.out, "recovery")
     R.run(["calibrate", base, "--target-dp-pa", f"{target:.6g}", "--range", "1e5", "1e6", "--seeds", seeds,
@@ -600,8 +606,11 @@ if __name__ == "__main__":
     ap.add_argument("--full", action="store_true", help="the published geometry (hours on 2 cores)")
     ap.add_argument("--seeds", type=int, default=0)
     ap.add_argument("--threads", default="1")
-    ap.add_argument("--only", default="", help="comma-separated parts: 3mm,6mm,75/25,50/50,25/75,flask,young,force-fraction,psd,recovery")
+    ap.add_argument("--only", default="", help="comma-separated parts: " + ",".join(PARTS))
     A = ap.parse_args()
+    for part in A.only.split(",") if A.only else ():
+        if part not in PARTS:
+            sys.exit(f"--only: unknown part '{part}'; allowed: {', '.join(PARTS)}")
     t0 = time.time()
     R = Runner(A)
     say(f"# sinterbed validation: {A.suite} ({'full' if A.full else 'reduced CI'} suite)")
