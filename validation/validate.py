@@ -77,11 +77,12 @@ class Runner:
         self.a = a
         os.makedirs(a.out, exist_ok=True)
 
-    def run(self, args, log):
+    def run(self, args, log, may_fail=False):
+        """Run sinterbed; a failure ends the suite unless the caller reports it itself (may_fail)."""
         t0 = time.time()
         with open(log, "w") as f:
             res = subprocess.run([self.a.sinterbed, *map(str, args)], stdout=f, stderr=subprocess.STDOUT)
-        if res.returncode != 0:
+        if res.returncode != 0 and not may_fail:
             sys.exit(f"FAIL: sinterbed {' '.join(map(str, args))} (log {log})")
         return time.time() - t0
 
@@ -542,9 +543,21 @@ def recovery(R, a):
     target, target_sd = run_stats(truth)["dp"]
     base = base_case_recipe(R, "recovery_base", seed=1, D=D, H=H)
     out = os.path.join(R.a.out, "recovery")
+    result = os.path.join(out, "calibration.json")
+    if os.path.exists(result):
+        os.remove(result)  # never report a previous call's answer
     R.run(["calibrate", base, "--target-dp-pa", f"{target:.6g}", "--range", "1e5", "1e6", "--seeds", seeds,
-           "-o", out, "--threads", R.a.threads], out + ".log")
-    c = json.load(open(os.path.join(out, "calibration.json")))
+           "-o", out, "--threads", R.a.threads], out + ".log", may_fail=True)
+    if not os.path.exists(result):
+        sys.exit(f"FAIL: sinterbed calibrate gave no answer (log {out}.log)")
+    c = json.load(open(result))  # written also when the target is not bracketed
+    if c["status"] == "not bracketed":
+        say(f"Column {D * 1e3:g} x {H * 1e3:g} mm, seeds 1-{seeds}. Truth: E = {E_true:.3g} Pa gives dP = {target:.1f} +- "
+            f"{target_sd:.1f} Pa. `sinterbed calibrate` refused: {c['message']}.")
+        check("calibration recovers the known Young's modulus within the seed spread, with an uncertainty below "
+              "half of it", False, "the truth's pressure drop is not bracketed by the range ends: our dP(E) is not "
+              "monotonic at this seed scatter")
+        return dict(truth=E_true, target=target, target_sd=target_sd, calibration=c)
     say(f"Column {D * 1e3:g} x {H * 1e3:g} mm, seeds 1-{seeds}. Truth: E = {E_true:.3g} Pa gives dP = {target:.1f} +- "
         f"{target_sd:.1f} Pa. `sinterbed calibrate --target-dp-pa {target:.1f} --range 1e5 1e6 --seeds {seeds}` "
         f"({len(c['evaluations'])} evaluations, {c['status']}):")
