@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <numeric>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -105,6 +106,10 @@ void runPack(const PackOptions& o)
     if (recipe.writeVtp) writeVtp((std::filesystem::path(o.output) / "bed.vtp").string(), sys);
     const double d = rep.meanDiameter;
     fmt::print("particles              {}\n", sys.p.size());
+    if (sys.embedding.enabled)
+        fmt::print("embedded fines         {} ({:.4g} g, {:.3f} % of the bed's mass), joined to larger granules\n",
+                   sys.embeddedCount, 1e3 * sys.embeddedMass,
+                   100 * sys.embeddedMass / std::max(1e-300, std::accumulate(sys.p.mass.begin(), sys.p.mass.end(), 0.0)));
     fmt::print("bed height             {:.2f} mm\n", 1e3 * rep.bedHeight);
     fmt::print("porosity (whole bed)   {:.4f}\n", rep.porosityOverall);
     fmt::print("porosity (core)        {:.4f}\n", rep.porosityCore);

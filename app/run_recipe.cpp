@@ -49,6 +49,14 @@ public:
         if (!std::isfinite(*v) || *v < lo || *v > hi) fail(key, fmt::format("{:g}", *v), fmt::format("{:g} .. {:g} {}", lo, hi, unit));
         return v;
     }
+    std::optional<bool> boolean(const std::string& key)
+    {
+        if (!has(key)) return std::nullopt;
+        used_.push_back(key);
+        const auto v = t_->get(key)->value<bool>();
+        if (!v || !t_->get(key)->is_boolean()) fail(key, describe(*t_->get(key)), "true or false");
+        return v;
+    }
     std::optional<std::string> text(const std::string& key)
     {
         if (!has(key)) return std::nullopt;
@@ -144,6 +152,7 @@ RunRecipe parseRunRecipe(const std::string& tomlText, const std::string& source)
     if (auto v = d.number("pour_rate_kg_s", 1e-6, 1e3, "kg/s")) r.pourRate = *v;
     if (auto v = d.number("drop_height_mm", 1.0, 5000.0, "mm")) r.dropHeight = *v * kMm;
     if (auto v = d.number("settle_time_s", 0.0, 100.0, "s")) r.settleTime = *v;
+    if (auto v = d.boolean("embed_fines")) r.embedFines = *v;
     d.finish();
 
     Table f(root["flow"].as_table(), "flow", source);
@@ -354,6 +363,7 @@ safety_contact = 0.15
 # still caught by the speed check.
 max_overlap_ratio = {overlapLimit:g}
 {speedLimit}
+{embedding}
 [neighbor]
 # Verlet skin in smallest diameters: 1.5 mm for the 0.5 mm cut. The list is rebuilt when a
 # particle has moved half of it; 0.25 d_min would rebuild it almost every step of the pour.
@@ -374,7 +384,16 @@ vtp = true
         fmt::arg("overlapLimit", dmax / smallestSizeWithMass(g.distribution) > 10 ? 5.0 : 2.0),
         // A squeezed fine granule (size ratio 80 in the full distribution) is shot out fast
         // when the coarse ones around it shift: allow it rather than stop the pour.
-        fmt::arg("speedLimit", dmax / smallestSizeWithMass(g.distribution) > 25 ? "max_speed = 60.0\n" : ""), fmt::arg("skin", std::clamp(1.5e-3 / smallestSizeWithMass(g.distribution), 0.25, 10.0)), fmt::arg("tmax", std::max(1.0, 4 * r.settleTime)));
+        fmt::arg("speedLimit", dmax / smallestSizeWithMass(g.distribution) > 25 ? "max_speed = 60.0\n" : ""), fmt::arg("skin", std::clamp(1.5e-3 / smallestSizeWithMass(g.distribution), 0.25, 10.0)), fmt::arg("tmax", std::max(1.0, 4 * r.settleTime)),
+        fmt::arg("embedding", r.embedFines ? "[embedding]\n"
+                                             "# A fine whose centre a granule 4x its size or more has reached joins it (the\n"
+                                             "# moist adhering layer; dem/README.md \"Embedded fines\"): a spring E d cannot\n"
+                                             "# hold a 0.125 mm fine between two soft 10 mm granules. dem.embed_fines = false\n"
+                                             "# turns it off.\n"
+                                             "enabled = true\n"
+                                             "min_size_ratio = 4.0\n"
+                                             "overlap_of_radius = 1.0\n"
+                                           : ""));
 }
 
 }  // namespace sinterbed::app

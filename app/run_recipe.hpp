@@ -7,7 +7,7 @@
 //   [granulation] blend, material, cut_mm, coarse_graining, within_class, seed
 //   [pot]         diameter_mm, bed_height_mm, freeboard_mm
 //   [dem]         normal_law, young_modulus_pa, force_fraction, adhesion_range_mm,
-//                 wall_friction, pour_rate_kg_s, drop_height_mm, settle_time_s
+//                 wall_friction, pour_rate_kg_s, drop_height_mm, settle_time_s, embed_fines
 //   [flow]        velocity_m_s | drive = "suction", cell_size_mm
 // Only [granulation] is required; everything else has the pot-grate study's defaults
 // (openfoam_case/recipes/base_case.toml shows every key).
@@ -54,6 +54,7 @@ struct RunRecipe {
     double pourRate = 1.5;       // kg/s
     double dropHeight = 0.080;   // m: height of the pour zone
     double settleTime = 0.3;     // s of settling after the last batch (at least)
+    bool embedFines = true;      // fines engulfed by granules 4x larger join them (dem [embedding])
     // [flow]
     double velocity = 0.68;      // m/s superficial (the study's base-case set point)
     bool suction = false;        // run at 1000 mm H2O instead

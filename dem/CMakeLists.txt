@@ -2,6 +2,7 @@
 add_library(sinterbed_dem
   src/particles.cpp
   src/system.cpp
+  src/embedding.cpp
   src/size_sampler.cpp
   src/time_step.cpp
   src/pour/pour_settle.cpp

@@ -26,7 +26,7 @@ namespace {
 template <class T>
 void permuteOne(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp)
 {
-    tmp.resize(a.size());
+    tmp.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
     a.swap(tmp);
 }

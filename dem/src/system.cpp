@@ -511,6 +511,8 @@ void DemSystem::step()
     const auto t2 = clock::now();
     computeForces();
     const auto t3 = clock::now();
+    if (embedding.enabled) embedEngulfedFines();
+    const auto t3e = clock::now();
     kick();
     const auto t4 = clock::now();
     time += dt;
@@ -518,10 +520,10 @@ void DemSystem::step()
     particleSteps += p.size();
     if (checkInterval > 0 && stepCount % checkInterval == 0) checkBlowUp();
     const auto t5 = clock::now();
-    phaseTimes.integrate += secs(t0, t1) + secs(t3, t4);
+    phaseTimes.integrate += secs(t0, t1) + secs(t3e, t4);
     phaseTimes.rebuild += secs(t1, t2);
     phaseTimes.forces += secs(t2, t3);
-    phaseTimes.checks += secs(t4, t5);
+    phaseTimes.checks += secs(t4, t5) + secs(t3, t3e);
 }
 
 void DemSystem::run(std::uint64_t steps)

@@ -10,6 +10,7 @@ add_executable(sinterbed_dem_tests
   test_packing.cpp
   test_size_sampler.cpp
   test_neighbor_search.cpp
+  test_embedding.cpp
 )
 target_link_libraries(sinterbed_dem_tests PRIVATE sinterbed_dem GTest::gtest_main)
 target_include_directories(sinterbed_dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -60,6 +60,10 @@ skin = 0.25
 [output]
 checkpoint_interval = 0.0
 vtp = true
+[embedding]
+enabled = false
+min_size_ratio = 4.0
+overlap_of_radius = 0.2
 [checks]
 max_overlap_ratio = 0.3
 max_speed = 0.0
@@ -155,6 +159,11 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"checkpoint_interval = 0.0", "checkpoint_interval = -1", "output.checkpoint_interval"},
         Case{"vtp = true", "vtp = \"yes\"", "output.vtp"},
         Case{"max_overlap_ratio = 0.3", "max_overlap_ratio = 50", "checks.max_overlap_ratio"},
+        Case{"enabled = false", "enabled = 1", "embedding.enabled"},
+        Case{"min_size_ratio = 4.0", "min_size_ratio = 1.0", "embedding.min_size_ratio"},
+        Case{"overlap_of_radius = 0.2", "overlap_of_radius = 0", "embedding.overlap_of_radius"},
+        Case{"enabled = false\nmin_size_ratio = 4.0\noverlap_of_radius = 0.2",
+             "enabled = true\nmin_size_ratio = 4.0\noverlap_of_radius = 0.5", "embedding.overlap_of_radius"},
         Case{"max_speed = 0.0\n", "max_speed = -5.0\n", "checks.max_speed"},
         Case{"skin = 0.25", "skin = 0.25\nskn = 1", "neighbor.skn"},
         Case{"seed = 3", "seed = 3\n[bogus]\nx = 1", "bogus"},

@@ -92,6 +92,8 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
     f.attr("/report", "coordination_number", cs.coordination);
     f.attr("/report", "mean_overlap", cs.meanOverlap);
     f.attr("/report", "max_overlap", cs.maxOverlap);
+    f.attr("/report", "embedded_fines", static_cast<std::uint64_t>(sys.embeddedCount));
+    f.attr("/report", "embedded_fines_mass", sys.embeddedMass);
     f.attr("/report", "wall_time", meta.wallSeconds);
     f.attr("/report", "threads", static_cast<std::uint64_t>(meta.threads));
     std::vector<double> radial, axial;
@@ -174,13 +176,13 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         rng << pour.rng;
         const std::vector<std::pair<const char*, double>> d = {
             {"time", sys.time}, {"dt", sys.dt}, {"last_max_overlap", sys.lastMaxOverlapRatio_},
-            {"mass_owed", pour.massOwed}, {"mass_inserted", pour.massInserted}};
+            {"mass_owed", pour.massOwed}, {"mass_inserted", pour.massInserted}, {"embedded_mass", sys.embeddedMass}};
         const std::vector<std::pair<const char*, std::uint64_t>> u = {
             {"step_count", sys.stepCount}, {"rebuilds", sys.rebuilds}, {"next_id", sys.nextId},
             {"particle_steps", sys.particleSteps}, {"list_rows", sys.listRows_},
             {"phase", static_cast<std::uint64_t>(pour.phase)}, {"next_batch_step", pour.nextBatchStep},
             {"phase_start_step", pour.phaseStartStep}, {"batches", pour.batches},
-            {"failed_placements", pour.failedPlacements}};
+            {"failed_placements", pour.failedPlacements}, {"embedded_count", sys.embeddedCount}};
         for (const auto& [k, v] : d) f.attr("/", k, v), cs.add(v);
         for (const auto& [k, v] : u) f.attr("/", k, v), cs.add(v);
         f.attr("/", "rng", rng.str());
@@ -232,13 +234,14 @@ void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, co
         auto wn = f.read<std::uint8_t>("/contacts/wall_near");
         cs.add(nl.offset), cs.add(nl.partner), cs.add(nl.inter), cs.add(nl.history), cs.add(nl.active),
             cs.add(nl.blockStart), cs.add(wh), cs.add(wa), cs.add(wn);
-        double d[5];
-        const char* dn[5] = {"time", "dt", "last_max_overlap", "mass_owed", "mass_inserted"};
-        for (int k = 0; k < 5; ++k) cs.add(d[k] = f.attrDouble("/", dn[k]));
-        std::uint64_t u[10];
-        const char* un[10] = {"step_count", "rebuilds", "next_id", "particle_steps", "list_rows",
-                              "phase", "next_batch_step", "phase_start_step", "batches", "failed_placements"};
-        for (int k = 0; k < 10; ++k) cs.add(u[k] = f.attrUint("/", un[k]));
+        double d[6];
+        const char* dn[6] = {"time", "dt", "last_max_overlap", "mass_owed", "mass_inserted", "embedded_mass"};
+        for (int k = 0; k < 6; ++k) cs.add(d[k] = f.attrDouble("/", dn[k]));
+        std::uint64_t u[11];
+        const char* un[11] = {"step_count", "rebuilds", "next_id", "particle_steps", "list_rows",
+                              "phase", "next_batch_step", "phase_start_step", "batches", "failed_placements",
+                              "embedded_count"};
+        for (int k = 0; k < 11; ++k) cs.add(u[k] = f.attrUint("/", un[k]));
         const std::string rng = f.attrString("/", "rng"), recipe = f.attrString("/", "recipe");
         cs.add(rng);
         cs.add(recipe);
@@ -266,6 +269,8 @@ void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, co
         sys.lastMaxOverlapRatio_ = d[2];
         pour.massOwed = d[3];
         pour.massInserted = d[4];
+        sys.embeddedMass = d[5];
+        sys.embeddedCount = u[10];
         sys.stepCount = u[0];
         sys.rebuilds = u[1];
         sys.nextId = static_cast<std::uint32_t>(u[2]);

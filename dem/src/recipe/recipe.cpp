@@ -336,10 +336,20 @@ Recipe parseRecipe(const std::string& tomlText, const std::string& source)
     r.writeVtp = out.boolean("vtp", true);
     out.finish();
 
+    Section emb = top.sub("embedding", false);
+    r.embedding.enabled = emb.boolean("enabled", false);
+    r.embedding.minSizeRatio = emb.number("min_size_ratio", 1.5, 1e3, 4.0, "(host radius / fine radius)");
+    r.embedding.overlapOfRadius = emb.number("overlap_of_radius", 0.1, 2.0, 1.0, "(overlap / fine radius)");
+    emb.finish();
+
     Section chk = top.sub("checks", false);
     r.maxOverlapRatio = chk.number("max_overlap_ratio", 1e-3, 10.0, 0.3, "(overlap / smaller radius)");
     r.maxSpeed = chk.number("max_speed", 0.0, 1e4, 0.0, "m/s (0 = automatic)");
     chk.finish();
+    if (r.embedding.enabled && r.embedding.overlapOfRadius >= r.maxOverlapRatio)
+        throw RecipeError(fmt::format("embedding.overlap_of_radius = {}: must be below checks.max_overlap_ratio = {} "
+                                      "(the overlap check would stop the run before a fine is embedded)",
+                                      r.embedding.overlapOfRadius, r.maxOverlapRatio));
     top.finish();
     (void)dmin;
     return r;
@@ -378,6 +388,7 @@ std::string buildSystem(const Recipe& r, DemSystem& sys)
     sys.domainHi = Vec3(R + dmax, R + dmax, r.potHeight + dmax);
     sys.skin = r.skinFraction * dmin;
     sys.limits.maxOverlapRatio = r.maxOverlapRatio;
+    sys.embedding = r.embedding;
     sys.limits.maxSpeed = r.maxSpeed > 0 ? r.maxSpeed : 5.0 * std::max(1.0, r.impactSpeed);
     const TimeStepChoice c = chooseTimeStep(sys, 0.5 * dmin, r.materials[r.particleMaterial].density, r.impactSpeed,
                                             r.safetyRayleigh, r.safetyContact, r.fixedTimeStep, static_cast<int>(r.particleMaterial));

@@ -28,7 +28,8 @@ struct ParticleStore {
     std::size_t add(std::uint32_t pid, std::uint16_t mat, double r, double m, double inertia,
                     const Vec3& pos, const Vec3& vel, double liq = 0.0);
 
-    /// Reorder every field: new index k takes old index order[k].
+    /// Reorder every field: new index k takes old index order[k] (a shorter
+    /// order keeps only the particles it names).
     void permute(const std::vector<std::uint32_t>& order);
 
     void reserve(std::size_t n);

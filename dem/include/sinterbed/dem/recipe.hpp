@@ -42,6 +42,8 @@ struct Recipe {
     bool writeVtp = true;
     // blow-up checks
     double maxOverlapRatio = 0.3, maxSpeed = 0;
+    // fines engulfed by much larger granules join them
+    DemSystem::Embedding embedding;
 
     std::shared_ptr<const SizeSampler> sampler() const;
 };

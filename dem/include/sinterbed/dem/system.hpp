@@ -54,6 +54,19 @@ public:
     /// 1.3x faster on the quiet 2-core EPYC test machine, see dem/README.md).
     bool fusedKernel = true;
 
+    /// Fines engulfed by a much larger granule become part of it (dem/README.md,
+    /// "Embedded fines"): when a particle at least minSizeRatio times larger
+    /// overlaps a fine by overlapOfRadius of the fine's radius or more, the fine
+    /// is removed and its mass, volume, momentum, angular momentum and liquid
+    /// go to the larger one. Off by default.
+    struct Embedding {
+        bool enabled = false;
+        double minSizeRatio = 4.0;
+        double overlapOfRadius = 1.0;
+    } embedding;
+    std::uint64_t embeddedCount = 0; ///< fines embedded so far
+    double embeddedMass = 0.0;       ///< kg
+
     /// Add a particle; mass and inertia follow from its material and the shape.
     std::uint32_t addParticle(std::uint16_t material, double radius, const Vec3& x, const Vec3& v = Vec3::Zero());
 
@@ -63,6 +76,9 @@ public:
     void computeForces();               ///< also called once before the first step
     void rebuildNeighbors();
     void requestRebuild() { needRebuild_ = true; }
+    /// The embedding pass (run by step() after the forces when embedding.enabled):
+    /// merges engulfed fines into their hosts; returns how many.
+    std::size_t embedEngulfedFines();
 
     // ---- state
     ParticleStore p;
@@ -91,6 +107,9 @@ public:
 
 private:
     void prepare();
+    /// Drops the particles marked in removed from every per-particle array and
+    /// from the neighbour list, keeping the others' order and contact history.
+    void compactRemoved(const std::vector<std::uint8_t>& removed);
     void kickDrift();
     void kick();
     void processBridgeEvents();

@@ -1,0 +1,118 @@
+// Embedded fines (dem/src/embedding.cpp): a fine engulfed by a much larger
+// granule joins it. Checked against the conservation laws written from their
+// definitions (total mass, solid volume, centre of mass, linear momentum,
+// angular momentum about a fixed point), against the capture criterion, and
+// for the bookkeeping of the other contacts.
+#include "dem_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sinterbed::dem;
+using namespace sinterbed::dem::testing;
+
+namespace {
+
+struct Totals {
+    double mass = 0, volume = 0, liquid = 0;
+    Vec3 momentum = Vec3::Zero(), centre = Vec3::Zero(), angular = Vec3::Zero();
+};
+
+Totals totals(const DemSystem& s)
+{
+    Totals t;
+    for (std::size_t i = 0; i < s.p.size(); ++i) {
+        const double m = s.p.mass[i], r = s.p.radius[i];
+        t.mass += m;
+        t.volume += 4.0 / 3.0 * M_PI * r * r * r;
+        t.liquid += s.p.liquid[i];
+        t.momentum += m * s.p.v[i];
+        t.centre += m * s.p.x[i];
+        // about the origin: orbital m x x v plus spin (2/5 m r^2) w of a solid sphere
+        t.angular += m * s.p.x[i].cross(s.p.v[i]) + 0.4 * m * r * r * s.p.w[i];
+    }
+    t.centre /= t.mass;
+    return t;
+}
+
+std::unique_ptr<DemSystem> hostAndFine(double rHost, double rFine, double overlapOfFineRadius)
+{
+    PairSetup ps;
+    ps.E = 1e5;
+    auto sys = makeSystem(ps, 0.01);
+    sys->embedding.enabled = true;
+    sys->skin = 0.2e-3;
+    sys->dt = 1e-7;
+    const double dist = rHost + rFine - overlapOfFineRadius * rFine;
+    sys->addParticle(0, rHost, Vec3(0.01, -0.02, 0.03), Vec3(0.3, -0.1, 0.2));
+    sys->addParticle(0, rFine, Vec3(0.01, -0.02, 0.03) + dist * Vec3(0.6, 0.0, 0.8), Vec3(-1.1, 0.7, 0.4));
+    sys->p.w[0] = Vec3(5, -3, 2);
+    sys->p.w[1] = Vec3(-40, 10, 25);
+    sys->computeForces(); // builds the lists
+    return sys;
+}
+
+} // namespace
+
+TEST(Embedding, EngulfedFineJoinsItsHostConservingMassVolumeMomentumAndAngularMomentum)
+{
+    auto sys = hostAndFine(2e-3, 0.25e-3, 1.2);
+    const Totals before = totals(*sys);
+    ASSERT_EQ(sys->embedEngulfedFines(), 1u);
+    ASSERT_EQ(sys->p.size(), 1u);
+    const Totals after = totals(*sys);
+    EXPECT_NEAR(after.mass, before.mass, 1e-15 * before.mass);
+    EXPECT_NEAR(after.volume, before.volume, 1e-12 * before.volume);
+    EXPECT_NEAR(after.liquid, before.liquid, 1e-12 * before.liquid);
+    EXPECT_LT((after.momentum - before.momentum).norm(), 1e-12 * before.momentum.norm());
+    EXPECT_LT((after.centre - before.centre).norm(), 1e-15);
+    EXPECT_LT((after.angular - before.angular).norm(), 1e-10 * before.angular.norm());
+    EXPECT_EQ(sys->embeddedCount, 1u);
+    const double fineMass = 2500 * 4.0 / 3.0 * M_PI * std::pow(0.25e-3, 3);
+    EXPECT_NEAR(sys->embeddedMass, fineMass, 1e-12 * fineMass);
+}
+
+TEST(Embedding, OnlyAFineWhoseCentreReachedTheHostsSurfaceAndOnlyMuchSmallerThanIt)
+{
+    EXPECT_EQ(hostAndFine(2e-3, 0.25e-3, 0.95)->embedEngulfedFines(), 0u); // overlap below one fine radius
+    EXPECT_EQ(hostAndFine(2e-3, 0.25e-3, 1.05)->embedEngulfedFines(), 1u);
+    EXPECT_EQ(hostAndFine(2e-3, 0.6e-3, 1.5)->embedEngulfedFines(), 0u);  // 3.3:1, below the 4:1 default
+    auto sys = hostAndFine(2e-3, 0.6e-3, 1.5);
+    sys->embedding.minSizeRatio = 3.0;
+    EXPECT_EQ(sys->embedEngulfedFines(), 1u);
+}
+
+TEST(Embedding, OtherContactsKeepTheirSpringHistoryAndTheSystemRunsOn)
+{
+    // A host with a fine inside it, and a bead resting on the host whose
+    // tangential spring is loaded by sliding; the merge must leave that spring.
+    PairSetup ps;
+    ps.E = 1e5;
+    auto sys = makeSystem(ps);
+    sys->embedding.enabled = true;
+    sys->skin = 0.2e-3;
+    sys->dt = 1e-7;
+    const double R = 2e-3;
+    sys->addParticle(0, R, Vec3::Zero());
+    sys->addParticle(0, R, Vec3(2 * R - 1e-5, 0, 0), Vec3(0, 0.01, 0)); // touching, sliding in y
+    sys->run(20);
+    auto springOfPair = [&](const DemSystem& s) {
+        for (std::size_t i = 0; i < s.nl.rows(); ++i)
+            for (std::uint32_t q = s.nl.offset[i]; q < s.nl.offset[i + 1]; ++q)
+                if (s.p.id[i] + s.p.id[s.nl.partner[q]] == 1) // the pair of particles 0 and 1
+                    return Vec3(s.nl.history[q * s.historyStride()], s.nl.history[q * s.historyStride() + 1],
+                                s.nl.history[q * s.historyStride() + 2]);
+        return Vec3(Vec3::Constant(NAN));
+    };
+    sys->addParticle(0, 0.2e-3, Vec3(-R + 0.1e-3, 0, 0)); // engulfed: centre 0.1 mm inside the host
+    sys->computeForces(); // a list with all three (the spring moves on by one step)
+    const Vec3 spring = springOfPair(*sys);
+    ASSERT_GT(spring.norm(), 0.0);
+    ASSERT_EQ(sys->embedEngulfedFines(), 1u);
+    EXPECT_EQ(sys->p.size(), 2u);
+    EXPECT_EQ(springOfPair(*sys), spring);
+    sys->run(20); // lists rebuilt around the grown host
+    EXPECT_EQ(sys->p.size(), 2u);
+    EXPECT_TRUE(sys->p.x[0].allFinite() && sys->p.x[1].allFinite());
+}
