@@ -437,18 +437,19 @@ def calibration(R, a):
         "resistance 0.15, adhesion F = f m_min g within 0.1 mm.")
     say()
     sweeps = {}
-    say("### Young's modulus (force fraction 0.1, PSD cut at 0.5 mm)")
-    say()
     say("Pressure drops are scaled to the fill height (gradient x fill height), as the pot is filled to its rim: "
         "a poured bed of 10 mm granules ends a few mm off it, seed by seed.")
-    say()
-    say("| E (Pa) | granules | porosity | dP (Pa) | dP per seed (Pa) | published granules | published dP (Pa) |")
-    say("|---|---|---|---|---|---|---|")
     # Reduced: the ends of the published range only; between 2e5 and 1e6 Pa our change (a few %)
     # is below the seed scatter of a 50 x 80 mm column.
     E_points = [p["E_Pa"] for p in bc["young_modulus_sweep"]] if full else [1.0e5, 1.0e6]
     if not wanted("young"):
         E_points = []
+    else:
+        say()
+        say("### Young's modulus (force fraction 0.1, PSD cut at 0.5 mm)")
+        say()
+        say("| E (Pa) | granules | porosity | dP (Pa) | dP per seed (Pa) | published granules | published dP (Pa) |")
+        say("|---|---|---|---|---|---|---|")
     rows = []
     for E in E_points:
         runs = [run_base_case(R, f"E{E:g}_s{s}", E=E, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
@@ -497,28 +498,40 @@ def calibration(R, a):
         return sweeps
     say()
     say("### Full versus truncated size distribution (E 1.05e5 Pa)")
+
     say()
-    if not full:
-        say("Not in the reduced suite. The full distribution's 0.125-0.25 mm fines (1/80 of the top size) cannot "
-            "be carried by a linear spring of stiffness E d at E ~ 1e5 Pa: a fine caught between two 10 mm granules "
-            "meeting at 1.6 m/s is squashed through (their overlap, v sqrt(m*/k) ~ 1 mm, is 16 fine radii). In the "
-            "50 x 80 mm column at E = 1.05e5 Pa a fine's overlap passed its radius 0.02 s into the pour, and a fine "
-            "squashed through reached 180 m/s at 0.45 s (blow-up check); at E = 1e6 Pa the pour completes but the "
-            "bed had not settled after 10 min on two threads. A model for fines embedded in the coarse granules' "
-            "moist surface is the missing piece; the full suite attempts the published column.")
-        return sweeps
+    say("The full distribution's 0.125-0.25 mm fines (1/80 of the top size) cannot be carried by a spring of "
+        "stiffness E d at E ~ 1e5 Pa: a fine caught between two 10 mm granules meeting at 1.6 m/s is squashed "
+        "through (their overlap, v sqrt(m*/k) ~ 1 mm, is 16 fine radii); without a model for it the 50 x 80 mm "
+        "column blew up 0.45 s into the pour. A fine whose centre reaches a granule 4x its size or more joins it "
+        "(mass, volume, momentum conserved; dem/README.md \"Embedded fines\"), in both runs alike.")
+    say()
     psd = {}
     for label, cut in (("truncated 0.5-10 mm", 0.5), ("full", 0.0)):
         runs = [run_base_case(R, f"psd{cut:g}_s{s}", cut=cut, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
         st = run_stats(runs)
-        psd[label] = dict(n=st["n"][0], eps=st["eps"][0], dp=st["dp"][0],
+        psd[label] = dict(n=st["n"][0], eps=st["eps"][0], dp=st["dp"][0], dp_sd=st["dp"][1], per_seed=st["per_seed"],
+                          embedded=mean_sd([r["bed"].get("embedded_fines", 0) for r in runs])[0],
+                          embedded_g=mean_sd([1e3 * r["bed"].get("embedded_fines_mass_kg", 0) for r in runs])[0],
+                          d32=mean_sd([1e3 * r["bed"]["sauter_mean_sampled_m"] for r in runs])[0],
                           pack=mean_sd([r["seconds"].get("pack_seconds", 0) for r in runs])[0])
-    say("| PSD | granules | porosity | dP (Pa) | pack time (s) | published granules | published dP (Pa) |")
-    say("|---|---|---|---|---|---|---|")
+    say("| PSD | granules | fines embedded (g) | sampled d32 (mm) | porosity | dP (Pa) | dP per seed (Pa) | pack time (s) "
+        "| published granules | published dP (Pa) |")
+    say("|---|---|---|---|---|---|---|---|---|---|")
     for label, v in psd.items():
         pub = next(p for p in bc["psd"] if (p["cut_m"] > 0) == ("truncated" in label))
-        say(f"| {label} | {v['n']:,.0f} | {v['eps']:.4f} | {v['dp']:,.0f} | {v['pack']:.0f} | {pub['granules']:,} | {pub['model_Pa']:,} |")
+        say(f"| {label} | {v['n']:,.0f} | {v['embedded']:,.0f} ({v['embedded_g']:.3g}) | {v['d32']:.3f} | {v['eps']:.4f} "
+            f"| {v['dp']:,.0f} +- {v['dp_sd']:,.0f} | {', '.join(f'{x:.0f}' for x in v['per_seed'])} | {v['pack']:.0f} "
+            f"| {pub['granules']:,} | {pub['model_Pa']:,} |")
     t, f_ = psd["truncated 0.5-10 mm"], psd["full"]
+    mu, rho = air()
+    u = PUB["base_case"]["velocity_m_s"]
+    e_ratio = ergun(u, f_["eps"], 1e-3 * f_["d32"], mu, rho) / ergun(u, t["eps"], 1e-3 * t["d32"], mu, rho)
+    say()
+    say(f"The full distribution's fines fill voids (porosity {f_['eps']:.4f} vs {t['eps']:.4f}) and lower the "
+        f"sampled Sauter mean ({f_['d32']:.3f} vs {t['d32']:.3f} mm); Ergun at those porosities and diameters "
+        f"predicts {100 * (e_ratio - 1):+.1f} %. {f_['embedded']:,.0f} fines per bed ({f_['embedded_g']:.3g} g; the "
+        f"sizes below 0.5 mm are 0.26 % of the mass) joined a larger granule. Published: +10.1 % (11,481 vs 10,430 Pa).")
     check("the full size distribution raises the pressure drop over the truncated one (published +10 %)",
           f_["dp"] > t["dp"], f"{100 * (f_['dp'] / t['dp'] - 1):+.1f} %")
     sweeps["psd"] = psd

@@ -511,7 +511,8 @@ void DemSystem::step()
     const auto t2 = clock::now();
     computeForces();
     const auto t3 = clock::now();
-    if (embedding.enabled) embedEngulfedFines();
+    if (embedding.enabled && (stepCount + 1) % static_cast<std::uint64_t>(std::max(1, embedding.interval)) == 0)
+        embedEngulfedFines();
     const auto t3e = clock::now();
     kick();
     const auto t4 = clock::now();

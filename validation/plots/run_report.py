@@ -123,6 +123,9 @@ summary = {
         "porosity_core": core,
         "sauter_mean_sampled_m": sauter_sample * 1e-3,
         "coordination_number": float(rep.get("coordination_number", float("nan"))),
+        # fines that joined a granule 4x their size or more (dem/README.md "Embedded fines")
+        "embedded_fines": int(rep.get("embedded_fines", 0)),
+        "embedded_fines_mass_kg": float(rep.get("embedded_fines_mass", 0.0)),
     },
     "flow": {k: flow[k] for k in ("dp_bed_Pa", "dp_bed_mmH2O", "dp_pot_Pa", "superficial_velocity_m_per_s",
                                   "flow_m3_per_min", "jpu", "mean_bed_porosity") if k in flow},
@@ -153,6 +156,8 @@ if run:
               + f", coarse graining {run.get('coarse_graining', 1):g}; pot {run.get('pot_diameter_m', 0)*1e3:g} mm.", ""]
 lines += ["| quantity | value |", "|---|---|",
           f"| particles | {len(d):,} |",
+          f"| fines embedded in larger granules | {summary['bed']['embedded_fines']:,} "
+          f"({1e3 * summary['bed']['embedded_fines_mass_kg']:.3g} g) |",
           f"| bed height | {rep['bed_height']*1e3:.1f} mm |",
           f"| porosity (whole bed / core) | {overall:.4f} / {core:.4f} |",
           f"| Sauter mean (sampled) | {sauter_sample:.3f} mm |",

@@ -63,6 +63,11 @@ public:
         bool enabled = false;
         double minSizeRatio = 4.0;
         double overlapOfRadius = 1.0;
+        /// Steps between scans: a fine approaching at 1.6 m/s closes 0.03 of a 0.125 mm
+        /// fine's radius per step at the full distribution's time step, so captures come
+        /// within 0.3 radii of the threshold, and the scan (a pass over every list slot,
+        /// a quarter of the run time when done every step) costs 1/10.
+        int interval = 10;
     } embedding;
     std::uint64_t embeddedCount = 0; ///< fines embedded so far
     double embeddedMass = 0.0;       ///< kg
