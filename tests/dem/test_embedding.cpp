@@ -4,10 +4,16 @@
 // angular momentum about a fixed point), against the capture criterion, and
 // for the bookkeeping of the other contacts.
 #include "dem_test_support.hpp"
+#include "sinterbed/dem/io/bed_file.hpp"
+#include "sinterbed/dem/pour/pour_settle.hpp"
+#include "sinterbed/dem/recipe.hpp"
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
+#include <filesystem>
 
 using namespace sinterbed::dem;
 using namespace sinterbed::dem::testing;
@@ -115,4 +121,100 @@ TEST(Embedding, OtherContactsKeepTheirSpringHistoryAndTheSystemRunsOn)
     sys->run(20); // lists rebuilt around the grown host
     EXPECT_EQ(sys->p.size(), 2u);
     EXPECT_TRUE(sys->p.x[0].allFinite() && sys->p.x[1].allFinite());
+}
+
+namespace {
+
+// Soft granules (E 1e5 Pa, Hertz) of 2.5-3.5 mm raining onto fines of 0.3-0.5 mm
+// (2 % of the mass): a coarse granule landing at ~1 m/s presses a fine into
+// the floor by ~1 mm, far past the fine's radius, so fines get embedded.
+const char* kSoftRecipe = R"(
+seed = 5
+[[materials]]
+name = "granule"
+density = 2000
+youngs_modulus = 1e5
+poisson_ratio = 0.25
+[[interactions]]
+materials = ["granule", "granule"]
+restitution = 0.3
+friction = 0.5
+[pot]
+diameter = 0.03
+height = 0.06
+[particles]
+material = "granule"
+sieve = [ { lower = 0.0003, upper = 0.0005, mass_fraction = 0.02 },
+          { lower = 0.0025, upper = 0.0035, mass_fraction = 0.98 } ]
+[pour]
+zone_bottom = 0.03
+mass_rate = 0.3
+batch_interval = 0.01
+target_count = 600
+[embedding]
+enabled = true
+[checks]
+max_overlap_ratio = 5.0
+max_speed = 50.0
+)";
+
+struct SoftPour {
+    Recipe recipe = parseRecipe(kSoftRecipe);
+    DemSystem sys;
+    std::unique_ptr<PourSettle> pour;
+    explicit SoftPour(std::size_t parallelMin = 2000)
+    {
+        buildSystem(recipe, sys);
+        sys.parallelMin = parallelMin;
+        pour = std::make_unique<PourSettle>(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+    }
+};
+
+std::vector<double> soft_state(const DemSystem& s)
+{
+    std::vector<double> out;
+    for (std::size_t i = 0; i < s.p.size(); ++i) {
+        out.insert(out.end(), {double(s.p.id[i]), s.p.radius[i], s.p.mass[i]});
+        for (int k = 0; k < 3; ++k) out.insert(out.end(), {s.p.x[i][k], s.p.v[i][k], s.p.w[i][k]});
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(Embedding, APourWithEmbeddingRestartsOnTheSameTrajectoryAndDoesNotDependOnThreads)
+{
+    const std::uint64_t total = 5000, half = 2300;
+    SoftPour a;
+    a.pour->run(nullptr, {}, 0.5, total);
+    ASSERT_GT(a.sys.embeddedCount, 0u) << "the case must exercise embedding";
+    // every embedded fine's mass is still in the bed
+    double mass = 0;
+    for (double m : a.sys.p.mass) mass += m;
+    EXPECT_NEAR(mass, a.pour->state().massInserted, 1e-9 * mass);
+
+    SoftPour b;
+    b.pour->run(nullptr, {}, 0.5, half);
+    ASSERT_GT(b.sys.embeddedCount, 0u) << "and before the checkpoint";
+    const std::string path = (std::filesystem::temp_directory_path() / "sinterbed_dem_embedding_restart.h5").string();
+    writeCheckpoint(path, b.sys, b.pour->state(), RunMetadata{b.recipe.text});
+    SoftPour c;
+    readCheckpoint(path, c.sys, c.pour->state(), c.recipe.text);
+    EXPECT_EQ(c.sys.embeddedCount, b.sys.embeddedCount);
+    c.pour->run(nullptr, {}, 0.5, total);
+    EXPECT_EQ(c.sys.embeddedCount, a.sys.embeddedCount);
+    EXPECT_EQ(soft_state(c.sys), soft_state(a.sys)); // bit-identical
+    std::filesystem::remove(path);
+
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    SoftPour one(0);
+    one.pour->run(nullptr, {}, 0.5, 3000);
+    omp_set_num_threads(2);
+    SoftPour two(0);
+    two.pour->run(nullptr, {}, 0.5, 3000);
+    omp_set_num_threads(saved);
+    ASSERT_GT(one.sys.embeddedCount, 0u);
+    EXPECT_EQ(one.sys.embeddedCount, two.sys.embeddedCount);
+    EXPECT_EQ(soft_state(one.sys), soft_state(two.sys));
 }
