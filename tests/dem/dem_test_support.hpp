@@ -1,5 +1,7 @@
 // Small builders shared by the DEM tests: one material, one interaction.
 #pragma once
+#include "sinterbed/dem/pour/pour_settle.hpp"
+#include "sinterbed/dem/recipe.hpp"
 #include "sinterbed/dem/system.hpp"
 
 #include <memory>
@@ -50,5 +52,19 @@ inline std::unique_ptr<DemSystem> makeSystem(const PairSetup& s, double liquidFr
     sys->checkInterval = 0;
     return sys;
 }
+
+/// A pour built from recipe text, as `sinterbed pack` builds it.
+struct RecipePour {
+    Recipe recipe;
+    DemSystem sys;
+    std::unique_ptr<PourSettle> pour;
+    explicit RecipePour(const char* text, std::size_t parallelMin = 2000, bool fused = true) : recipe(parseRecipe(text))
+    {
+        buildSystem(recipe, sys);
+        sys.parallelMin = parallelMin;
+        sys.fusedKernel = fused;
+        pour = std::make_unique<PourSettle>(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+    }
+};
 
 } // namespace sinterbed::dem::testing

@@ -5,8 +5,6 @@
 // for the bookkeeping of the other contacts.
 #include "dem_test_support.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
-#include "sinterbed/dem/pour/pour_settle.hpp"
-#include "sinterbed/dem/recipe.hpp"
 
 #include <gtest/gtest.h>
 
@@ -158,16 +156,8 @@ max_overlap_ratio = 5.0
 max_speed = 50.0
 )";
 
-struct SoftPour {
-    Recipe recipe = parseRecipe(kSoftRecipe);
-    DemSystem sys;
-    std::unique_ptr<PourSettle> pour;
-    explicit SoftPour(std::size_t parallelMin = 2000)
-    {
-        buildSystem(recipe, sys);
-        sys.parallelMin = parallelMin;
-        pour = std::make_unique<PourSettle>(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
-    }
+struct SoftPour : RecipePour {
+    explicit SoftPour(std::size_t parallelMin = 2000) : RecipePour(kSoftRecipe, parallelMin) {}
 };
 
 std::vector<double> soft_state(const DemSystem& s)

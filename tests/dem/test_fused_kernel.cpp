@@ -2,6 +2,7 @@
 // an optimisation only: a pour with it must follow exactly the trajectory of
 // the generic law-by-law path (ContactBatch + virtual laws), whose physics the
 // other tests check against theory, and must not depend on the thread count.
+#include "dem_test_support.hpp"
 #include "sinterbed/dem/pour/pour_settle.hpp"
 #include "sinterbed/dem/recipe.hpp"
 
@@ -42,17 +43,8 @@ min_time = 0.05
 max_time = 0.05
 )";
 
-struct PourRun {
-    Recipe recipe = parseRecipe(kRecipe);
-    DemSystem sys;
-    std::unique_ptr<PourSettle> pour;
-    PourRun(bool fused, std::size_t parallelMin)
-    {
-        buildSystem(recipe, sys);
-        sys.fusedKernel = fused;
-        sys.parallelMin = parallelMin;
-        pour = std::make_unique<PourSettle>(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
-    }
+struct PourRun : sinterbed::dem::testing::RecipePour {
+    PourRun(bool fused, std::size_t parallelMin) : RecipePour(kRecipe, parallelMin, fused) {}
 };
 
 std::vector<double> state(const DemSystem& s)

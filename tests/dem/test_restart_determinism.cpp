@@ -1,5 +1,6 @@
 // Checkpoints restart bit-exactly, results do not depend on the thread count,
 // and damaged checkpoints are refused with a message.
+#include "dem_test_support.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/pour/pour_settle.hpp"
 #include "sinterbed/dem/recipe.hpp"
@@ -44,16 +45,8 @@ min_time = 0.05
 max_time = 0.05
 )";
 
-struct PourRun {
-    Recipe recipe = parseRecipe(kRecipe);
-    DemSystem sys;
-    std::unique_ptr<PourSettle> pour;
-    explicit PourRun(std::size_t parallelMin = 2000)
-    {
-        buildSystem(recipe, sys);
-        sys.parallelMin = parallelMin;
-        pour = std::make_unique<PourSettle>(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
-    }
+struct PourRun : sinterbed::dem::testing::RecipePour {
+    explicit PourRun(std::size_t parallelMin = 2000) : RecipePour(kRecipe, parallelMin) {}
 };
 
 std::vector<double> state(const DemSystem& s)
