@@ -96,16 +96,10 @@ void DemSystem::compactRemoved(const std::vector<std::uint8_t>& removed)
         }
     if (keep.size() == n) return;
     p.permute(keep);
-    // wall contacts, per particle x wall
-    const std::size_t blk = nw * static_cast<std::size_t>(stride_);
-    std::vector<double> wh(keep.size() * blk);
-    std::vector<std::uint8_t> wa(keep.size() * nw);
-    for (std::size_t k = 0; k < keep.size(); ++k) {
-        if (keep[k] * blk + blk <= wallHistory.size()) std::copy_n(&wallHistory[keep[k] * blk], blk, &wh[k * blk]);
-        if (keep[k] * nw + nw <= wallActive.size()) std::copy_n(&wallActive[keep[k] * nw], nw, &wa[k * nw]);
-    }
-    wallHistory.swap(wh);
-    wallActive.swap(wa);
+    // wall contacts of particles added since the last list build start empty, as in rebuildNeighbors
+    wallHistory.resize(n * nw * static_cast<std::size_t>(stride_), 0.0);
+    wallActive.resize(n * nw, 0);
+    permuteWallContacts(keep);
     // the list without the removed rows and partners (the map is monotonic, so
     // a row's partners stay above it and in order)
     NeighborList out;

@@ -80,6 +80,19 @@ void DemSystem::prepare()
     prepared_ = true;
 }
 
+void DemSystem::permuteWallContacts(const std::vector<std::uint32_t>& order)
+{
+    const std::size_t nw = walls.size(), blk = nw * static_cast<std::size_t>(stride_);
+    std::vector<double> wh(order.size() * blk);
+    std::vector<std::uint8_t> wa(order.size() * nw);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        std::copy_n(&wallHistory[order[k] * blk], blk, &wh[k * blk]);
+        std::copy_n(&wallActive[order[k] * nw], nw, &wa[k * nw]);
+    }
+    wallHistory.swap(wh);
+    wallActive.swap(wa);
+}
+
 void DemSystem::rebuildNeighbors()
 {
     prepare();
@@ -98,17 +111,7 @@ void DemSystem::rebuildNeighbors()
     grid_.build(p, domainLo, domainHi, extra_);
     const std::vector<std::uint32_t> order = grid_.spatialOrder(); // new k <- old order[k]
     p.permute(order);
-    {
-        std::vector<double> wh(wallHistory.size());
-        std::vector<std::uint8_t> wa(wallActive.size());
-        const std::size_t blk = nw * stride_;
-        for (std::size_t k = 0; k < n; ++k) {
-            std::copy_n(&wallHistory[order[k] * blk], blk, &wh[k * blk]);
-            std::copy_n(&wallActive[order[k] * nw], nw, &wa[k * nw]);
-        }
-        wallHistory.swap(wh);
-        wallActive.swap(wa);
-    }
+    permuteWallContacts(order);
     grid_.build(p, domainLo, domainHi, extra_); // bins in the new order
 
     NeighborList old = std::move(nl);

@@ -115,6 +115,8 @@ private:
     /// Drops the particles marked in removed from every per-particle array and
     /// from the neighbour list, keeping the others' order and contact history.
     void compactRemoved(const std::vector<std::uint8_t>& removed);
+    /// Wall-contact history and flags follow the particles: new k takes old order[k].
+    void permuteWallContacts(const std::vector<std::uint32_t>& order);
     void kickDrift();
     void kick();
     void processBridgeEvents();
