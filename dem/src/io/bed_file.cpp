@@ -142,6 +142,9 @@ void writeVtp(const std::string& path, const DemSystem& sys)
     if (!o) throw DemError(fmt::format("error while writing {}", path));
 }
 
+// /2: the embedded-fines counters (embedded_mass, embedded_count) joined the state.
+constexpr const char* kCheckpointSchema = "sinterbed-checkpoint/2";
+
 void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourState& pour, const RunMetadata& meta)
 {
     const std::string tmp = path + ".tmp";
@@ -189,7 +192,7 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         f.attr("/", "recipe", meta.recipeText);
         cs.add(rng.str());
         cs.add(meta.recipeText);
-        f.attr("/", "schema", std::string("sinterbed-checkpoint/1"));
+        f.attr("/", "schema", std::string(kCheckpointSchema));
         f.attr("/", "code_version", std::string(SINTERBED_DEM_VERSION));
         f.attr("/", "checksum", cs.h);
     }
@@ -205,8 +208,8 @@ void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, co
             schema = f.attrString("/", "schema");
         } catch (const DemError&) {
         }
-        if (schema != "sinterbed-checkpoint/1")
-            throw DemError(fmt::format("schema is \"{}\", expected \"sinterbed-checkpoint/1\"", schema));
+        if (schema != kCheckpointSchema)
+            throw DemError(fmt::format("schema is \"{}\", expected \"{}\"", schema, kCheckpointSchema));
         Checksum cs;
         ParticleStore p;
         p.id = f.read<std::uint32_t>("/particles/id");
