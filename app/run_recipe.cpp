@@ -141,8 +141,10 @@ RunRecipe parseRunRecipe(const std::string& tomlText, const std::string& source)
 
     Table d(root["dem"].as_table(), "dem", source);
     if (auto v = d.text("normal_law")) {
-        if (*v != "linear-size" && *v != "linear" && *v != "hertz")
-            d.fail("normal_law", "\"" + *v + "\"", "\"linear-size\" (default, stiffness E d as Rocky), \"linear\", \"hertz\"");
+        if (*v != "linear-size" && *v != "linear-hysteretic" && *v != "linear" && *v != "hertz")
+            d.fail("normal_law", "\"" + *v + "\"",
+                   "\"linear-size\" (default, stiffness E d as Rocky), \"linear-hysteretic\" (the same spring, "
+                   "elastic-plastic: unloading stiffness K/e^2), \"linear\", \"hertz\"");
         r.normalLaw = *v;
     }
     r.youngModulus = d.number("young_modulus_pa", 1e3, 1e13, "Pa");

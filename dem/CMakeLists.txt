@@ -12,6 +12,7 @@ add_library(sinterbed_dem
   src/contact/builtin_laws.cpp
   src/contact/hertz_mindlin.cpp
   src/contact/linear_spring_dashpot.cpp
+  src/contact/linear_hysteretic.cpp
   src/contact/tangential_history.cpp
   src/contact/rolling_constant_torque.cpp
   src/contact/rolling_epsd.cpp

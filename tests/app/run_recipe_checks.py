@@ -79,6 +79,8 @@ expect_error("pour zone outside the pot", recipe(pot="freeboard_mm = 20.0", dem=
 expect_error("cut above the top size", recipe(granulation="cut_mm = 12.0"), "cut_mm = 12", "allowed")
 expect_error("negative Young's modulus", recipe(dem="young_modulus_pa = -5.0"), "young_modulus_pa = -5", "allowed")
 expect_error("misspelt key", recipe(dem="young_modulus = 1e5"), "unknown key dem.young_modulus")
+expect_error("unknown normal law", recipe(dem='normal_law = "hysteretic"'), "normal_law = \"hysteretic\"",
+             "linear-hysteretic")
 expect_error("embed_fines not a boolean", recipe(dem='embed_fines = "yes"'), "dem.embed_fines", "true or false")
 expect_error("unknown table", recipe(extra="[granules]\nx = 1\n"), "[granules]")
 expect_error("not TOML", "[granulation\nblend = 3\n", "TOML syntax error", "line 1")

@@ -1,6 +1,7 @@
 # Unit and small integration tests of the DEM engine (sinterbed_dem).
 add_executable(sinterbed_dem_tests
   test_collision.cpp
+  test_hysteretic_law.cpp
   test_friction_rolling.cpp
   test_energy.cpp
   test_adhesion.cpp

@@ -68,7 +68,7 @@ TEST_P(RestitutionTest, BinaryCollisionReturnsInputWithinOnePercent)
 }
 
 INSTANTIATE_TEST_SUITE_P(BothLaws, RestitutionTest,
-                         ::testing::Combine(::testing::Values("hertz", "linear"), ::testing::Values(0.1, 0.5, 0.77, 0.95)));
+                         ::testing::Combine(::testing::Values("hertz", "linear", "linear-hysteretic"), ::testing::Values(0.1, 0.5, 0.77, 0.95)));
 
 TEST(HertzContact, DurationMatchesTheoryWithinTwoPercent)
 {

@@ -9,6 +9,7 @@ namespace sinterbed::dem {
 
 void registerHertzMindlin();
 void registerLinearSpringDashpot();
+void registerLinearHysteretic();
 void registerTangentialHistory();
 void registerRollingConstantTorque();
 void registerRollingEpsd();
@@ -22,6 +23,7 @@ void registerBuiltinLaws()
     static const bool done = [] {
         registerHertzMindlin();
         registerLinearSpringDashpot();
+        registerLinearHysteretic();
         registerTangentialHistory();
         registerRollingConstantTorque();
         registerRollingEpsd();

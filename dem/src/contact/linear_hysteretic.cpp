@@ -1,0 +1,98 @@
+// Hysteretic linear spring (Walton & Braun 1986), the elastic-plastic normal
+// law of Rocky's "hysteretic linear spring" model: a moist green granule
+// dents permanently where it is struck and keeps the dent.
+//   loading  (d >= d_max):  Fn = K1 d,                  d_max <- d
+//   otherwise:              Fn = max(0, K2 (d - d_p)),  d_p = d_max (1 - K1/K2)
+// K2 = K1 / e^2, so a head-on impact rebounds with exactly the restitution e
+// (the kinetic energy K1 d_max^2 / 2 stored on loading, K2 (d_max - d_p)^2 / 2
+// returned on unloading) and leaves a residual overlap d_p = d_max (1 - e^2):
+// with the granules' e = 0.1 that is 99 % of the deepest overlap of the impact.
+// The bed's overlaps therefore follow the pour's impacts, d_max = v sqrt(m*/K1),
+// i.e. E^(-1/2), instead of the much smaller static overlaps of the elastic law
+// (weight / K1) - which is what makes the pot-grate study's bed denser and its
+// pressure drop higher as E falls. There is no dashpot: the loop is the damping.
+//
+// K1 comes from the particle sizes as in `linear-size` (1/K1 = 1/(E_i d_i) +
+// 1/(E_j d_j)), or is `stiffness` (N/m). History: d_max (reset when the
+// surfaces part). Tangential stiffness `tangential_ratio` K1 (default 2/7),
+// damping `tangential_damping` sqrt(m* kt) (default 1), as the linear law.
+// The time step must resolve the stiff branch: the contact time reported is
+// that of the spring K2.
+#include "sinterbed/dem/contact/contact_law.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+namespace sinterbed::dem {
+namespace {
+
+class LinearHysteretic final : public NormalLaw {
+public:
+    LinearHysteretic(const PairProperties& p, const LawParams& q)
+        : sizeModulus_((p.wall ? 2.0 : 4.0) * p.youngsSeries),
+          fixedK_(q.get("stiffness", 0.0, 0.0, 1e15)),
+          ktRatio_(q.get("tangential_ratio", 2.0 / 7.0, 0.0, 10.0)),
+          tDamp_(q.get("tangential_damping", 1.0, 0.0, 10.0)),
+          stiffening_(stiffeningFromRestitution(p.restitution, q))
+    {
+        q.rejectUnused();
+    }
+
+    HistoryLayout history() const override { return {1, {false}}; }
+
+    void apply(ContactBatch& b, std::size_t begin, std::size_t end, int off, const LawContext&) const override
+    {
+        for (std::size_t c = begin; c < end; ++c) {
+            double* dMax = b.hist[c] + off;
+            const double d = b.delta[c];
+            if (d <= 0.0) {
+                *dMax = 0.0;
+                b.fn[c] = b.kn[c] = b.kt[c] = b.gt[c] = 0.0;
+                continue;
+            }
+            const double k1 = stiffness(b.rEff[c]);
+            const double kt = ktRatio_ * k1;
+            b.kt[c] = kt;
+            b.gt[c] = tDamp_ * std::sqrt(b.mEff[c] * kt);
+            if (d >= *dMax) {
+                *dMax = d;
+                b.kn[c] = k1;
+                b.fn[c] = k1 * d;
+            } else {
+                const double k2 = stiffening_ * k1;
+                const double dPlastic = *dMax * (1.0 - 1.0 / stiffening_);
+                b.kn[c] = k2;
+                b.fn[c] = d > dPlastic ? k2 * (d - dPlastic) : 0.0;
+            }
+        }
+    }
+
+    double contactTime(double mEff, double rEff, double) const override
+    {
+        return M_PI * std::sqrt(mEff / (stiffening_ * stiffness(rEff)));
+    }
+
+private:
+    double stiffness(double rEff) const { return fixedK_ > 0.0 ? fixedK_ : sizeModulus_ * rEff; }
+
+    // K2 / K1 = 1 / e^2. e = 0 would be an infinitely stiff unloading branch.
+    static double stiffeningFromRestitution(double e, const LawParams& q)
+    {
+        if (!(e >= 0.01 && e <= 1.0))
+            throw RecipeError(fmt::format("{}: restitution = {}: the hysteretic linear law needs a restitution "
+                                          "in [0.01, 1] (its unloading stiffness is K1 / e^2)", q.path(), e));
+        return 1.0 / (e * e);
+    }
+
+    double sizeModulus_, fixedK_, ktRatio_, tDamp_, stiffening_;
+};
+
+} // namespace
+
+void registerLinearHysteretic()
+{
+    registerLaw<NormalLaw, LinearHysteretic>("linear-hysteretic");
+}
+
+} // namespace sinterbed::dem
