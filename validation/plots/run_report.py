@@ -123,6 +123,8 @@ summary = {
         "porosity_core": core,
         "sauter_mean_sampled_m": sauter_sample * 1e-3,
         "coordination_number": float(rep.get("coordination_number", float("nan"))),
+        # mean overlap of the touching pairs over the mean diameter (pack report's "overlap mean")
+        "overlap_mean_of_d": float(rep.get("mean_overlap", float("nan")) / rep["mean_diameter"]),
         # fines that joined a granule 4x their size or more (dem/README.md "Embedded fines")
         "embedded_fines": int(rep.get("embedded_fines", 0)),
         "embedded_fines_mass_kg": float(rep.get("embedded_fines_mass", 0.0)),
