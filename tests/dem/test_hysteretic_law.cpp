@@ -5,10 +5,14 @@
 #include "dem_test_support.hpp"
 
 #include "sinterbed/dem/contact/contact_law.hpp"
+#include "sinterbed/dem/io/bed_file.hpp"
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
+#include <filesystem>
 
 using namespace sinterbed::dem;
 using namespace sinterbed::dem::testing;
@@ -119,4 +123,90 @@ TEST(HystereticLinearLaw, ImpactOnAPlaneLeavesTheDentTheEnergyBalancePredicts)
         const double dPlastic = dMax * (1 - e * e);
         EXPECT_NEAR(forceEndsAt, dPlastic, 0.01 * dMax) << "e=" << e;
     }
+}
+
+// The plastic overlap is contact history: a pour of soft granules on the
+// hysteretic law restarts from a checkpoint on the same trajectory and gives
+// the same bed on one and two threads.
+namespace {
+
+const char* kSoftPour = R"(
+seed = 11
+[[materials]]
+name = "granule"
+density = 2000
+youngs_modulus = 1e5
+poisson_ratio = 0.25
+[[interactions]]
+materials = ["granule", "granule"]
+normal = "linear-hysteretic"
+restitution = 0.1
+friction = 1.0
+rolling = "constant-torque"
+rolling_friction = 0.15
+[pot]
+diameter = 0.03
+height = 0.06
+[particles]
+material = "granule"
+sieve = [ { lower = 0.002, upper = 0.003, mass_fraction = 0.5 },
+          { lower = 0.003, upper = 0.005, mass_fraction = 0.5 } ]
+[pour]
+zone_bottom = 0.01
+initial_velocity = -1.0
+mass_rate = 0.5
+batch_interval = 0.005
+target_count = 200
+[settle]
+min_time = 0.05
+max_time = 0.05
+[checks]
+max_overlap_ratio = 1.0  # soft granules: impact dents of ~20 % of a radius, and more under load
+)";
+
+std::vector<double> trajectoryState(const DemSystem& s)
+{
+    std::vector<double> out;
+    for (std::size_t i = 0; i < s.p.size(); ++i) {
+        out.push_back(s.p.id[i]);
+        for (int k = 0; k < 3; ++k) out.insert(out.end(), {s.p.x[i][k], s.p.v[i][k], s.p.w[i][k]});
+    }
+    return out;
+}
+
+} // namespace
+
+TEST(HystereticLinearLaw, SoftPourRestartsOnTheSameTrajectoryAndIgnoresTheThreadCount)
+{
+    const std::uint64_t total = 6000, half = 3000;
+    RecipePour a(kSoftPour);
+    a.pour->run(nullptr, {}, 0.5, total);
+    ASSERT_GT(a.sys.p.size(), 100u);
+    ASSERT_GT(a.sys.dt, 0.0);
+
+    RecipePour b(kSoftPour);
+    b.pour->run(nullptr, {}, 0.5, half);
+    const std::string path = (std::filesystem::temp_directory_path() / "sinterbed_dem_hysteretic.h5").string();
+    writeCheckpoint(path, b.sys, b.pour->state(), RunMetadata{b.recipe.text});
+    RecipePour c(kSoftPour);
+    readCheckpoint(path, c.sys, c.pour->state(), c.recipe.text);
+    c.pour->run(nullptr, {}, 0.5, total);
+    EXPECT_EQ(trajectoryState(c.sys), trajectoryState(a.sys));
+    // the checkpoint was taken with contacts on the plastic branch (pairs in contact at both times)
+    EXPECT_GT(b.sys.contactStats().pairContacts, 20u);
+    EXPECT_GT(b.sys.contactStats().wallContacts, 20u);
+    EXPECT_GT(a.sys.contactStats().pairContacts, 20u);
+    std::filesystem::remove(path);
+
+    // parallelMin 0: the force pass is threaded even for a few hundred particles
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    RecipePour one(kSoftPour, 0);
+    one.pour->run(nullptr, {}, 0.5, half);
+    omp_set_num_threads(2);
+    RecipePour two(kSoftPour, 0);
+    two.pour->run(nullptr, {}, 0.5, half);
+    omp_set_num_threads(saved);
+    EXPECT_GT(one.sys.contactStats().pairContacts, 20u);
+    EXPECT_EQ(trajectoryState(one.sys), trajectoryState(two.sys));
 }
