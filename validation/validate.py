@@ -429,11 +429,13 @@ def run_stats(runs):
 # The two normal laws of the E study. The elastic one is the default of `sinterbed run`; the
 # hysteretic one (Rocky's first normal model) keeps the pour's impact dents, which is what moves
 # the porosity with E. Its stiff unloading branch (K/e^2, e = 0.1) needs a 12x smaller time step,
-# so the reduced suite runs it on one seed with the size distribution cut at 1 mm (the smallest
-# granule sets the step), at the ends of the published range.
+# so it runs with the size distribution cut at 1 mm (the smallest granule sets the step: 2.2x,
+# and half the granules; the 0.5-1 mm class is 1.2 % of the mass), in the reduced suite on one
+# seed at the ends of the published range. Measured in the 50 x 80 mm column, seed 1: cut 0.5
+# and 1 mm give 461 / 412 Pa at 1e5 Pa and 260 / 205 Pa at 1e6 Pa (packs 639 s / 179 s at 1e5).
 YOUNG_LAWS = (
-    dict(law="linear-size", label="elastic (linear-size)", tag="", reduced=dict(seeds=None, cut=0.5)),
-    dict(law="linear-hysteretic", label="hysteretic (Walton-Braun)", tag="hyst_", reduced=dict(seeds=1, cut=1.0)),
+    dict(law="linear-size", label="elastic (linear-size)", tag="", cut=0.5, reduced_seeds=None),
+    dict(law="linear-hysteretic", label="hysteretic (Walton-Braun)", tag="hyst_", cut=1.0, reduced_seeds=1),
 )
 
 
@@ -453,8 +455,8 @@ def young_sweeps(R, full, seeds, D, H):
     E_all = [p["E_Pa"] for p in bc["young_modulus_sweep"]]
     out, series = {}, []
     for spec in YOUNG_LAWS:
-        cut = 0.5 if full else spec["reduced"]["cut"]
-        n_seeds = seeds if full or spec["reduced"]["seeds"] is None else min(seeds, spec["reduced"]["seeds"])
+        cut = spec["cut"]
+        n_seeds = seeds if full or spec["reduced_seeds"] is None else min(seeds, spec["reduced_seeds"])
         # Reduced: the ends of the published range only; between 2e5 and 1e6 Pa the elastic law's
         # change (a few %) is below the seed scatter of a 50 x 80 mm column.
         E_points = E_all if full else [1.0e5, 1.0e6]
@@ -472,7 +474,7 @@ def young_sweeps(R, full, seeds, D, H):
                 f"| {pub['granules'] if pub else ''} | {pub['model_Pa'] if pub else ''} |")
             rows.append(dict(E=E, n=n[0], n_sd=n[1], eps=eps[0], dp=dp[0], dp_sd=dp[1], per_seed=per_seed))
         out[spec["law"]] = rows
-        series.append((spec["label"] + ("" if full else f", cut {cut:g} mm"),
+        series.append((spec["label"] + f", cut {cut:g} mm",
                        [(r["E"], r["dp"], r["dp_sd"], r["n"]) for r in rows]))
     say()
     plot_sweep("calibration_young.png", "Young's modulus (Pa)", True, series,
