@@ -9,9 +9,12 @@
 Each evaluation packs the blend with every seed and runs the coupled flow (`sinterbed run`
 with the parameter overriding the recipe's); the answer is the mean over seeds. The search is
 regula falsi on log(parameter) against log(answer), which is close to linear for both
-parameters, started from the two ends of the range (which must bracket the target). The
-uncertainty is the seed spread carried through the local slope: sd(parameter) =
-sd(answer) / |d answer / d parameter| at the solution. A JPU target runs the recipe at the
+parameters, started from the two ends of the range (which must bracket the target); it stops
+within --tolerance of the target or within the best evaluation's seed spread (closer
+evaluations would only chase the scatter), and the answer is the log-log interpolation inside
+the final bracket. The uncertainty is the best evaluation's seed spread carried through the
+slope of a least-squares power law over all evaluations:
+sd(parameter) / parameter = (sd(answer) / answer) / |d ln answer / d ln parameter|. A JPU target runs the recipe at the
 1000 mm H2O set point (suction); a pressure-drop target at the recipe's velocity, compared with
 the simulated drop scaled to the recipe's fill height (gradient x fill height: a bed of 10 mm
 granules ends a few mm off its fill height, seed by seed, and the pot is filled to its rim).
@@ -128,7 +131,13 @@ def main():
     y = lambda f: math.log(f)  # noqa: E731
     a_, b_ = (lo, f_lo), (hi, f_hi)
     best = min(evals, key=lambda e: abs(e["mean"] / target - 1))
-    while abs(best["mean"] / target - 1) > a.tolerance and len(evals) < a.max_evaluations:
+
+    # Converged: within the tolerance, or within the best point's seed spread (a further
+    # evaluation could not tell its answer from the best one's: with 2-3 seeds the secant
+    # would chase the scatter).
+    def resolved(e):
+        return abs(e["mean"] / target - 1) <= a.tolerance or abs(e["mean"] - target) <= e["sd"]
+    while not resolved(best) and len(evals) < a.max_evaluations:
         (va, fa), (vb, fb) = a_, b_
         t = (y(target) - y(fa)) / (y(fb) - y(fa))
         v = math.exp(x(va) + t * (x(vb) - x(va)))
@@ -138,19 +147,22 @@ def main():
         else:
             b_ = (v, fv)
         best = min(evals, key=lambda e: abs(e["mean"] / target - 1))
-    # local slope from the two evaluations nearest the answer, in log-log
-    near = sorted(evals, key=lambda e: abs(math.log(e["mean"] / target)))[:2]
-    (e1, e2) = near if len(near) == 2 else (evals[0], evals[1])
-    slope = (y(e2["mean"]) - y(e1["mean"])) / (x(e2["value"]) - x(e1["value"]))  # d ln f / d ln v
-    v_star = math.exp(x(e1["value"]) + (y(target) - y(e1["mean"])) / slope)
-    rel_sd = max(e1["sd"], best["sd"]) / target  # relative seed spread of the answer
+    # The answer: log-log interpolation inside the final bracket (regula falsi).
+    (va, fa), (vb, fb) = a_, b_
+    v_star = math.exp(x(va) + (y(target) - y(fa)) / (y(fb) - y(fa)) * (x(vb) - x(va)))
+    # Its uncertainty: the best point's seed spread through the slope of a least-squares power
+    # law over every evaluation (two close evaluations give a slope made of scatter).
+    xs, ys = [x(e["value"]) for e in evals], [y(e["mean"]) for e in evals]
+    xm, ym = sum(xs) / len(xs), sum(ys) / len(ys)
+    slope = sum((u - xm) * (w - ym) for u, w in zip(xs, ys)) / sum((u - xm) ** 2 for u in xs)  # d ln f / d ln v
+    rel_sd = best["sd"] / target  # relative seed spread of the answer
     v_sd = v_star * rel_sd / abs(slope)
-    result = dict(status="converged" if abs(best["mean"] / target - 1) <= a.tolerance else "max evaluations",
+    result = dict(status="converged" if resolved(best) else "max evaluations",
                   parameter=a.parameter, target=target, target_kind=what, value=v_star, sd=v_sd,
                   log_slope=slope, seeds=seeds, evaluations=evals)
     json.dump(result, open(os.path.join(a.out, "calibration.json"), "w"), indent=1)
-    spread = (f"+- {v_sd:.2g} (seed spread through the local slope" if len(seeds) > 1
-              else "(one seed: no spread; use --seeds 2 or more for an uncertainty; local slope")
+    spread = (f"+- {v_sd:.2g} (seed spread through the fitted slope" if len(seeds) > 1
+              else "(one seed: no spread; use --seeds 2 or more for an uncertainty; fitted slope")
     print(f"{a.parameter} = {v_star:.4g} {spread} d ln {what.split()[0]} / "
           f"d ln {a.parameter} = {slope:.3f}); {result['status']} after {len(evals)} evaluations; "
           f"{os.path.join(a.out, 'calibration.json')}")

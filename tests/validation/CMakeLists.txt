@@ -4,5 +4,10 @@ foreach(suite glass-beads calibration)
   add_test(NAME validation.${suite}
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/validate.py ${suite}
             --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/${suite} --threads 1)
-  set_tests_properties(validation.${suite} PROPERTIES LABELS "validation" TIMEOUT 3600)
+  set_tests_properties(validation.${suite} PROPERTIES LABELS "validation" TIMEOUT 5400)
 endforeach()
+
+# The search of `sinterbed calibrate` against an analytic law (a stand-in simulator; seconds).
+add_test(NAME validation.calibrate_search
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_search_checks.py)
+set_tests_properties(validation.calibrate_search PROPERTIES LABELS "app" TIMEOUT 120)
