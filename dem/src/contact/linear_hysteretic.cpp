@@ -15,7 +15,9 @@
 // K1 comes from the particle sizes as in `linear-size` (1/K1 = 1/(E_i d_i) +
 // 1/(E_j d_j)), or is `stiffness` (N/m). History: d_max (reset when the
 // surfaces part). Tangential stiffness `tangential_ratio` K1 (default 2/7),
-// damping `tangential_damping` sqrt(m* kt) (default 1), as the linear law.
+// damping `tangential_damping` sqrt(m* kt) (default 1), as the linear law. The normal
+// stiffness handed on (the elastic-plastic rolling law's kr) is the current branch's:
+// K1 while loading, K2 otherwise.
 // The time step must resolve the stiff branch: the contact time reported is
 // that of the spring K2.
 #include "sinterbed/dem/contact/contact_law.hpp"
