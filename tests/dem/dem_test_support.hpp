@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace sinterbed::dem::testing {
 
@@ -51,6 +52,18 @@ inline std::unique_ptr<DemSystem> makeSystem(const PairSetup& s, double liquidFr
     sys->gravity = Vec3::Zero();
     sys->checkInterval = 0;
     return sys;
+}
+
+/// Every particle's id, position, velocity and angular velocity, in store order: two runs
+/// are on the same trajectory when these are equal bit for bit.
+inline std::vector<double> trajectoryState(const DemSystem& s)
+{
+    std::vector<double> out;
+    for (std::size_t i = 0; i < s.p.size(); ++i) {
+        out.push_back(s.p.id[i]);
+        for (int k = 0; k < 3; ++k) out.insert(out.end(), {s.p.x[i][k], s.p.v[i][k], s.p.w[i][k]});
+    }
+    return out;
 }
 
 /// A pour built from recipe text, as `sinterbed pack` builds it.

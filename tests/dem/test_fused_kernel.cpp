@@ -47,13 +47,10 @@ struct PourRun : sinterbed::dem::testing::RecipePour {
     PourRun(bool fused, std::size_t parallelMin) : RecipePour(kRecipe, parallelMin, fused) {}
 };
 
+// the trajectory and every contact's spring history
 std::vector<double> state(const DemSystem& s)
 {
-    std::vector<double> out;
-    for (std::size_t i = 0; i < s.p.size(); ++i) {
-        out.push_back(s.p.id[i]);
-        for (int k = 0; k < 3; ++k) out.insert(out.end(), {s.p.x[i][k], s.p.v[i][k], s.p.w[i][k]});
-    }
+    std::vector<double> out = sinterbed::dem::testing::trajectoryState(s);
     out.insert(out.end(), s.nl.history.begin(), s.nl.history.end());
     out.insert(out.end(), s.wallHistory.begin(), s.wallHistory.end());
     return out;

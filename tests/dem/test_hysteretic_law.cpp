@@ -164,16 +164,6 @@ max_time = 0.05
 max_overlap_ratio = 1.0  # soft granules: impact dents of ~20 % of a radius, and more under load
 )";
 
-std::vector<double> trajectoryState(const DemSystem& s)
-{
-    std::vector<double> out;
-    for (std::size_t i = 0; i < s.p.size(); ++i) {
-        out.push_back(s.p.id[i]);
-        for (int k = 0; k < 3; ++k) out.insert(out.end(), {s.p.x[i][k], s.p.v[i][k], s.p.w[i][k]});
-    }
-    return out;
-}
-
 } // namespace
 
 TEST(HystereticLinearLaw, SoftPourRestartsOnTheSameTrajectoryAndIgnoresTheThreadCount)

@@ -49,15 +49,7 @@ struct PourRun : sinterbed::dem::testing::RecipePour {
     explicit PourRun(std::size_t parallelMin = 2000) : RecipePour(kRecipe, parallelMin) {}
 };
 
-std::vector<double> state(const DemSystem& s)
-{
-    std::vector<double> out;
-    for (std::size_t i = 0; i < s.p.size(); ++i) {
-        out.push_back(s.p.id[i]);
-        for (int k = 0; k < 3; ++k) out.insert(out.end(), {s.p.x[i][k], s.p.v[i][k], s.p.w[i][k]});
-    }
-    return out;
-}
+std::vector<double> state(const DemSystem& s) { return sinterbed::dem::testing::trajectoryState(s); }
 
 std::string tmpPath(const std::string& name)
 {
