@@ -1,6 +1,8 @@
-// `sinterbed pack RECIPE.toml [-o OUTDIR] [--threads N] [--restart CHECKPOINT]`:
+// `sinterbed pack RECIPE.toml [-o OUTDIR] [--threads N] [--restart CHECKPOINT | --resume]`:
 // pour and settle a bed with the DEM engine, write bed.h5, bed.vtp, a
-// checkpoint and a report. Ctrl-C writes a checkpoint and exits cleanly.
+// checkpoint and a report. Ctrl-C or SIGTERM (a job scheduler's kill, a
+// closed session) writes a checkpoint and exits cleanly; --resume continues
+// from OUTDIR's checkpoint when it was written from the same recipe.
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/pour/pour_settle.hpp"
@@ -23,7 +25,19 @@ namespace {
 using namespace sinterbed::dem;
 
 std::atomic<bool> g_interrupted{false};
-extern "C" void onInterrupt(int) { g_interrupted.store(true); }
+std::atomic<int> g_signal{0};
+extern "C" void onInterrupt(int sig)
+{
+    g_signal.store(sig);
+    g_interrupted.store(true);
+}
+
+// The signals that end a long pour from outside: Ctrl-C, and SIGTERM from
+// `kill`, timeout(1) or a batch scheduler. Each is turned into a checkpoint.
+void catchStopSignals(bool on)
+{
+    for (int sig : {SIGINT, SIGTERM}) std::signal(sig, on ? onInterrupt : SIG_DFL);
+}
 
 struct PackOptions {
     std::string recipe;
@@ -31,6 +45,7 @@ struct PackOptions {
     std::string restart;
     int threads = 0;
     bool quiet = false;
+    bool resume = false;
 };
 
 std::string duration(double s)
@@ -57,19 +72,37 @@ void runPack(const PackOptions& o)
 {
     if (o.threads > 0) omp_set_num_threads(o.threads);
     const Recipe recipe = loadRecipe(o.recipe);
-    DemSystem sys;
-    const std::string dtInfo = buildSystem(recipe, sys);
-    PourSettle pour(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
-    RunMetadata meta{recipe.text, o.recipe, recipe.seed, 0.0, omp_get_max_threads()};
-    if (!o.restart.empty()) {
-        readCheckpoint(o.restart, sys, pour.state(), recipe.text);
-        fmt::print("restarted from {} at t = {:.6g} s (step {}, {} particles)\n", o.restart, sys.time, sys.stepCount,
-                   sys.p.size());
-    }
-    std::filesystem::create_directories(o.output);
     const std::string ckpt = (std::filesystem::path(o.output) / "checkpoint.h5").string();
+    auto sysp = std::make_unique<DemSystem>();
+    std::string dtInfo = buildSystem(recipe, *sysp);
+    auto pourp = std::make_unique<PourSettle>(*sysp, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+    RunMetadata meta{recipe.text, o.recipe, recipe.seed, 0.0, omp_get_max_threads()};
+    std::string restart = o.restart;
+    if (o.resume && restart.empty() && std::filesystem::exists(ckpt)) {
+        try {
+            readCheckpoint(ckpt, *sysp, pourp->state(), recipe.text);
+            restart = ckpt;
+        } catch (const DemError& e) {
+            // Not ours to continue (another recipe, or damaged): a fresh pack
+            // replaces it. The failed read may have filled part of the system,
+            // so it is built again.
+            fmt::print("not resuming: {}; packing afresh\n", e.what());
+            pourp.reset();
+            sysp = std::make_unique<DemSystem>();
+            dtInfo = buildSystem(recipe, *sysp);
+            pourp = std::make_unique<PourSettle>(*sysp, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+        }
+    } else if (!restart.empty()) {
+        readCheckpoint(restart, *sysp, pourp->state(), recipe.text);
+    }
+    DemSystem& sys = *sysp;
+    PourSettle& pour = *pourp;
+    if (!restart.empty())
+        fmt::print("restarted from {} at t = {:.6g} s (step {}, {} particles)\n", restart, sys.time, sys.stepCount,
+                   sys.p.size());
+    std::filesystem::create_directories(o.output);
     fmt::print("sinterbed pack: {} -> {}/ with {} thread(s); {}\n", o.recipe, o.output, omp_get_max_threads(), dtInfo);
-    std::signal(SIGINT, onInterrupt);
+    catchStopSignals(true);
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
     const std::uint64_t ckptSteps =
@@ -85,17 +118,19 @@ void runPack(const PackOptions& o)
         if (g_interrupted.load()) {
             meta.wallSeconds = elapsed();
             writeCheckpoint(ckpt, sys, pour.state(), meta);
-            fmt::print(stderr, "\ninterrupted at t = {:.6g} s (step {}): checkpoint written to {}; resume with "
-                               "--restart {}\n", sys.time, sys.stepCount, ckpt, ckpt);
-            std::signal(SIGINT, SIG_DFL);
-            std::exit(130);
+            const int sig = g_signal.load();
+            fmt::print(stderr, "\n{} at t = {:.6g} s (step {}): checkpoint written to {}; resume with "
+                               "--restart {} (or --resume)\n",
+                       sig == SIGTERM ? "terminated (SIGTERM)" : "interrupted", sys.time, sys.stepCount, ckpt, ckpt);
+            catchStopSignals(false);
+            std::exit(128 + sig);
         }
         if (!done) {
             meta.wallSeconds = elapsed();
             writeCheckpoint(ckpt, sys, pour.state(), meta);
         }
     }
-    std::signal(SIGINT, SIG_DFL);
+    catchStopSignals(false);
     const double wall = elapsed();
     if (!o.quiet) std::fprintf(stderr, "\n");
     meta.wallSeconds = wall;
@@ -141,7 +176,11 @@ void addPackCommand(CLI::App& app)
     cmd->add_option("RECIPE", o->recipe, "pack recipe (TOML)")->required()->check(CLI::ExistingFile);
     cmd->add_option("-o,--output", o->output, "output folder (bed.h5, bed.vtp, checkpoint.h5)");
     cmd->add_option("--threads", o->threads, "OpenMP threads (0 = OMP_NUM_THREADS or all)")->check(CLI::NonNegativeNumber);
-    cmd->add_option("--restart", o->restart, "continue from this checkpoint")->check(CLI::ExistingFile);
+    auto* restart = cmd->add_option("--restart", o->restart, "continue from this checkpoint")->check(CLI::ExistingFile);
+    cmd->add_flag("--resume", o->resume,
+                  "continue from OUTPUT/checkpoint.h5 if it was written from this recipe (an interrupted or killed "
+                  "pack), else pack afresh")
+        ->excludes(restart);
     cmd->add_flag("-q,--quiet", o->quiet, "no progress bar");
     cmd->callback([o] { runPack(*o); });
 }

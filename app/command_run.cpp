@@ -104,7 +104,11 @@ void addRunCommand(CLI::App& app)
         double packSeconds = 0;
         if (bed.empty()) {
             fmt::print("[1/3] packing {} -> {}/bed\n", packRecipe, out.string());
-            std::string c = quote(self) + " pack " + quote(packRecipe) + " -o " + quote((out / "bed").string());
+            // --resume: a pack that was interrupted or killed in this folder
+            // continues from its checkpoint (same recipe only), so rerunning
+            // the same command loses nothing.
+            std::string c = quote(self) + " pack " + quote(packRecipe) + " -o " + quote((out / "bed").string()) +
+                            " --resume";
             if (o->threads > 0) c += " --threads " + std::to_string(o->threads);
             runOrThrow(c, "packing");
             bed = (out / "bed/bed.h5").string();

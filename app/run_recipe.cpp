@@ -373,6 +373,8 @@ skin = {skin:.4g}
 
 [output]
 vtp = true
+# a checkpoint every 0.05 s of simulated time: a killed run continues from it
+checkpoint_interval = 0.05
 )",
         fmt::arg("source", r.source), fmt::arg("blend", r.blend), fmt::arg("mat", m.name),
         fmt::arg("cut", r.cutSize > 0 ? fmt::format(", truncated below {:g} mm", r.cutSize / kMm) : ", full distribution"),

@@ -88,4 +88,6 @@ skin = {0.25 * dmax / dmin:.4g}
 
 [output]
 vtp = false
+# a checkpoint every 0.05 s of simulated time: a killed pack resumes (validate.py passes --resume)
+checkpoint_interval = 0.05
 """

@@ -93,7 +93,8 @@ class Runner:
             os.makedirs(out, exist_ok=True)
             with open(os.path.join(out, "recipe.toml"), "w") as f:
                 f.write(recipe_text)
-            self.run(["pack", os.path.join(out, "recipe.toml"), "-o", out, "-q", "--threads", self.a.threads],
+            # --resume: a pack killed here before continues from its checkpoint
+            self.run(["pack", os.path.join(out, "recipe.toml"), "-o", out, "-q", "--resume", "--threads", self.a.threads],
                      os.path.join(out, "log.pack"))
         import h5py
         with h5py.File(h5, "r") as f:

@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""CTest check that a killed pack loses nothing: `sinterbed pack` stopped by SIGTERM (what
+`kill`, timeout(1) or a batch scheduler sends) writes a checkpoint, exits with 128 + 15 and
+says how to resume; `--resume` in the same folder finishes the pour, and the bed equals,
+to the last bit, the bed of the same recipe packed without a stop. A checkpoint written
+from another recipe is not resumed: the pack starts afresh and says so.
+
+    pack_interrupt_checks.py --sinterbed PATH --recipe-maker make_pour_recipe.py --workdir DIR
+"""
+import argparse
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--sinterbed", required=True)
+ap.add_argument("--recipe-maker", required=True)
+ap.add_argument("--workdir", required=True)
+a = ap.parse_args()
+os.makedirs(a.workdir, exist_ok=True)
+failures = []
+
+
+def check(ok, what):
+    print(("PASS " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def make_recipe(name, seed):
+    # 1,800 glass beads of 6 mm in a 60 mm pot (the CI packing test's pour), with a
+    # checkpoint every 0.02 s of simulated time
+    text = subprocess.run([sys.executable, a.recipe_maker, "--d", "0.006", "--D", "0.060", "--H", "0.17",
+                           "--hbed", "0.12", "--mu", "0.29", "--e", "0.73", "--tsettle", "0.3",
+                           "--seed", str(seed)], check=True, capture_output=True, text=True).stdout
+    assert "[output]" in text
+    text = text.replace("[output]", "[output]\ncheckpoint_interval = 0.02")
+    path = os.path.join(a.workdir, name)
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def pack(recipe, out, *extra):
+    return subprocess.run([a.sinterbed, "pack", recipe, "-o", out, "--threads", "1", "-q", *extra],
+                          capture_output=True, text=True, timeout=600)
+
+
+def bed(out):
+    with h5py.File(os.path.join(out, "bed.h5"), "r") as f:
+        return {k: f["particles"][k][()] for k in ("id", "position", "velocity", "angular_velocity", "radius")}
+
+
+recipe = make_recipe("pour.toml", 5)
+ref_dir, cut_dir = os.path.join(a.workdir, "uninterrupted"), os.path.join(a.workdir, "killed")
+for d in (ref_dir, cut_dir):
+    if os.path.exists(os.path.join(d, "checkpoint.h5")):
+        os.remove(os.path.join(d, "checkpoint.h5"))
+r = pack(recipe, ref_dir)
+check(r.returncode == 0, f"uninterrupted pack finishes (rc {r.returncode}) {r.stderr[-300:]}")
+
+# Kill the second pack once it has written its second periodic checkpoint (mid-pour: the
+# pour fills for about 0.3 s, then settles for 0.3 s).
+proc = subprocess.Popen([a.sinterbed, "pack", recipe, "-o", cut_dir, "--threads", "1", "-q"],
+                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+ckpt = os.path.join(cut_dir, "checkpoint.h5")
+t0, seen = time.time(), []
+while proc.poll() is None and time.time() - t0 < 300:
+    if os.path.exists(ckpt):
+        m = os.path.getmtime(ckpt)
+        if not seen or seen[-1] != m:
+            seen.append(m)
+        if len(seen) >= 2:
+            break
+    time.sleep(0.05)
+still_running = proc.poll() is None
+check(still_running, "the pack is still running when SIGTERM is sent (else the pour is too short for this check)")
+proc.send_signal(signal.SIGTERM)
+out, err = proc.communicate(timeout=120)
+check(proc.returncode == 128 + signal.SIGTERM, f"SIGTERM: exit status 143 (got {proc.returncode})")
+check("terminated (SIGTERM)" in err and "checkpoint written to" in err and "--resume" in err,
+      f"SIGTERM: the message names the checkpoint and how to resume: {err.strip()[-200:]!r}")
+check(not os.path.exists(os.path.join(cut_dir, "bed.h5")), "SIGTERM: no bed file from an unfinished pour")
+
+r = pack(recipe, cut_dir, "--resume")
+check(r.returncode == 0 and "restarted from" in r.stdout,
+      f"--resume continues from the checkpoint (rc {r.returncode}): {r.stdout[:200]!r}")
+if r.returncode == 0 and os.path.exists(os.path.join(ref_dir, "bed.h5")):
+    b0, b1 = bed(ref_dir), bed(cut_dir)
+    check(len(b0["id"]) > 1000, f"the bed has its beads ({len(b0['id'])})")
+    same = all(b0[k].shape == b1[k].shape and np.array_equal(b0[k], b1[k]) for k in b0)
+    check(same, "the killed-and-resumed bed is bit-identical to the uninterrupted one")
+
+# A checkpoint from another recipe (another seed) is refused for resuming; the pack starts
+# afresh and its bed is that recipe's own (equal to an uninterrupted pack of it).
+other = make_recipe("pour_seed6.toml", 6)
+r = pack(other, cut_dir, "--resume")
+check(r.returncode == 0 and "not resuming" in r.stdout and "different recipe" in r.stdout
+      and "restarted from" not in r.stdout,
+      f"--resume with another recipe's checkpoint packs afresh and says why: {r.stdout[:300]!r}")
+if r.returncode == 0:
+    other_ref = os.path.join(a.workdir, "seed6")
+    r2 = pack(other, other_ref)
+    if r2.returncode == 0:
+        b0, b1 = bed(other_ref), bed(cut_dir)
+        check(all(np.array_equal(b0[k], b1[k]) for k in b0), "that fresh pack equals an uninterrupted pack of seed 6")
+
+print(f"{len(failures)} failed")
+sys.exit(1 if failures else 0)
