@@ -9,6 +9,7 @@ from another recipe is not resumed: the pack starts afresh and says so.
 """
 import argparse
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -58,9 +59,8 @@ def bed(out):
 
 recipe = make_recipe("pour.toml", 5)
 ref_dir, cut_dir = os.path.join(a.workdir, "uninterrupted"), os.path.join(a.workdir, "killed")
-for d in (ref_dir, cut_dir):
-    if os.path.exists(os.path.join(d, "checkpoint.h5")):
-        os.remove(os.path.join(d, "checkpoint.h5"))
+for d in (ref_dir, cut_dir, os.path.join(a.workdir, "seed6")):
+    shutil.rmtree(d, ignore_errors=True)  # a previous run's beds and checkpoints
 r = pack(recipe, ref_dir)
 check(r.returncode == 0, f"uninterrupted pack finishes (rc {r.returncode}) {r.stderr[-300:]}")
 
