@@ -96,7 +96,6 @@ void DemSystem::compactRemoved(const std::vector<std::uint8_t>& removed)
         }
     if (keep.size() == n) return;
     p.permute(keep);
-    ownersValid_ = false;
     // wall contacts of particles added since the last list build start empty, as in rebuildNeighbors
     wallHistory.resize(n * nw * static_cast<std::size_t>(stride_), 0.0);
     wallActive.resize(n * nw, 0);

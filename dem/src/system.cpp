@@ -111,7 +111,6 @@ void DemSystem::rebuildNeighbors()
     grid_.build(p, domainLo, domainHi, extra_);
     const std::vector<std::uint32_t> order = grid_.spatialOrder(); // new k <- old order[k]
     p.permute(order);
-    ownersValid_ = false;
     permuteWallContacts(order);
     grid_.build(p, domainLo, domainHi, extra_); // bins in the new order
 
@@ -206,7 +205,7 @@ void DemSystem::rebuildNeighbors()
     ++rebuilds;
 }
 
-void DemSystem::computeForces(bool kickAfter)
+void DemSystem::computeForces()
 {
     prepare();
     if (needRebuild_) rebuildNeighbors();
@@ -216,26 +215,19 @@ void DemSystem::computeForces(bool kickAfter)
     if (static_cast<int>(events_.size()) < nt) events_.resize(nt);
     const LawContext ctx{dt};
     double maxRatio = 0.0;
+    const Vec3 g = gravity;
     const bool par = n >= parallelMin;
-    if (!forcesPrimed_) {
-        const Vec3 g = gravity;
 #pragma omp parallel for schedule(static) if (par)
-        for (std::size_t i = 0; i < n; ++i) {
-            p.f[i] = p.mass[i] * g;
-            p.t[i].setZero();
-        }
-        if (p.fExt.size() == n) {
-#pragma omp parallel for schedule(static) if (par)
-            for (std::size_t i = 0; i < n; ++i) p.f[i] += p.fExt[i];
-        }
+    for (std::size_t i = 0; i < n; ++i) {
+        p.f[i] = p.mass[i] * g;
+        p.t[i].setZero();
     }
-    forcesPrimed_ = false;
+    if (p.fExt.size() == n) {
+#pragma omp parallel for schedule(static) if (par)
+        for (std::size_t i = 0; i < n; ++i) p.f[i] += p.fExt[i];
+    }
     const std::size_t nBlocks = nl.blockStart.empty() ? 0 : nl.blockStart.size() - 1;
     const bool fused = fusedKernel && hertzHistoryAll_;
-    const int team = par ? nt : 1;
-    ownedRanges_.resize(team);
-    const double halfDt = 0.5 * dt;
-    std::chrono::steady_clock::time_point kickStart = std::chrono::steady_clock::now();
 
 #pragma omp parallel num_threads(nt) reduction(max : maxRatio) if (par)
     {
@@ -245,8 +237,6 @@ void DemSystem::computeForces(bool kickAfter)
         b.events = &events_[tid];
         b.liquid = p.liquid.data();
         b.maxOverlapRatio = 0.0;
-        auto& mine = ownedRanges_[tid];
-        mine.clear();
         // Even blocks, then odd blocks: a block writes only to itself and the
         // next one, so blocks of one parity never touch the same particle.
         for (std::size_t parity = 0; parity < 2; ++parity) {
@@ -257,28 +247,9 @@ void DemSystem::computeForces(bool kickAfter)
                 else
                     for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
                         forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);
-                // The last writer of a particle's force: the odd block's
-                // thread for that block and the next (block 0: its own).
-                if (parity == 1)
-                    mine.emplace_back(nl.blockStart[blk], nl.blockStart[std::min(blk + 2, nBlocks)]);
-                else if (blk == 0)
-                    mine.emplace_back(nl.blockStart[0], nl.blockStart[std::min<std::size_t>(1, nBlocks)]);
             }
         }
         maxRatio = std::max(maxRatio, b.maxOverlapRatio);
-        // The implicit barrier of the loop above: every force is complete.
-        if (kickAfter) {
-#pragma omp master
-            kickStart = std::chrono::steady_clock::now();
-            for (const auto& r : mine)
-                for (std::size_t i = r.first; i < r.second; ++i) kickOne(i, halfDt);
-        }
-    }
-    ownedEnd_ = nBlocks ? nl.blockStart[nBlocks] : 0;
-    ownersValid_ = true;
-    if (kickAfter) {
-        for (std::size_t i = ownedEnd_; i < n; ++i) kickOne(i, halfDt);
-        kickSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - kickStart).count();
     }
     lastMaxOverlapRatio_ = maxRatio;
     processBridgeEvents();
@@ -505,51 +476,18 @@ void DemSystem::processBridgeEvents()
     }
 }
 
-inline double DemSystem::kickDriftOne(std::size_t i, double halfDt, bool primeForces)
-{
-    p.v[i] += (halfDt * p.invMass[i]) * p.f[i];
-    p.w[i] += (halfDt * p.invInertia[i]) * p.t[i];
-    p.x[i] += dt * p.v[i];
-    if (primeForces) {
-        // the same operations as computeForces' own start of the sums
-        p.f[i] = p.mass[i] * gravity;
-        if (!p.fExt.empty()) p.f[i] += p.fExt[i];
-        p.t[i].setZero();
-    }
-    return (p.x[i] - p.xAtBuild[i]).squaredNorm();
-}
-
-inline void DemSystem::kickOne(std::size_t i, double halfDt)
-{
-    p.v[i] += (halfDt * p.invMass[i]) * p.f[i];
-    p.w[i] += (halfDt * p.invInertia[i]) * p.t[i];
-}
-
 void DemSystem::kickDrift()
 {
     const std::size_t n = p.size();
-    const double h = 0.5 * dt;
-    // The force sums can start here only when the next force pass uses this
-    // step's external forces, which are set before step() (coupling).
-    const bool prime = p.fExt.empty() || p.fExt.size() == n;
+    const double h = 0.5 * dt, dtl = dt;
     double md2 = 0.0;
-    const bool par = n >= parallelMin;
-    const int nt = omp_get_max_threads();
-    if (par && ownersValid_ && static_cast<int>(ownedRanges_.size()) == nt) {
-        // Each thread the particles whose forces it finished (ownedRanges_).
-#pragma omp parallel num_threads(nt) reduction(max : md2)
-        {
-            for (const auto& r : ownedRanges_[omp_get_thread_num()])
-                for (std::size_t i = r.first; i < std::min<std::size_t>(r.second, n); ++i)
-                    md2 = std::max(md2, kickDriftOne(i, h, prime));
-#pragma omp master
-            for (std::size_t i = ownedEnd_; i < n; ++i) md2 = std::max(md2, kickDriftOne(i, h, prime));
-        }
-    } else {
-#pragma omp parallel for schedule(static) reduction(max : md2) if (par)
-        for (std::size_t i = 0; i < n; ++i) md2 = std::max(md2, kickDriftOne(i, h, prime));
+#pragma omp parallel for schedule(static) reduction(max : md2) if (n >= parallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+        p.v[i] += (h * p.invMass[i]) * p.f[i];
+        p.w[i] += (h * p.invInertia[i]) * p.t[i];
+        p.x[i] += dtl * p.v[i];
+        md2 = std::max(md2, (p.x[i] - p.xAtBuild[i]).squaredNorm());
     }
-    forcesPrimed_ = prime;
     maxDisp2_ = md2;
 }
 
@@ -558,7 +496,10 @@ void DemSystem::kick()
     const std::size_t n = p.size();
     const double h = 0.5 * dt;
 #pragma omp parallel for schedule(static) if (n >= parallelMin)
-    for (std::size_t i = 0; i < n; ++i) kickOne(i, h);
+    for (std::size_t i = 0; i < n; ++i) {
+        p.v[i] += (h * p.invMass[i]) * p.f[i];
+        p.w[i] += (h * p.invInertia[i]) * p.t[i];
+    }
 }
 
 void DemSystem::step()
@@ -571,25 +512,21 @@ void DemSystem::step()
     const auto t1 = clock::now();
     if (needRebuild_ || maxDisp2_ > 0.25 * skin * skin) rebuildNeighbors();
     const auto t2 = clock::now();
-    // The second half kick runs inside the force pass's thread team, unless
-    // fines are embedded this step (that comes between the forces and the kick).
-    const bool embedNow =
-        embedding.enabled && (stepCount + 1) % static_cast<std::uint64_t>(std::max(1, embedding.interval)) == 0;
-    computeForces(!embedNow);
+    computeForces();
     const auto t3 = clock::now();
-    if (embedNow) embedEngulfedFines();
+    if (embedding.enabled && (stepCount + 1) % static_cast<std::uint64_t>(std::max(1, embedding.interval)) == 0)
+        embedEngulfedFines();
     const auto t3e = clock::now();
-    if (embedNow) kick();
+    kick();
     const auto t4 = clock::now();
     time += dt;
     ++stepCount;
     particleSteps += p.size();
     if (checkInterval > 0 && stepCount % checkInterval == 0) checkBlowUp();
     const auto t5 = clock::now();
-    const double kickInForces = embedNow ? 0.0 : kickSeconds_;
-    phaseTimes.integrate += secs(t0, t1) + secs(t3e, t4) + kickInForces;
+    phaseTimes.integrate += secs(t0, t1) + secs(t3e, t4);
     phaseTimes.rebuild += secs(t1, t2);
-    phaseTimes.forces += secs(t2, t3) - kickInForces;
+    phaseTimes.forces += secs(t2, t3);
     phaseTimes.checks += secs(t4, t5) + secs(t3, t3e);
 }
 

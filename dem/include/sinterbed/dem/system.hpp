@@ -78,9 +78,7 @@ public:
     // ---- running
     void step();
     void run(std::uint64_t steps);
-    /// Also called once before the first step. kickAfter: finish the step's
-    /// second half kick inside the same thread team (step() does this).
-    void computeForces(bool kickAfter = false);
+    void computeForces();               ///< also called once before the first step
     void rebuildNeighbors();
     void requestRebuild() { needRebuild_ = true; }
     /// The embedding pass (run by step() after the forces when embedding.enabled):
@@ -121,11 +119,6 @@ private:
     void permuteWallContacts(const std::vector<std::uint32_t>& order);
     void kickDrift();
     void kick();
-    /// The first half kick and drift of particle i; returns its squared
-    /// displacement since the list build. primeForces: then start its force
-    /// sum for the coming pass (weight, external force, zero torque).
-    inline double kickDriftOne(std::size_t i, double halfDt, bool primeForces);
-    inline void kickOne(std::size_t i, double halfDt);
     void processBridgeEvents();
     void forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, const LawContext& ctx);
     void forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
@@ -147,16 +140,6 @@ private:
     std::vector<std::vector<std::uint8_t>> antisym_;
     std::vector<std::uint8_t> wallNear_;       ///< per particle x wall, set at list build
     std::vector<std::uint16_t> ppInteraction_; ///< [matA * nMat + matB]
-    /// Per thread, the particle ranges whose forces it finished in the last
-    /// force pass (its odd blocks with the block after each, and block 0).
-    /// The integration loops give each thread the same ranges, so that the
-    /// forces and velocities stay in that core's cache; with a static split
-    /// the two threads' integration ran slower than one (dem/README.md).
-    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> ownedRanges_;
-    std::uint32_t ownedEnd_ = 0;      ///< particles [0, ownedEnd_) are in the ranges
-    bool ownersValid_ = false;        ///< cleared when particles are reordered or removed
-    bool forcesPrimed_ = false;       ///< kickDrift has already started the force sums
-    double kickSeconds_ = 0;          ///< wall time of the half kick inside the last force pass
     std::vector<ContactBatch> batches_;
     std::vector<std::vector<BridgeEvent>> events_;
     int stride_ = 0;
