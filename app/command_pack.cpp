@@ -73,9 +73,16 @@ void runPack(const PackOptions& o)
     if (o.threads > 0) omp_set_num_threads(o.threads);
     const Recipe recipe = loadRecipe(o.recipe);
     const std::string ckpt = (std::filesystem::path(o.output) / "checkpoint.h5").string();
-    auto sysp = std::make_unique<DemSystem>();
-    std::string dtInfo = buildSystem(recipe, *sysp);
-    auto pourp = std::make_unique<PourSettle>(*sysp, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+    std::unique_ptr<DemSystem> sysp;
+    std::unique_ptr<PourSettle> pourp;
+    std::string dtInfo;
+    auto buildFresh = [&] {
+        pourp.reset(); // it refers to the old system
+        sysp = std::make_unique<DemSystem>();
+        dtInfo = buildSystem(recipe, *sysp);
+        pourp = std::make_unique<PourSettle>(*sysp, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+    };
+    buildFresh();
     RunMetadata meta{recipe.text, o.recipe, recipe.seed, 0.0, omp_get_max_threads()};
     std::string restart = o.restart;
     if (o.resume && restart.empty() && std::filesystem::exists(ckpt)) {
@@ -87,10 +94,7 @@ void runPack(const PackOptions& o)
             // replaces it. The failed read may have filled part of the system,
             // so it is built again.
             fmt::print("not resuming: {}; packing afresh\n", e.what());
-            pourp.reset();
-            sysp = std::make_unique<DemSystem>();
-            dtInfo = buildSystem(recipe, *sysp);
-            pourp = std::make_unique<PourSettle>(*sysp, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+            buildFresh();
         }
     } else if (!restart.empty()) {
         readCheckpoint(restart, *sysp, pourp->state(), recipe.text);

@@ -47,14 +47,22 @@ def make_recipe(name, seed):
     return path
 
 
+def pack_command(recipe, out, *extra):
+    return [a.sinterbed, "pack", recipe, "-o", out, "--threads", "1", "-q", *extra]
+
+
 def pack(recipe, out, *extra):
-    return subprocess.run([a.sinterbed, "pack", recipe, "-o", out, "--threads", "1", "-q", *extra],
-                          capture_output=True, text=True, timeout=600)
+    return subprocess.run(pack_command(recipe, out, *extra), capture_output=True, text=True, timeout=600)
 
 
 def bed(out):
     with h5py.File(os.path.join(out, "bed.h5"), "r") as f:
         return {k: f["particles"][k][()] for k in ("id", "position", "velocity", "angular_velocity", "radius")}
+
+
+def same_bed(b0, b1):
+    """Every dataset equal, shape and bits."""
+    return all(b0[k].shape == b1[k].shape and np.array_equal(b0[k], b1[k]) for k in b0)
 
 
 recipe = make_recipe("pour.toml", 5)
@@ -66,8 +74,7 @@ check(r.returncode == 0, f"uninterrupted pack finishes (rc {r.returncode}) {r.st
 
 # Kill the second pack once it has written its second periodic checkpoint (mid-pour: the
 # pour fills for about 0.3 s, then settles for 0.3 s).
-proc = subprocess.Popen([a.sinterbed, "pack", recipe, "-o", cut_dir, "--threads", "1", "-q"],
-                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+proc = subprocess.Popen(pack_command(recipe, cut_dir), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 ckpt = os.path.join(cut_dir, "checkpoint.h5")
 t0, seen = time.time(), []
 while proc.poll() is None and time.time() - t0 < 300:
@@ -93,8 +100,7 @@ check(r.returncode == 0 and "restarted from" in r.stdout,
 if r.returncode == 0 and os.path.exists(os.path.join(ref_dir, "bed.h5")):
     b0, b1 = bed(ref_dir), bed(cut_dir)
     check(len(b0["id"]) > 1000, f"the bed has its beads ({len(b0['id'])})")
-    same = all(b0[k].shape == b1[k].shape and np.array_equal(b0[k], b1[k]) for k in b0)
-    check(same, "the killed-and-resumed bed is bit-identical to the uninterrupted one")
+    check(same_bed(b0, b1), "the killed-and-resumed bed is bit-identical to the uninterrupted one")
 
 # A checkpoint from another recipe (another seed) is refused for resuming; the pack starts
 # afresh and its bed is that recipe's own (equal to an uninterrupted pack of it).
@@ -108,7 +114,7 @@ if r.returncode == 0:
     r2 = pack(other, other_ref)
     if r2.returncode == 0:
         b0, b1 = bed(other_ref), bed(cut_dir)
-        check(all(np.array_equal(b0[k], b1[k]) for k in b0), "that fresh pack equals an uninterrupted pack of seed 6")
+        check(same_bed(b0, b1), "that fresh pack equals an uninterrupted pack of seed 6")
 
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)
