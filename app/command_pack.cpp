@@ -1,5 +1,6 @@
 // `sinterbed pack RECIPE.toml [-o OUTDIR] [--threads N] [--restart CHECKPOINT | --resume]`:
-// pour and settle a bed with the DEM engine, write bed.h5, bed.vtp, a
+// pour and settle a bed with the DEM engine, write bed.h5, bed.vtp (and
+// wall_K.stl for each STL wall, in metres), a
 // checkpoint and a report. Ctrl-C or SIGTERM (a job scheduler's kill, a
 // closed session) writes a checkpoint and exits cleanly; --resume continues
 // from OUTDIR's checkpoint when it was written from the same recipe.
@@ -143,6 +144,10 @@ void runPack(const PackOptions& o)
     const ContactStats cs = sys.contactStats();
     writeBedHdf5((std::filesystem::path(o.output) / "bed.h5").string(), sys, rep, cs, meta);
     if (recipe.writeVtp) writeVtp((std::filesystem::path(o.output) / "bed.vtp").string(), sys);
+    // Each STL wall beside the bed, in metres as the engine used it, for ParaView.
+    for (std::size_t k = 0; k < recipe.meshWalls.size(); ++k)
+        writeStlAscii((std::filesystem::path(o.output) / fmt::format("wall_{}.stl", k)).string(),
+                      recipe.meshWalls[k].mesh->facets, fmt::format("walls_{}", k));
     const double d = rep.meanDiameter;
     fmt::print("particles              {}\n", sys.p.size());
     if (sys.embedding.enabled)

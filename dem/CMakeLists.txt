@@ -30,6 +30,15 @@ add_library(sinterbed_dem
   src/recipe/recipe.cpp
 )
 target_include_directories(sinterbed_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Mesh walls use CGAL (header-only: the AABB tree and the STL reader). CGAL's
+# target adds -frounding-math, which would slow the force loop, so only
+# mesh_wall.cpp is compiled with it, as an object library of its own.
+find_package(CGAL REQUIRED)
+add_library(sinterbed_dem_mesh OBJECT src/wall/mesh_wall.cpp)
+set_target_properties(sinterbed_dem_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(sinterbed_dem_mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sinterbed_dem_mesh PRIVATE CGAL::CGAL Eigen3::Eigen fmt::fmt)
+target_sources(sinterbed_dem PRIVATE $<TARGET_OBJECTS:sinterbed_dem_mesh>)
 target_link_libraries(sinterbed_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
                       PRIVATE PkgConfig::TOMLPP ${HDF5_C_LIBRARIES})
 target_include_directories(sinterbed_dem PRIVATE ${HDF5_C_INCLUDE_DIRS})

@@ -7,6 +7,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -229,6 +230,43 @@ Recipe parseRecipe(const std::string& tomlText, const std::string& source)
     part.finish();
     const double dmax = r.sampler()->maxDiameter(), dmin = r.sampler()->minDiameter();
 
+    // ---- walls from STL files
+    if (const toml::array* ws = top.array("walls")) {
+        const std::filesystem::path sourcePath(source);
+        const std::filesystem::path base =
+            std::filesystem::is_regular_file(sourcePath) ? sourcePath.parent_path() : std::filesystem::path();
+        const double R = 0.5 * r.potDiameter;
+        for (std::size_t k = 0; k < ws->size(); ++k) {
+            const std::string path = fmt::format("walls[{}]", k);
+            if (!(*ws)[k].as_table()) throw RecipeError(fmt::format("{}: must be a table", path));
+            Section s((*ws)[k].as_table(), path);
+            Recipe::MeshWallEntry e;
+            e.file = s.text("file", {}, std::nullopt);
+            if (e.file.empty()) throw RecipeError(fmt::format("{}.file = \"\": must name an STL file", path));
+            const std::filesystem::path f(e.file);
+            e.resolved = (f.is_absolute() || base.empty() ? f : base / f).string();
+            e.material = materialIndex(r, s, "material", r.materials[0].name);
+            e.scale = s.number("scale", 1e-9, 1e3, 1.0, "m per STL unit (1e-3 for a file in mm)");
+            const std::string sides = s.text("sides", {"both", "normal-side"}, "both");
+            e.sides = sides == "both" ? MeshWall::Sides::Both : MeshWall::Sides::NormalSide;
+            s.finish();
+            try {
+                e.mesh = std::make_shared<const StlMesh>(readStl(e.resolved, e.scale));
+            } catch (const DemError& err) {
+                throw RecipeError(fmt::format("{}.file = \"{}\": {}", path, e.file, err.what()));
+            }
+            // A file in mm read as metres (or the reverse) lies far outside the pot: say so.
+            const MeshWall probe(0, e.mesh->facets, e.sides);
+            if (!probe.meetsBox(Vec3(-R, -R, 0.0), Vec3(R, R, r.potHeight)))
+                throw RecipeError(fmt::format(
+                    "{}.file = \"{}\": no facet lies inside the pot (x, y in [{:g}, {:g}] m, z in [0, {:g}] m); the "
+                    "mesh spans [{:.4g}, {:.4g}, {:.4g}] to [{:.4g}, {:.4g}, {:.4g}] m at {}.scale = {:g} (1e-3 for a file in mm)",
+                    path, e.file, -R, R, r.potHeight, probe.boxLo().x(), probe.boxLo().y(), probe.boxLo().z(),
+                    probe.boxHi().x(), probe.boxHi().y(), probe.boxHi().z(), path, e.scale));
+            r.meshWalls.push_back(std::move(e));
+        }
+    }
+
     // ---- interactions
     const toml::array* its = top.array("interactions");
     if (!its || its->empty()) throw RecipeError("interactions is missing: required, an array of tables [[interactions]]");
@@ -382,6 +420,8 @@ std::string buildSystem(const Recipe& r, DemSystem& sys)
     if (r.topPlane)
         sys.walls.push_back(std::make_unique<PlaneWall>(static_cast<std::uint16_t>(r.topMaterial),
                                                         Vec3(0, 0, r.potHeight), -Vec3::UnitZ()));
+    for (const auto& m : r.meshWalls)
+        sys.walls.push_back(std::make_unique<MeshWall>(static_cast<std::uint16_t>(m.material), m.mesh->facets, m.sides));
     auto sampler = r.sampler();
     const double dmax = sampler->maxDiameter(), dmin = sampler->minDiameter();
     sys.domainLo = Vec3(-R - dmax, -R - dmax, -dmax);
@@ -393,9 +433,16 @@ std::string buildSystem(const Recipe& r, DemSystem& sys)
     const TimeStepChoice c = chooseTimeStep(sys, 0.5 * dmin, r.materials[r.particleMaterial].density, r.impactSpeed,
                                             r.safetyRayleigh, r.safetyContact, r.fixedTimeStep, static_cast<int>(r.particleMaterial));
     sys.dt = c.dt;
+    std::string meshes;
+    for (std::size_t k = 0; k < r.meshWalls.size(); ++k) {
+        const auto& m = r.meshWalls[k];
+        meshes += fmt::format("; wall from {}: {} facets{}, {}", m.resolved, m.mesh->facets.size(),
+                              m.mesh->degenerateDropped ? fmt::format(" ({} of zero area dropped)", m.mesh->degenerateDropped) : "",
+                              m.sides == MeshWall::Sides::Both ? "both sides" : "normal side only");
+    }
     return fmt::format("time step {:.5g} s ({}; Rayleigh time {:.5g} s, contact time {:.5g} s at {:.3g} m/s: "
-                       "dt/t_R = {:.3f}, dt/t_c = {:.3f})",
-                       c.dt, c.limitedBy, c.rayleigh, c.contact, r.impactSpeed, c.dt / c.rayleigh, c.dt / c.contact);
+                       "dt/t_R = {:.3f}, dt/t_c = {:.3f}){}",
+                       c.dt, c.limitedBy, c.rayleigh, c.contact, r.impactSpeed, c.dt / c.rayleigh, c.dt / c.contact, meshes);
 }
 
 } // namespace sinterbed::dem

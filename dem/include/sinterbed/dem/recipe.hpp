@@ -6,6 +6,7 @@
 #include "sinterbed/dem/pour/pour_settle.hpp"
 #include "sinterbed/dem/size_sampler.hpp"
 #include "sinterbed/dem/system.hpp"
+#include "sinterbed/dem/wall/mesh_wall.hpp"
 
 #include <memory>
 #include <string>
@@ -26,6 +27,16 @@ struct Recipe {
     double potDiameter = 0.07, potHeight = 0.2;
     std::size_t wallMaterial = 0, gridMaterial = 0, topMaterial = 0;
     bool topPlane = false;
+    // walls from STL files ([[walls]]), besides the pot's grid, cylinder and top plane
+    struct MeshWallEntry {
+        std::string file;       ///< as written in the recipe
+        std::string resolved;   ///< the path read (relative paths are taken from the recipe's folder)
+        std::size_t material = 0;
+        double scale = 1.0;     ///< metres per STL unit
+        MeshWall::Sides sides = MeshWall::Sides::Both;
+        std::shared_ptr<const StlMesh> mesh;
+    };
+    std::vector<MeshWallEntry> meshWalls;
     // particles
     std::size_t particleMaterial = 0;
     double diameter = 0; ///< > 0: monodisperse
