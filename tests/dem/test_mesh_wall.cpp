@@ -3,6 +3,7 @@
 // restitution of a bounce on a two-triangle floor against the input, a pour
 // onto an inclined plate that no bead passes through, and the recipe's errors.
 #include "dem_test_support.hpp"
+#include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/wall/mesh_wall.hpp"
 
 #include <gtest/gtest.h>
@@ -292,11 +293,12 @@ max_time = 0.15
     EXPECT_LT(deepest, 0.01 * 2 * r);     // overlap below 1 % of d, as on the pot's own walls
 }
 
-class MeshWallRecipe : public ::testing::Test {
-protected:
-    std::string base(const std::string& walls)
-    {
-        return R"(
+// One glass material in a 30 x 60 mm pot of 3 mm beads, with the given walls
+// and pour / settle tables.
+static std::string smallPotRecipe(const std::string& walls, const std::string& pourAndSettle)
+{
+    return R"(
+seed = 2
 [[materials]]
 name = "glass"
 youngs_modulus = 1e7
@@ -309,12 +311,12 @@ diameter = 0.03
 height = 0.06
 [particles]
 diameter = 0.003
-)" + walls + R"(
-[pour]
-mass_rate = 0.3
-target_count = 10
-)";
-    }
+)" + walls + pourAndSettle;
+}
+
+class MeshWallRecipe : public ::testing::Test {
+protected:
+    std::string base(const std::string& walls) { return smallPotRecipe(walls, "[pour]\nmass_rate = 0.3\ntarget_count = 10\n"); }
     void refused(const std::string& walls, const std::string& field, const std::string& phrase)
     {
         try {
@@ -343,4 +345,40 @@ TEST_F(MeshWallRecipe, FieldsAreValidated)
     refused("[[walls]]\nfile = \"" + plate + "\"\ncolour = 1\n", "walls[0].colour", "unknown field");
     // the plate lies in the pot in metres; read as mm-in-metres (x 1000) it does not
     refused("[[walls]]\nfile = \"" + plate + "\"\nscale = 1000\n", "walls[0].file", "no facet lies inside the pot");
+}
+
+// A checkpoint records its walls: continuing it after the STL file has been
+// edited (same recipe text, one vertex moved) is refused; with the same file
+// it continues on the trajectory of a run that never stopped.
+TEST(MeshWall, CheckpointIsNotContinuedAgainstAnEditedStlFile)
+{
+    const std::string stl = tempPath("checkpoint_floor.stl"), ckpt = tempPath("checkpoint_mesh.h5");
+    auto floor = square(0.02, 0.005);
+    writeStlAscii(stl, floor);
+    const std::string recipe = smallPotRecipe("[[walls]]\nfile = \"" + stl + "\"\n",
+                                              "[pour]\nzone_bottom = 0.03\nmass_rate = 0.3\nbatch_interval = 0.01\n"
+                                              "target_count = 60\n[settle]\nmin_time = 0.05\nmax_time = 0.05\n");
+    RecipePour whole(recipe.c_str());
+    ASSERT_TRUE(whole.pour->run());
+    RecipePour first(recipe.c_str());
+    first.pour->run(nullptr, {}, 0.5, 2500);
+    writeCheckpoint(ckpt, first.sys, first.pour->state(), RunMetadata{first.recipe.text});
+    {
+        RecipePour resumed(recipe.c_str());
+        readCheckpoint(ckpt, resumed.sys, resumed.pour->state(), resumed.recipe.text);
+        ASSERT_TRUE(resumed.pour->run());
+        EXPECT_EQ(trajectoryState(resumed.sys), trajectoryState(whole.sys));
+        // every bead rests on the STL floor at z = 5 mm, none below it
+        for (const Vec3& x : resumed.sys.p.x) EXPECT_GT(x.z(), 0.005 + 0.99 * 0.0015);
+    }
+    floor[0][0].z() += 1e-4; // the file is edited between the two runs
+    writeStlAscii(stl, floor);
+    RecipePour edited(recipe.c_str());
+    try {
+        readCheckpoint(ckpt, edited.sys, edited.pour->state(), edited.recipe.text);
+        ADD_FAILURE() << "a checkpoint was continued against an edited STL file";
+    } catch (const DemError& e) {
+        EXPECT_NE(std::string(e.what()).find("other walls"), std::string::npos) << e.what();
+    }
+    std::filesystem::remove(ckpt);
 }

@@ -5,6 +5,7 @@
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +15,14 @@
 
 namespace sinterbed::dem {
 namespace {
+
+// Every wall's signature, one per line, in the system's order.
+std::string wallSignatures(const DemSystem& sys)
+{
+    std::string s;
+    for (const auto& w : sys.walls) s += w->signature() + "\n";
+    return s;
+}
 
 std::vector<double> flat(const std::vector<Vec3>& v)
 {
@@ -190,8 +199,10 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         for (const auto& [k, v] : u) f.attr("/", k, v), cs.add(v);
         f.attr("/", "rng", rng.str());
         f.attr("/", "recipe", meta.recipeText);
+        f.attr("/", "walls", wallSignatures(sys));
         cs.add(rng.str());
         cs.add(meta.recipeText);
+        cs.add(wallSignatures(sys));
         f.attr("/", "schema", std::string(kCheckpointSchema));
         f.attr("/", "code_version", std::string(SINTERBED_DEM_VERSION));
         f.attr("/", "checksum", cs.h);
@@ -248,6 +259,13 @@ void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, co
         const std::string rng = f.attrString("/", "rng"), recipe = f.attrString("/", "recipe");
         cs.add(rng);
         cs.add(recipe);
+        // Checkpoints written before walls were recorded have no "walls": the recipe text alone decides there.
+        std::optional<std::string> walls;
+        try {
+            walls = f.attrString("/", "walls");
+        } catch (const DemError&) {
+        }
+        if (walls) cs.add(*walls);
         if (cs.h != f.attrUint("/", "checksum")) throw DemError("checksum mismatch: the file is corrupted");
         const std::size_t n = p.id.size();
         const std::size_t nw = sys.walls.size();
@@ -257,6 +275,8 @@ void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, co
             throw DemError("inconsistent array sizes");
         if (recipe != recipeText)
             throw DemError("it was written from a different recipe (restart with the recipe it was made from)");
+        if (walls && *walls != wallSignatures(sys))
+            throw DemError("it was written with other walls (an STL file of the recipe has changed since)");
         sys.prepare();
         if (nl.history.size() != nl.partner.size() * sys.stride_ || wh.size() != n * nw * sys.stride_)
             throw DemError("contact history does not match the recipe's contact laws");

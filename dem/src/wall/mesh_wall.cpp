@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 namespace sinterbed::dem {
@@ -145,6 +146,22 @@ double MeshWall::distance(const Vec3& p, Vec3& towardsWall) const
 }
 
 void MeshWall::bound(Vec3&, Vec3&) const {}
+
+std::string MeshWall::signature() const
+{
+    // FNV-1a over the vertices' bytes: any edit of the file (a moved vertex) changes it.
+    std::uint64_t h = 1469598103934665603ull;
+    for (const Triangle& t : facets_)
+        for (const Vec3& v : t)
+            for (int k = 0; k < 3; ++k) {
+                unsigned char b[sizeof(double)];
+                const double c = v[k];
+                std::memcpy(b, &c, sizeof c);
+                for (unsigned char x : b) h = (h ^ x) * 1099511628211ull;
+            }
+    return fmt::format("mesh material {} facets {} sides {} digest {:016x}", material(), facets_.size(),
+                       sides_ == Sides::Both ? "both" : "normal-side", h);
+}
 
 bool MeshWall::meetsBox(const Vec3& lo, const Vec3& hi) const
 {

@@ -1,5 +1,7 @@
 #include "sinterbed/dem/wall/wall.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 
 namespace sinterbed::dem {
@@ -13,6 +15,12 @@ double PlaneWall::distance(const Vec3& p, Vec3& towardsWall) const
 {
     towardsWall = -inward_;
     return (p - point_).dot(inward_);
+}
+
+std::string PlaneWall::signature() const
+{
+    return fmt::format("plane material {} point {:.17g} {:.17g} {:.17g} inward {:.17g} {:.17g} {:.17g}", material(),
+                       point_.x(), point_.y(), point_.z(), inward_.x(), inward_.y(), inward_.z());
 }
 
 void PlaneWall::bound(Vec3& lo, Vec3& hi) const
@@ -39,6 +47,11 @@ double CylinderWall::distance(const Vec3& p, Vec3& towardsWall) const
     if (rho > 0.0) towardsWall = Vec3(dx * inv, dy * inv, 0.0);
     else towardsWall = Vec3(1.0, 0.0, 0.0);
     return radius_ - rho;
+}
+
+std::string CylinderWall::signature() const
+{
+    return fmt::format("cylinder material {} axis {:.17g} {:.17g} radius {:.17g}", material(), cx_, cy_, radius_);
 }
 
 void CylinderWall::bound(Vec3& lo, Vec3& hi) const

@@ -40,6 +40,7 @@ public:
     std::string kind() const override { return "mesh"; }
     double distance(const Vec3& p, Vec3& towardsWall) const override;
     void bound(Vec3& lo, Vec3& hi) const override; ///< a mesh does not bound the domain
+    std::string signature() const override;           ///< facet count and a 64-bit digest of the vertices
     std::size_t facetCount() const { return facets_.size(); }
     const std::vector<Triangle>& facets() const { return facets_; }
     Sides sides() const { return sides_; }

@@ -21,6 +21,9 @@ public:
     /// Axis-aligned box that holds the particle side of this wall, where it is
     /// bounded; used to size the domain. Unbounded directions stay infinite.
     virtual void bound(Vec3& lo, Vec3& hi) const = 0;
+    /// Kind, material and geometry as text, stored in checkpoints so that a run is
+    /// not continued against other walls (an STL file edited between two runs).
+    virtual std::string signature() const = 0;
     std::uint16_t material() const { return material_; }
 
 private:
@@ -34,6 +37,7 @@ public:
     std::string kind() const override { return "plane"; }
     double distance(const Vec3& p, Vec3& towardsWall) const override;
     void bound(Vec3& lo, Vec3& hi) const override;
+    std::string signature() const override;
     const Vec3& point() const { return point_; }
     const Vec3& inward() const { return inward_; }
 
@@ -49,6 +53,7 @@ public:
     std::string kind() const override { return "cylinder"; }
     double distance(const Vec3& p, Vec3& towardsWall) const override;
     void bound(Vec3& lo, Vec3& hi) const override;
+    std::string signature() const override;
     double radius() const { return radius_; }
     double cx() const { return cx_; }
     double cy() const { return cy_; }
