@@ -1,5 +1,6 @@
 #include "sinterbed/dem/io/bed_file.hpp"
 
+#include "sinterbed/dem/io/checksum.hpp"
 #include "sinterbed/dem/io/hdf5_file.hpp"
 
 #include <fmt/core.h>
@@ -38,23 +39,6 @@ std::vector<Vec3> unflat(const std::vector<double>& d)
     for (std::size_t i = 0; i < out.size(); ++i) out[i] = Vec3(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
     return out;
 }
-
-// FNV-1a over raw bytes: detects corruption that HDF5 itself would not.
-struct Checksum {
-    std::uint64_t h = 1469598103934665603ull;
-    template <class T>
-    void add(const std::vector<T>& v)
-    {
-        const auto* b = reinterpret_cast<const unsigned char*>(v.data());
-        for (std::size_t k = 0; k < v.size() * sizeof(T); ++k) h = (h ^ b[k]) * 1099511628211ull;
-        const std::uint64_t n = v.size();
-        const auto* c = reinterpret_cast<const unsigned char*>(&n);
-        for (int k = 0; k < 8; ++k) h = (h ^ c[k]) * 1099511628211ull;
-    }
-    void add(const std::string& s) { add(std::vector<char>(s.begin(), s.end())); }
-    void add(double x) { add(std::vector<double>{x}); }
-    void add(std::uint64_t x) { add(std::vector<std::uint64_t>{x}); }
-};
 
 void writeParticles(H5File& f, const ParticleStore& p)
 {
@@ -198,11 +182,12 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         for (const auto& [k, v] : d) f.attr("/", k, v), cs.add(v);
         for (const auto& [k, v] : u) f.attr("/", k, v), cs.add(v);
         f.attr("/", "rng", rng.str());
+        const std::string walls = wallSignatures(sys);
         f.attr("/", "recipe", meta.recipeText);
-        f.attr("/", "walls", wallSignatures(sys));
+        f.attr("/", "walls", walls);
         cs.add(rng.str());
         cs.add(meta.recipeText);
-        cs.add(wallSignatures(sys));
+        cs.add(walls);
         f.attr("/", "schema", std::string(kCheckpointSchema));
         f.attr("/", "code_version", std::string(SINTERBED_DEM_VERSION));
         f.attr("/", "checksum", cs.h);

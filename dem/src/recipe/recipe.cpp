@@ -256,13 +256,14 @@ Recipe parseRecipe(const std::string& tomlText, const std::string& source)
                 throw RecipeError(fmt::format("{}.file = \"{}\": {}", path, e.file, err.what()));
             }
             // A file in mm read as metres (or the reverse) lies far outside the pot: say so.
-            const MeshWall probe(0, e.mesh->facets, e.sides);
-            if (!probe.meetsBox(Vec3(-R, -R, 0.0), Vec3(R, R, r.potHeight)))
+            if (!anyFacetMeetsBox(e.mesh->facets, Vec3(-R, -R, 0.0), Vec3(R, R, r.potHeight))) {
+                Vec3 lo, hi;
+                facetBox(e.mesh->facets, lo, hi);
                 throw RecipeError(fmt::format(
                     "{}.file = \"{}\": no facet lies inside the pot (x, y in [{:g}, {:g}] m, z in [0, {:g}] m); the "
                     "mesh spans [{:.4g}, {:.4g}, {:.4g}] to [{:.4g}, {:.4g}, {:.4g}] m at {}.scale = {:g} (1e-3 for a file in mm)",
-                    path, e.file, -R, R, r.potHeight, probe.boxLo().x(), probe.boxLo().y(), probe.boxLo().z(),
-                    probe.boxHi().x(), probe.boxHi().y(), probe.boxHi().z(), path, e.scale));
+                    path, e.file, -R, R, r.potHeight, lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), path, e.scale));
+            }
             r.meshWalls.push_back(std::move(e));
         }
     }

@@ -1,15 +1,18 @@
 #include "sinterbed/dem/wall/mesh_wall.hpp"
 
+#include "sinterbed/dem/io/checksum.hpp"
+
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/IO/STL.h>
+#include <CGAL/intersections.h>
 #include <CGAL/Simple_cartesian.h>
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstring>
 #include <fstream>
+#include <limits>
 
 namespace sinterbed::dem {
 
@@ -100,14 +103,13 @@ MeshWall::MeshWall(std::uint16_t material, std::vector<Triangle> facets, Sides s
     : Wall(material), facets_(std::move(facets)), sides_(sides), tree_(std::make_unique<Tree>())
 {
     if (facets_.empty()) throw DemError("mesh wall: no facets");
-    lo_ = hi_ = facets_[0][0];
     normals_.reserve(facets_.size());
     tree_->triangles.reserve(facets_.size());
+    // FNV-1a over the vertices' bytes: any edit of the file (a moved vertex) changes the signature.
+    static_assert(sizeof(Triangle) == 9 * sizeof(double), "a facet is nine contiguous doubles");
+    Checksum digest;
     for (const Triangle& t : facets_) {
-        for (const Vec3& v : t) {
-            lo_ = lo_.cwiseMin(v);
-            hi_ = hi_.cwiseMax(v);
-        }
+        digest.addBytes(t.data(), sizeof t);
         const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
         if (n.squaredNorm() == 0.0) throw DemError("mesh wall: a facet has zero area");
         normals_.push_back(n.normalized());
@@ -118,6 +120,8 @@ MeshWall::MeshWall(std::uint16_t material, std::vector<Triangle> facets, Sides s
     // tree, so the force pass's threads may share it.
     tree_->tree.build();
     tree_->tree.accelerate_distance_queries();
+    signature_ = fmt::format("mesh material {} facets {} sides {} digest {:016x}", material, facets_.size(),
+                             sides_ == Sides::Both ? "both" : "normal-side", digest.h);
 }
 
 MeshWall::~MeshWall() = default;
@@ -147,25 +151,23 @@ double MeshWall::distance(const Vec3& p, Vec3& towardsWall) const
 
 void MeshWall::bound(Vec3&, Vec3&) const {}
 
-std::string MeshWall::signature() const
+bool anyFacetMeetsBox(const std::vector<Triangle>& facets, const Vec3& lo, const Vec3& hi)
 {
-    // FNV-1a over the vertices' bytes: any edit of the file (a moved vertex) changes it.
-    std::uint64_t h = 1469598103934665603ull;
-    for (const Triangle& t : facets_)
-        for (const Vec3& v : t)
-            for (int k = 0; k < 3; ++k) {
-                unsigned char b[sizeof(double)];
-                const double c = v[k];
-                std::memcpy(b, &c, sizeof c);
-                for (unsigned char x : b) h = (h ^ x) * 1099511628211ull;
-            }
-    return fmt::format("mesh material {} facets {} sides {} digest {:016x}", material(), facets_.size(),
-                       sides_ == Sides::Both ? "both" : "normal-side", h);
+    const CGAL::Bbox_3 box(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
+    for (const Triangle& t : facets)
+        if (CGAL::do_intersect(CgalTriangle(toCgal(t[0]), toCgal(t[1]), toCgal(t[2])), box)) return true;
+    return false;
 }
 
-bool MeshWall::meetsBox(const Vec3& lo, const Vec3& hi) const
+void facetBox(const std::vector<Triangle>& facets, Vec3& lo, Vec3& hi)
 {
-    return tree_->tree.do_intersect(CGAL::Bbox_3(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()));
+    lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    for (const Triangle& t : facets)
+        for (const Vec3& v : t) {
+            lo = lo.cwiseMin(v);
+            hi = hi.cwiseMax(v);
+        }
 }
 
 } // namespace sinterbed::dem

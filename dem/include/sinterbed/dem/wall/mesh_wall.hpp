@@ -25,6 +25,11 @@ struct StlMesh {
 };
 StlMesh readStl(const std::string& path, double scale);
 
+/// Whether any facet meets the axis-aligned box [lo, hi] (one pass over the facets, no search tree).
+bool anyFacetMeetsBox(const std::vector<Triangle>& facets, const Vec3& lo, const Vec3& hi);
+/// Corners of the axis-aligned box around all facets (none: lo > hi).
+void facetBox(const std::vector<Triangle>& facets, Vec3& lo, Vec3& hi);
+
 /// Writes facets as an ASCII STL file (tests, and a copy of a wall beside the bed for viewing).
 void writeStlAscii(const std::string& path, const std::vector<Triangle>& facets, const std::string& name = "sinterbed");
 
@@ -40,22 +45,14 @@ public:
     std::string kind() const override { return "mesh"; }
     double distance(const Vec3& p, Vec3& towardsWall) const override;
     void bound(Vec3& lo, Vec3& hi) const override; ///< a mesh does not bound the domain
-    std::string signature() const override;           ///< facet count and a 64-bit digest of the vertices
-    std::size_t facetCount() const { return facets_.size(); }
-    const std::vector<Triangle>& facets() const { return facets_; }
-    Sides sides() const { return sides_; }
-    /// Corners of the axis-aligned box around all facets.
-    Vec3 boxLo() const { return lo_; }
-    Vec3 boxHi() const { return hi_; }
-    /// Whether any facet meets the axis-aligned box [lo, hi].
-    bool meetsBox(const Vec3& lo, const Vec3& hi) const;
+    std::string signature() const override { return signature_; } ///< facet count and a digest of the vertices
 
 private:
     struct Tree;
     std::vector<Triangle> facets_;
     std::vector<Vec3> normals_; ///< unit facet normals, (b - a) x (c - a) normalised
     Sides sides_;
-    Vec3 lo_, hi_;
+    std::string signature_; ///< computed once: the facets do not change
     std::unique_ptr<Tree> tree_;
 };
 
