@@ -3,7 +3,7 @@
 
 A small bed of 6 mm beads is poured with `sinterbed pack` (the LIGGGHTS peer
 protocol, shortened settle), then `sinterbed flow --bed-file` runs the
-coupled pot-grate case. Expectations are computed here, independently:
+coupled pot-grate case. Expectations are computed independently of the solver:
 Ergun's equation at the DEM bed's own overall porosity, the Eisfeld-Schnitzlein
 (2001) wall-corrected correlation beside it, conservation of the solid volume,
 the force balance between the drag on the particles and the pressure force.
@@ -16,6 +16,10 @@ import os
 import subprocess
 import sys
 
+# The correlations the validation suite reports (one implementation of each).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "validation"))
+from correlations import eisfeld_schnitzlein, ergun  # noqa: E402
+
 failures = []
 
 
@@ -23,19 +27,6 @@ def check(label, ok, detail):
     print(f"{'ok  ' if ok else 'FAIL'} {label}: {detail}")
     if not ok:
         failures.append(label)
-
-
-def ergun(us, eps, d, mu, rho):
-    return 150 * mu * (1 - eps) ** 2 * us / (eps ** 3 * d * d) + 1.75 * rho * (1 - eps) * us * us / (eps ** 3 * d)
-
-
-def eisfeld_schnitzlein(us, eps, d, D, mu, rho):
-    """Eisfeld & Schnitzlein (2001), spheres: K1 = 154, k1 = 1.15, k2 = 0.87."""
-    re = rho * us * d / mu
-    aw = 1 + 2 / (3 * (D / d) * (1 - eps))
-    bw = (1.15 * (d / D) ** 2 + 0.87) ** 2
-    psi = 154 * aw ** 2 * (1 - eps) ** 2 / (re * eps ** 3) + aw * (1 - eps) / (bw * eps ** 3)
-    return psi * rho * us * us / d
 
 
 class Env:

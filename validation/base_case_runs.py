@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""Recipes and runs of the base-case sinter mixture (`sinterbed run`), cached per geometry,
+and their statistics over seeds."""
+import json
+import os
+
+import calibrate
+from published import PUB
+from runner import mean_sd
+
+
+def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None, law=None):
+    lines_ = ["[granulation]", 'blend = "base_case"', 'material = "base_case_sinter"', f"cut_mm = {cut}", f"seed = {seed}",
+              "[pot]", f"diameter_mm = {D * 1e3:g}", f"bed_height_mm = {H * 1e3:g}", "[dem]"]
+    if law is not None:
+        lines_.append(f'normal_law = "{law}"')
+    if E is not None:
+        lines_.append(f"young_modulus_pa = {E:g}")
+    if ff is not None:
+        lines_.append(f"force_fraction = {ff:g}")
+    lines_ += ["[flow]", 'drive = "velocity"', f"velocity_m_s = {PUB['base_case']['velocity_m_s']}"]
+    path = os.path.join(R.a.out, "recipes", name + ".toml")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w") as f:
+        f.write("\n".join(lines_) + "\n")
+    return path
+
+
+def run_base_case(R, name, **kw):
+    name = f"D{kw['D'] * 1e3:g}_H{kw['H'] * 1e3:g}_{name}"  # cached per geometry
+    out = os.path.join(R.a.out, "runs", name)
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    if not os.path.exists(os.path.join(out, "summary.json")):
+        R.run(["run", base_case_recipe(R, name, **kw), "-o", out, "--threads", R.a.threads], out + ".log")
+    return json.load(open(os.path.join(out, "summary.json")))
+
+
+def run_stats(runs):
+    """Granule count, porosity and pressure drop (scaled to the fill height) over seeds: (mean, sd) each."""
+    per_seed = [calibrate.dp_at_fill_height(r) for r in runs]
+    return dict(n=mean_sd([r["bed"]["particles"] for r in runs]), eps=mean_sd([r["bed"]["porosity_overall"] for r in runs]),
+                dp=mean_sd(per_seed), per_seed=per_seed)

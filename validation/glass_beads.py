@@ -1,0 +1,153 @@
+#!/usr/bin/python3
+"""The glass-bead part of the suite: the 3 mm, 6 mm and mixture beds against measurement, the
+published model, Ergun and Eisfeld-Schnitzlein, the evidence about the published velocities,
+and the 60 mm flask bulk densities."""
+import bead_recipe
+from correlations import air, eisfeld_schnitzlein, ergun
+from plots import plot_glass, plot_profiles
+from published import GLASS_RHO, PUB, SET_POINT
+from report import check, say, wanted
+from runner import mean_sd
+
+
+def velocity_readings():
+    """Ergun at the porosities implied by the measured flask densities, for the 3/6 mm beds at
+    both readings of the published velocities: as printed (3 mm 2.01, 6 mm 1.41 m/s) and swapped."""
+    mu, rho = air()
+    out = {}
+    for bed, d, bulk in (("3mm", 3.00e-3, 1540), ("6mm", 5.94e-3, 1510)):
+        eps = 1 - bulk / GLASS_RHO
+        for reading, v in (("as printed", {"3mm": 2.01, "6mm": 1.41}[bed]), ("swapped", {"3mm": 1.41, "6mm": 2.01}[bed])):
+            out[(bed, reading)] = (v, eps, ergun(v, eps, d, mu, rho) * PUB["bed_height_m"])
+    return out
+
+
+def glass_beads(R, a):
+    full = a.full
+    D = 0.140 if full else 0.070
+    H = PUB["bed_height_m"] if full else 0.150
+    seeds = a.seeds or (3 if full else 1)
+    mu, rho = air()
+    say("## Glass beads")
+    say()
+    say(f"Pot {D * 1e3:g} mm (the published D/d = 47 and 24 give 141 and 143 mm; 140 mm taken), bed "
+        f"{H * 1e3:g} mm{'' if full else ' (reduced CI geometry; the published beds are 535 mm in a 140 mm pot)'}, "
+        f"{seeds} seed(s) per bed. Glass 2500 kg/m3, E = 1e7 Pa; friction and restitution as published "
+        "(mixtures: mass-weighted).")
+    say()
+    say("### The published velocities")
+    say()
+    say("Every measured value in the published table is the 1000 mm H2O set point over the 535 mm bed. "
+        "Ergun at the porosities the measured flask densities imply (3 mm: 0.384, 6 mm: 0.396):")
+    say()
+    say("| bed | reading | velocity (m/s) | Ergun dP (Pa) | / 9806 Pa |")
+    say("|---|---|---|---|---|")
+    readings = velocity_readings()
+    for (bed, reading), (v, eps, dp) in readings.items():
+        say(f"| {bed} | {reading} | {v:.2f} | {dp:,.0f} | {dp / SET_POINT:.2f} |")
+    say()
+    say("As printed, the 3 mm bed would need twice and the 6 mm bed 0.4 times the set point: the table is not "
+        "self-consistent as printed; with the two velocities swapped they land at 0.98 and 0.81 of it. "
+        "The mixtures' velocities (1.30-1.44 m/s) lie between, as either reading allows. The suite runs every bed at "
+        "both readings and compares with the measured value only where a reading is self-consistent (Ergun within "
+        "25 % of the set point).")
+    say()
+    beds = [b for b in PUB["glass_beads"]["beds"] if wanted(b["bed"])]
+    results = []
+    for b in beds:
+        x3 = b["mass_fraction_3mm"]
+        v_pub = b["velocity_m_s"]
+        v_alt = {"3mm": 1.41, "6mm": 2.01}.get(b["bed"], v_pub)
+        rows = []
+        for seed in range(1, seeds + 1):
+            name = f"glass_{b['bed'].replace('/', '_')}_D{D * 1e3:g}_H{H * 1e3:g}_s{seed}"
+            h5, bed = R.pack(name, bead_recipe.recipe(x3, D, H, 1000 + seed))
+            cells = max(bed["d32_m"] * 1.5, D / 12)
+            s_pub = R.flow(name + "_v", h5, D, "--velocity", v_pub, "--cell-size-mm", round(cells * 1e3, 2))
+            s_alt = s_pub if v_alt == v_pub else R.flow(name + "_valt", h5, D, "--velocity", v_alt,
+                                                        "--cell-size-mm", round(cells * 1e3, 2))
+            s_set = R.flow(name + "_set", h5, D, "--drive", "suction", "--cell-size-mm", round(cells * 1e3, 2))
+            rows.append(dict(seed=seed, bed=bed, h5=h5, pub=s_pub, alt=s_alt, set=s_set))
+        results.append(dict(spec=b, v_alt=v_alt, rows=rows))
+
+    say("### Beds (mean +- sd over seeds)")
+    say()
+    say("| bed | particles | porosity | U (m/s) | dP sinterbed (Pa) | Ergun at sim. eps | dev | Eisfeld-Schnitzlein | dev "
+        "| measured | dev | published DEM-CFD | flow at set point (m3/min) | JPU |")
+    say("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    scale = PUB["bed_height_m"]
+    summary = []
+    for res in results:
+        b = res["spec"]
+        eps_m, eps_sd = mean_sd([r["bed"]["porosity"] for r in res["rows"]])
+        n_m, _ = mean_sd([r["bed"]["particles"] for r in res["rows"]])
+        d32 = res["rows"][0]["bed"]["d32_m"]
+        for key, v in (("pub", b["velocity_m_s"]), ("alt", res["v_alt"])):
+            if key == "alt" and res["v_alt"] == b["velocity_m_s"]:
+                continue
+            dps = [r[key]["dp_bed_Pa"] / r[key]["bed_height_m"] for r in res["rows"]]  # Pa/m
+            g_m, g_sd = mean_sd(dps)
+            e = ergun(v, eps_m, d32, mu, rho)
+            es = eisfeld_schnitzlein(v, eps_m, d32, D, mu, rho)
+            dp_m, dp_sd = g_m * scale, g_sd * scale  # over the published 535 mm bed
+            consistent = abs(ergun(v, 1 - (1540 if b['mass_fraction_3mm'] >= 0.5 else 1510) / GLASS_RHO, d32, mu, rho)
+                             * scale / SET_POINT - 1) < 0.25
+            meas = f"{b['measured_Pa']}" if consistent else f"({b['measured_Pa']})"
+            dev_meas = f"{100 * (dp_m / b['measured_Pa'] - 1):+.1f} %" if consistent else "n/a (reading not self-consistent)"
+            flow_m, _ = mean_sd([r["set"]["flow_m3_per_min"] for r in res["rows"]])
+            jpu_m, jpu_sd = mean_sd([r["set"]["jpu"] for r in res["rows"]])
+            say(f"| {b['bed']} | {n_m:,.0f} | {eps_m:.4f} +- {eps_sd:.4f} | {v:.2f}{'' if key == 'pub' else ' (swapped)'} "
+                f"| {dp_m:,.0f} +- {dp_sd:,.0f} | {e * scale:,.0f} | {100 * (g_m / e - 1):+.1f} % | {es * scale:,.0f} "
+                f"| {100 * (g_m / es - 1):+.1f} % | {meas} | {dev_meas} | {b['model_Pa'] if key == 'pub' else ''} "
+                f"| {flow_m:.3f} | {jpu_m:.1f} +- {jpu_sd:.1f} |")
+            summary.append(dict(bed=b["bed"], reading=key, velocity=v, eps=eps_m, eps_sd=eps_sd, grad=g_m, grad_sd=g_sd,
+                                ergun=e, es=es, d32=d32, x3=b["mass_fraction_3mm"], consistent=consistent,
+                                measured=b["measured_Pa"], model=b["model_Pa"], jpu=jpu_m))
+    say()
+    say(f"Pressure drops are the simulated gradient times the published 535 mm bed height"
+        f"{'' if full else ' (the reduced beds are shorter)'}. Eisfeld-Schnitzlein sits below Ergun at these particle "
+        "Reynolds numbers (Re_p 200-800) because its inertial coefficient (1/B_w^2 = 1/0.87^2 with the wall term) "
+        "replaces Ergun's 1.75 by about 1.3 and its wall factor A_w lowers the resistance near the wall; the "
+        "Gidaspow drag of the solver is Ergun's equation in its dense branch, so sinterbed follows Ergun.")
+    say()
+    for s in summary:
+        check(f"{s['bed']} at {s['velocity']:.2f} m/s: within 5 % of Ergun at the simulated porosity",
+              abs(s["grad"] / s["ergun"] - 1) < 0.05, f"{100 * (s['grad'] / s['ergun'] - 1):+.2f} %")
+    # ordering at one common velocity: the finer the bed (larger 3 mm share), the higher the drop
+    common = [s for s in summary if s["reading"] == "pub"]
+    at = 1.41
+    by_x = sorted(common, key=lambda s: s["x3"])
+    scaled = [(s["x3"], s["grad"] * ergun(at, s["eps"], s["d32"], mu, rho) / s["ergun"]) for s in by_x]
+    if len(by_x) == len(PUB["glass_beads"]["beds"]):
+        check("bead beds ordered: the pressure gradient at 1.41 m/s rises with the 3 mm share",
+              all(b2 > b1 for (_, b1), (_, b2) in zip(scaled, scaled[1:])),
+              ", ".join(f"{100 * x:g} % 3 mm: {g:,.0f} Pa/m" for x, g in scaled))
+    for s in summary:
+        if s["consistent"] and full:
+            check(f"{s['bed']} at {s['velocity']:.2f} m/s: within 10 % of the measured set point",
+                  abs(s["grad"] * scale / s["measured"] - 1) < 0.10, f"{100 * (s['grad'] * scale / s['measured'] - 1):+.1f} %")
+    if summary:
+        plot_glass(summary, results, D, mu, rho, scale)
+        plot_profiles(results)
+    if wanted("flask"):
+        flask(R, a)
+    return summary
+
+
+def flask(R, a):
+    say()
+    say("### Flask bulk density (60 mm flask)")
+    say()
+    say("| beads | particles | porosity | bulk density (kg/m3) | measured | dev |")
+    say("|---|---|---|---|---|---|")
+    H = 0.150 if a.full else 0.060
+    for bed, x3, meas in (("3mm", 1.0, 1540), ("6mm", 0.0, 1510)):
+        _, b = R.pack(f"flask_{bed}_H{H * 1e3:g}", bead_recipe.recipe(x3, 0.060, H, 77))
+        bulk = (1 - b["porosity"]) * GLASS_RHO
+        say(f"| {bed} | {b['particles']:,} | {b['porosity']:.4f} | {bulk:.0f} | {meas} | {100 * (bulk / meas - 1):+.1f} % |")
+        if a.full:
+            check(f"flask {bed}: within 2 % of the measured bulk density", abs(bulk / meas - 1) < 0.02,
+                  f"{100 * (bulk / meas - 1):+.1f} %")
+    say()
+    say("Bulk density = (1 - overall porosity) x 2500 kg/m3 (glass density assumed, the published one is garbled)."
+        + ("" if a.full else " Reduced: 60 mm tall beds (their loose top and bottom layers weigh more)."))
