@@ -18,3 +18,28 @@ def eisfeld_schnitzlein(us, eps, d, D, mu, rho):
 def air(T=293.15, p=101325.0):
     mu = 1.716e-5 * (T / 273.15) ** 1.5 * (273.15 + 110.4) / (T + 110.4)  # Sutherland
     return mu, p / (287.05 * T)
+
+
+# Mean porosity of monodisperse spheres in a cylinder against x = d/D, for the whole bed
+# (wall region included, the packer's overall porosity). Coefficients as benchmarks/dem/
+# packing_analysis.py quotes them; numpy so that a curve is one call.
+def zou_yu_loose(x):
+    """Zou & Yu (1995), loose (poured) random packing."""
+    import numpy as np
+    return 0.400 + 0.010 * (np.exp(10.686 * x) - 1.0)
+
+
+def zou_yu_dense(x):
+    """Zou & Yu (1995), dense (vibrated) packing."""
+    import numpy as np
+    return 0.372 + 0.002 * (np.exp(15.306 * x) - 1.0)
+
+
+def dixon(x):
+    """Dixon (1988), spheres, x <= 0.5."""
+    return 0.4 + 0.05 * x + 0.412 * x * x
+
+
+def benyahia(x):
+    """Benyahia & O'Neill (2005), 1.5 <= D/d <= 50."""
+    return 0.390 + 1.740 / (1.0 / x + 1.140) ** 2

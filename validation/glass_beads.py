@@ -3,7 +3,7 @@
 published model, Ergun and Eisfeld-Schnitzlein, the evidence about the published velocities,
 and the 60 mm flask bulk densities."""
 import bead_recipe
-from correlations import air, eisfeld_schnitzlein, ergun
+from correlations import air, dixon, eisfeld_schnitzlein, ergun, zou_yu_dense, zou_yu_loose
 from plots import plot_glass, plot_profiles
 from published import GLASS_RHO, PUB, SET_POINT
 from report import check, say, wanted
@@ -138,16 +138,34 @@ def flask(R, a):
     say()
     say("### Flask bulk density (60 mm flask)")
     say()
-    say("| beads | particles | porosity | bulk density (kg/m3) | measured | dev |")
-    say("|---|---|---|---|---|---|")
-    H = 0.150 if a.full else 0.060
+    say("| beads | particles | D/d | porosity | bulk density (kg/m3) | measured | dev | porosity the measurement implies "
+        "| Zou-Yu loose (poured) | Zou-Yu dense (vibrated) | Dixon |")
+    say("|---|---|---|---|---|---|---|---|---|---|---|")
+    H, D = (0.150 if a.full else 0.060), 0.060
+    below_loose, below_dixon, devs = [], [], []
     for bed, x3, meas in (("3mm", 1.0, 1540), ("6mm", 0.0, 1510)):
-        _, b = R.pack(f"flask_{bed}_H{H * 1e3:g}", bead_recipe.recipe(x3, 0.060, H, 77))
+        _, b = R.pack(f"flask_{bed}_H{H * 1e3:g}", bead_recipe.recipe(x3, D, H, 77))
         bulk = (1 - b["porosity"]) * GLASS_RHO
-        say(f"| {bed} | {b['particles']:,} | {b['porosity']:.4f} | {bulk:.0f} | {meas} | {100 * (bulk / meas - 1):+.1f} % |")
-        if a.full:
-            check(f"flask {bed}: within 2 % of the measured bulk density", abs(bulk / meas - 1) < 0.02,
-                  f"{100 * (bulk / meas - 1):+.1f} %")
+        x = bead_recipe.BEADS[bed]["d"] / D
+        below_loose.append(zou_yu_loose(x) - (1 - meas / GLASS_RHO))
+        below_dixon.append(dixon(x) - (1 - meas / GLASS_RHO))
+        say(f"| {bed} | {b['particles']:,} | {1 / x:.1f} | {b['porosity']:.4f} | {bulk:.0f} | {meas} "
+            f"| {100 * (bulk / meas - 1):+.1f} % | {1 - meas / GLASS_RHO:.3f} | {zou_yu_loose(x):.3f} "
+            f"| {zou_yu_dense(x):.3f} | {dixon(x):.3f} |")
+        devs.append((bed, bulk / meas - 1))
     say()
     say("Bulk density = (1 - overall porosity) x 2500 kg/m3 (glass density assumed, the published one is garbled)."
         + ("" if a.full else " Reduced: 60 mm tall beds (their loose top and bottom layers weigh more)."))
+    say()
+    def span(v):
+        lo, hi = f"{min(v):.3f}", f"{max(v):.3f}"
+        return lo if lo == hi else f"{lo}-{hi}"
+    say("At 2500 kg/m3 the measured densities imply porosities between Zou & Yu's loose (poured) and dense "
+        f"(vibrated) packings at the flask's D/d, {span(below_loose)} below the loose one and {span(below_dixon)} "
+        "below Dixon's: the flask was filled denser than a loose pour (its filling is not published). The packer's pour follows the "
+        "loose-packing correlations (dem/README.md, packing study), so its flask beds come out that much lighter; "
+        "2 % of the density is 0.012 in porosity.")
+    if a.full:
+        say()
+        for bed, dev in devs:
+            check(f"flask {bed}: within 2 % of the measured bulk density", abs(dev) < 0.02, f"{100 * dev:+.1f} %")

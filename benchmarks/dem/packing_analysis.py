@@ -40,26 +40,12 @@ import numpy as np
 PEER = os.environ.get("PEER", "/work/shared/peers/liggghts")
 sys.path.insert(0, PEER)
 import porosity as P  # noqa: E402  (the peer's definitions and exact volumes)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "validation"))
+from correlations import benyahia, dixon, zou_yu_dense, zou_yu_loose  # noqa: E402  (the suite's)
 
 RHO_GLASS = 2500.0
 MEASURED_BULK = {"flask_d3": (1540.0, "3 mm beads, 60 mm flask"), "flask_d594": (1510.0, "5.94 mm beads, 60 mm flask"),
                  "Dd20_mu039": (1540.0, "3 mm beads, 60 mm, bed only 25 d high")}
-
-
-def zou_yu_loose(x):
-    return 0.400 + 0.010 * (np.exp(10.686 * x) - 1.0)
-
-
-def zou_yu_dense(x):
-    return 0.372 + 0.002 * (np.exp(15.306 * x) - 1.0)
-
-
-def dixon(x):
-    return 0.4 + 0.05 * x + 0.412 * x * x
-
-
-def benyahia(x):
-    return 0.390 + 1.740 / (1.0 / x + 1.140) ** 2
 
 
 def analyse(xyzr, D):
