@@ -60,7 +60,8 @@ def plot_glass(summary, results, D, mu, rho, scale):
     for s in summary:
         ax.plot(s["measured"], s["grad"] * scale, "o" if s["consistent"] else "x",
                 label=f"{s['bed']} {s['velocity']}" + ("" if s["consistent"] else " (reading not self-consistent)"))
-    ax.plot(summary[0]["measured"], summary[0]["model"], "k^", label="published model, 3 mm")
+    pub = [s for s in summary if s["reading"] == "pub"]  # the published model's value, one per bed
+    ax.plot([s["measured"] for s in pub], [s["model"] for s in pub], "k^", label="published DEM-CFD model")
     m = SET_POINT
     ax.axhline(m, color="k", lw=0.8)
     ax.axhspan(0.9 * m, 1.1 * m, color="grey", alpha=0.2, label="+-10 % of measured")
