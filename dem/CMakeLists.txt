@@ -2,6 +2,9 @@
 add_library(sinterbed_dem
   src/particles.cpp
   src/system.cpp
+  src/system_neighbors.cpp
+  src/system_forces.cpp
+  src/system_fused_hertz.cpp
   src/embedding.cpp
   src/size_sampler.cpp
   src/time_step.cpp

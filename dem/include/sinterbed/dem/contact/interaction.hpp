@@ -20,7 +20,8 @@ struct LawChoice {
 struct InteractionSpec {
     PairKind kind = PairKind::ParticleParticle;
     PairProperties props;
-    LawChoice normal{"hertz", {}}, tangential{"history", {}}, rolling{"none", {}}, adhesion{"none", {}};
+    LawChoice normal{"hertz", LawParams()}, tangential{"history", LawParams()}, rolling{"none", LawParams()},
+        adhesion{"none", LawParams()};
 };
 
 class Interaction {

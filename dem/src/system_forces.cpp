@@ -1,0 +1,153 @@
+// DemSystem's force pass: body forces, then the contacts block by block on
+// the threads (the generic path: shape layer -> ContactBatch -> laws ->
+// Newton's third law), then the liquid-bridge events in a fixed order.
+#include "sinterbed/dem/system.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinterbed::dem {
+namespace {
+constexpr std::uint32_t kChunk = 32; // particles per force-pass work item
+} // namespace
+
+void DemSystem::computeForces()
+{
+    prepare();
+    if (needRebuild_) rebuildNeighbors();
+    const std::size_t n = p.size();
+    const int nt = omp_get_max_threads();
+    if (static_cast<int>(batches_.size()) < nt) batches_.resize(nt);
+    if (static_cast<int>(events_.size()) < nt) events_.resize(nt);
+    const LawContext ctx{dt};
+    double maxRatio = 0.0;
+    const Vec3 g = gravity;
+    const bool par = n >= parallelMin;
+#pragma omp parallel for schedule(static) if (par)
+    for (std::size_t i = 0; i < n; ++i) {
+        p.f[i] = p.mass[i] * g;
+        p.t[i].setZero();
+    }
+    if (p.fExt.size() == n) {
+#pragma omp parallel for schedule(static) if (par)
+        for (std::size_t i = 0; i < n; ++i) p.f[i] += p.fExt[i];
+    }
+    const std::size_t nBlocks = nl.blockStart.empty() ? 0 : nl.blockStart.size() - 1;
+    const bool fused = fusedKernel && hertzHistoryAll_;
+
+#pragma omp parallel num_threads(nt) reduction(max : maxRatio) if (par)
+    {
+        const int tid = omp_get_thread_num();
+        ContactBatch& b = batches_[tid];
+        events_[tid].clear();
+        b.events = &events_[tid];
+        b.liquid = p.liquid.data();
+        b.maxOverlapRatio = 0.0;
+        // Even blocks, then odd blocks: a block writes only to itself and the
+        // next one, so blocks of one parity never touch the same particle.
+        for (std::size_t parity = 0; parity < 2; ++parity) {
+#pragma omp for schedule(dynamic, 1)
+            for (std::size_t blk = parity; blk < nBlocks; blk += 2) {
+                if (fused)
+                    forceChunkHertzHistory(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
+                else
+                    for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
+                        forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);
+            }
+        }
+        maxRatio = std::max(maxRatio, b.maxOverlapRatio);
+    }
+    lastMaxOverlapRatio_ = maxRatio;
+    processBridgeEvents();
+    forcesValid_ = true;
+}
+
+void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, const LawContext& ctx)
+{
+    const std::size_t nw = walls.size();
+    DetectionTables tables;
+    tables.reachOfInteraction = reachOfInteraction_.data();
+    tables.walls = &walls;
+    tables.wallInteraction = &wallInteraction_;
+    tables.wallHistory = wallHistory.data();
+    tables.stride = stride_;
+    tables.wallActive = wallActive.data();
+    tables.wallNear = wallNear_.data();
+    b.clear();
+    b.reserve(nl.offset[i1] - nl.offset[i0] + (i1 - i0) * nw);
+    shape->detectPairs(p, nl, tables, i0, i1, b);
+    const std::size_t nPairs = b.count;
+    shape->detectWalls(p, tables, i0, i1, b);
+    const std::size_t nc = b.count;
+    // Kinematics at the contact point.
+    for (std::size_t c = 0; c < nc; ++c) {
+        const std::uint32_t i = b.i[c];
+        Vec3 vrel = p.v[i] + p.w[i].cross(b.ci[c]);
+        Vec3 wr = p.w[i];
+        double rmin = b.ri[c];
+        if (c < nPairs) {
+            const std::uint32_t j = static_cast<std::uint32_t>(b.j[c]);
+            vrel -= p.v[j] + p.w[j].cross(b.cj[c]);
+            wr -= p.w[j];
+            rmin = std::min(rmin, b.rj[c]);
+        }
+        const double vn = vrel.dot(b.n[c]);
+        b.vn[c] = vn;
+        b.vt[c] = vrel - vn * b.n[c];
+        b.wr[c] = wr;
+        b.fadh[c] = 0.0;
+        b.maxOverlapRatio = std::max(b.maxOverlapRatio, b.delta[c] / rmin);
+    }
+    // Laws, one run of equal interaction at a time.
+    for (std::size_t s = 0; s < nc;) {
+        std::size_t e = s + 1;
+        while (e < nc && b.inter[e] == b.inter[s] && (e < nPairs) == (s < nPairs)) ++e;
+        interactions[b.inter[s]].apply(b, s, e, ctx);
+        s = e;
+    }
+    // Newton's third law: both partners at once.
+    for (std::size_t c = 0; c < nc; ++c) {
+        const std::uint32_t i = b.i[c];
+        const Vec3 F = (b.fadh[c] - b.fn[c]) * b.n[c] + b.ft[c];
+        p.f[i] += F;
+        p.t[i] += b.ci[c].cross(F) + b.mr[c];
+        if (c < nPairs) {
+            const std::uint32_t j = static_cast<std::uint32_t>(b.j[c]);
+            p.f[j] -= F;
+            p.t[j] -= b.cj[c].cross(F) + b.mr[c];
+            nl.active[b.slot[c]] = 1;
+        } else {
+            wallActive[b.slot[c]] = 1;
+        }
+    }
+}
+
+void DemSystem::processBridgeEvents()
+{
+    std::vector<BridgeEvent> all;
+    for (auto& e : events_) all.insert(all.end(), e.begin(), e.end());
+    if (all.empty()) return;
+    std::sort(all.begin(), all.end(), [](const BridgeEvent& a, const BridgeEvent& b) { return a.slot < b.slot; });
+    for (const BridgeEvent& e : all) {
+        double& V = *e.history;
+        if (e.rupture) {
+            p.liquid[e.i] += 0.5 * V;
+            p.liquid[e.j] += 0.5 * V;
+            V = 0.0;
+        } else {
+            double vi = e.fraction * p.liquid[e.i], vj = e.fraction * p.liquid[e.j];
+            const double tot = vi + vj;
+            if (tot > e.vmax) {
+                vi *= e.vmax / tot;
+                vj *= e.vmax / tot;
+            }
+            p.liquid[e.i] -= vi;
+            p.liquid[e.j] -= vj;
+            V = vi + vj;
+        }
+    }
+}
+
+} // namespace sinterbed::dem

@@ -1,0 +1,147 @@
+// DemSystem's fused force loop for the common hertz + history interaction
+// (see dem/README.md "Fused force loop"), with the devirtualised plane and
+// cylinder wall distance it uses.
+#include "sinterbed/dem/system.hpp"
+#include "sinterbed/dem/contact/hertz_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sinterbed::dem {
+
+inline double DemSystem::wallDistance(std::size_t w, const Vec3& x, Vec3& n) const
+{
+    // The same arithmetic as PlaneWall::distance and CylinderWall::distance.
+    const WallGeom& g = wallGeom_[w];
+    if (g.kind == 0) {
+        n = g.towards;
+        return (x - g.point).dot(g.inward);
+    }
+    if (g.kind == 1) {
+        const double dx = x.x() - g.cx, dy = x.y() - g.cy;
+        const double rho = std::sqrt(dx * dx + dy * dy);
+        const double inv = 1.0 / rho;
+        if (rho > 0.0) n = Vec3(dx * inv, dy * inv, 0.0);
+        else n = Vec3(1.0, 0.0, 0.0);
+        return g.radius - rho;
+    }
+    return walls[w]->distance(x, n);
+}
+
+// Fused force loop for hertz + history: per row i, its pair contacts then its
+// wall contacts, each one detected, evaluated and applied to both partners at
+// once. Every particle receives the same contributions in the same order as
+// in forceChunk (rows before i as partner j, then its own row, then its
+// walls), and every contact's arithmetic is that of the laws, so the result
+// is bit-identical to the generic path. i's force and torque stay in
+// registers during its row (no later row of the block touches them).
+void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
+{
+    const Vec3* x = p.x.data();
+    const Vec3* v = p.v.data();
+    const Vec3* w = p.w.data();
+    Vec3* f = p.f.data();
+    Vec3* tq = p.t.data();
+    const double* rad = p.radius.data();
+    const double* mass = p.mass.data();
+    const std::uint16_t* mat = p.material.data();
+    const std::uint32_t* offset = nl.offset.data();
+    const std::uint32_t* partner = nl.partner.data();
+    const std::uint16_t* inter = nl.inter.data();
+    std::uint8_t* active = nl.active.data();
+    double* hist = nl.history.data();
+    double* wHist = wallHistory.data();
+    std::uint8_t* wActive = wallActive.data();
+    const std::uint8_t* wNear = wallNear_.data();
+    const HertzHistoryCoefficients* co = hhCoeffs_.data();
+    const std::size_t stride = static_cast<std::size_t>(stride_);
+    const std::size_t nw = walls.size();
+    const double h = dt;
+    const Vec3 zero = Vec3::Zero();
+    double mr = maxRatio;
+    static thread_local std::vector<std::uint32_t> touching;
+    for (std::uint32_t i = i0; i < i1; ++i) {
+        const Vec3 xi = x[i], vi = v[i], wi = w[i];
+        const double ri = rad[i], mi = mass[i];
+        Vec3 fi = f[i], ti = tq[i];
+        // Pass 1, branch-free: which slots of the row touch (the test is
+        // unpredictable, so it selects instead of branching); retire the
+        // contacts that ended (rare, hence a predictable branch).
+        const std::uint32_t s0 = offset[i], s1 = offset[i + 1];
+        if (touching.size() < s1 - s0) touching.resize(s1 - s0);
+        std::uint32_t* tch = touching.data();
+        std::uint32_t nt = 0;
+        for (std::uint32_t s = s0; s < s1; ++s) {
+            const std::uint32_t j = partner[s];
+            const Vec3 d = x[j] - xi;
+            const double rsum = rad[j] + ri; // reach is 0 for these laws
+            const bool touch = d.squaredNorm() < rsum * rsum;
+            tch[nt] = s;
+            nt += touch;
+            if (!touch & (active[s] != 0)) {
+                active[s] = 0;
+                std::fill_n(hist + s * stride, stride, 0.0);
+            }
+        }
+        // Pass 2: the touching pairs, in slot order.
+        for (std::uint32_t k = 0; k < nt; ++k) {
+            const std::uint32_t s = tch[k];
+            const std::uint32_t j = partner[s];
+            const Vec3 d = x[j] - xi;
+            const double dist2 = d.squaredNorm();
+            const double rj = rad[j];
+            const double rsum = rj + ri;
+            const double dist = std::sqrt(dist2);
+            const Vec3 n = d * (1.0 / dist);
+            const double delta = rsum - dist;
+            const Vec3 ci = (ri - 0.5 * delta) * n;
+            const Vec3 cj = -(rj - 0.5 * delta) * n;
+            const double mj = mass[j];
+            const double rEff = ri * rj / (ri + rj);
+            const double mEff = mi * mj / (mi + mj);
+            Vec3 vrel = vi + wi.cross(ci);
+            vrel -= v[j] + w[j].cross(cj);
+            const double vn = vrel.dot(n);
+            const Vec3 vt = vrel - vn * n;
+            // overlap ratio for the blow-up check; the division only when it may be a new maximum
+            const double rmin = std::min(ri, rj);
+            if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
+            const Vec3 F = hertzHistoryForce(co[inter[s]], delta, rEff, mEff, vn, vt, n, hist + s * stride, h);
+            fi += F;
+            ti += ci.cross(F) + zero;
+            f[j] -= F;
+            tq[j] -= cj.cross(F) + zero;
+            active[s] = 1;
+        }
+        for (std::size_t k = 0; k < nw; ++k) {
+            const std::size_t ws = static_cast<std::size_t>(i) * nw + k;
+            if (!wNear[ws]) continue;
+            Vec3 n;
+            const double dist = wallDistance(k, xi, n);
+            const double delta = ri - dist;
+            double* hs = wHist + ws * stride;
+            if (delta <= 0.0) { // reach is 0 for these laws
+                if (wActive[ws]) {
+                    wActive[ws] = 0;
+                    std::fill_n(hs, stride, 0.0);
+                }
+                continue;
+            }
+            const Vec3 ci = (ri - 0.5 * delta) * n;
+            const Vec3 vrel = vi + wi.cross(ci);
+            const double vn = vrel.dot(n);
+            const Vec3 vt = vrel - vn * n;
+            if (delta > mr * ri) mr = std::max(mr, delta / ri);
+            const Vec3 F = hertzHistoryForce(co[wallInteraction_[k][mat[i]]], delta, ri, mi, vn, vt, n, hs, h);
+            fi += F;
+            ti += ci.cross(F) + zero;
+            wActive[ws] = 1;
+        }
+        f[i] = fi;
+        tq[i] = ti;
+    }
+    maxRatio = mr;
+}
+
+} // namespace sinterbed::dem

@@ -1,0 +1,141 @@
+// DemSystem's neighbour-list rebuild: the hierarchical grid, the spatial
+// sort of the particles (and of their contact histories), the Verlet rows
+// and the particle-wall proximity flags.
+#include "sinterbed/dem/system.hpp"
+#include "system_constants.hpp"
+
+#include <fmt/core.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinterbed::dem {
+using detail::kNoInteraction;
+
+void DemSystem::permuteWallContacts(const std::vector<std::uint32_t>& order)
+{
+    const std::size_t nw = walls.size(), blk = nw * static_cast<std::size_t>(stride_);
+    std::vector<double> wh(order.size() * blk);
+    std::vector<std::uint8_t> wa(order.size() * nw);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        std::copy_n(&wallHistory[order[k] * blk], blk, &wh[k * blk]);
+        std::copy_n(&wallActive[order[k] * nw], nw, &wa[k * nw]);
+    }
+    wallHistory.swap(wh);
+    wallActive.swap(wa);
+}
+
+void DemSystem::rebuildNeighbors()
+{
+    prepare();
+    const std::size_t n = p.size();
+    const std::size_t nw = walls.size();
+    // Every particle material present must have its interactions defined.
+    for (std::size_t i = listRows_; i < n; ++i)
+        for (std::size_t w = 0; w < nw; ++w)
+            if (wallInteraction_[w][p.material[i]] == kNoInteraction)
+                throw DemError(fmt::format("no particle-wall interaction between material \"{}\" and wall {} "
+                                           "(material \"{}\")",
+                                           materials[p.material[i]].name, w, materials[walls[w]->material()].name));
+    wallHistory.resize(n * nw * stride_, 0.0);
+    wallActive.resize(n * nw, 0);
+
+    grid_.build(p, domainLo, domainHi, extra_);
+    const std::vector<std::uint32_t> order = grid_.spatialOrder(); // new k <- old order[k]
+    p.permute(order);
+    permuteWallContacts(order);
+    grid_.build(p, domainLo, domainHi, extra_); // bins in the new order
+
+    NeighborList old = std::move(nl);
+    const std::size_t oldRows = listRows_;
+    nl = NeighborList{};
+    nl.stride = stride_;
+    nl.blockStart = grid_.layerStarts();
+
+    // Candidate search in contiguous index ranges per thread; each pair is
+    // stored in the row of its lower index. Rows are filled in the order the
+    // pairs were generated (by generating particle), which does not depend on
+    // the number of ranges, hence not on the thread count.
+    const int nt = omp_get_max_threads();
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found(nt);
+    std::vector<std::size_t> rangeBegin(nt + 1);
+    for (int t = 0; t <= nt; ++t) rangeBegin[t] = n * t / nt;
+    const double extra = extra_;
+#pragma omp parallel for num_threads(nt) if (n >= parallelMin)
+    for (int t = 0; t < nt; ++t) {
+        auto& out = found[t];
+        for (std::size_t i = rangeBegin[t]; i < rangeBegin[t + 1]; ++i) {
+            const Vec3 xi = p.x[i];
+            const double ri = p.radius[i] + extra;
+            const std::uint32_t ii = static_cast<std::uint32_t>(i);
+            grid_.forEachCandidate(ii, xi, [&](std::uint32_t j) {
+                const double cut = ri + p.radius[j];
+                if ((p.x[j] - xi).squaredNorm() < cut * cut) out.emplace_back(std::min(ii, j), std::max(ii, j));
+            });
+        }
+    }
+    nl.offset.assign(n + 1, 0);
+    std::size_t ns = 0;
+    for (const auto& f : found) {
+        ns += f.size();
+        for (const auto& pr : f) ++nl.offset[pr.first + 1];
+    }
+    if (ns > 0xFFFFFFF0ull) throw DemError("neighbour list exceeds 2^32 slots");
+    for (std::size_t i = 0; i < n; ++i) nl.offset[i + 1] += nl.offset[i];
+    nl.partner.resize(ns);
+    {
+        std::vector<std::uint32_t> fill(nl.offset.begin(), nl.offset.end() - 1);
+        for (const auto& f : found)
+            for (const auto& pr : f) nl.partner[fill[pr.first]++] = pr.second;
+    }
+    nl.inter.resize(ns);
+    nl.history.assign(ns * stride_, 0.0);
+    nl.active.assign(ns, 0);
+    const std::size_t nm = materials.size();
+    bool missing = false;
+#pragma omp parallel for schedule(static) reduction(|| : missing) if (n >= parallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t oi = order[i];
+        for (std::uint32_t s = nl.offset[i]; s < nl.offset[i + 1]; ++s) {
+            const std::uint32_t j = nl.partner[s];
+            const std::uint16_t it = ppInteraction_[p.material[i] * nm + p.material[j]];
+            nl.inter[s] = it;
+            if (it == kNoInteraction) {
+                missing = true;
+                continue;
+            }
+            // Carry the contact history over from the old list, where the pair
+            // sat in the row of its lower old index (maybe the other way round).
+            const std::uint32_t oj = order[j];
+            if (oi >= oldRows || oj >= oldRows) continue;
+            const std::uint32_t lo = std::min(oi, oj), hi = std::max(oi, oj);
+            for (std::uint32_t q = old.offset[lo]; q < old.offset[lo + 1]; ++q)
+                if (old.partner[q] == hi) {
+                    const double* src = &old.history[static_cast<std::size_t>(q) * stride_];
+                    double* dst = &nl.history[static_cast<std::size_t>(s) * stride_];
+                    if (lo == oi) std::copy_n(src, stride_, dst);
+                    else
+                        for (int k = 0; k < stride_; ++k) dst[k] = antisym_[it][k] ? -src[k] : src[k];
+                    nl.active[s] = old.active[q];
+                    break;
+                }
+        }
+    }
+    if (missing) throw DemError("a particle-particle interaction is missing for a pair of materials present");
+    for (std::size_t i = 0; i < n; ++i) p.xAtBuild[i] = p.x[i];
+    // Walls a particle can reach before the next rebuild (it moves < skin/2).
+    wallNear_.assign(n * nw, 0);
+    const double wallReach = interactions.maxReach() + skin;
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t w = 0; w < nw; ++w) {
+            Vec3 dir;
+            wallNear_[i * nw + w] = walls[w]->distance(p.x[i], dir) - p.radius[i] < wallReach;
+        }
+    listRows_ = n;
+    needRebuild_ = false;
+    maxDisp2_ = 0;
+    ++rebuilds;
+}
+
+} // namespace sinterbed::dem
