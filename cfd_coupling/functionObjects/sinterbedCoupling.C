@@ -273,7 +273,8 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
     // cells next to the curved wall): the processor with the nearest cell
     // centre keeps each, so every sample is deposited exactly once.
     {
-        List<bool> found(sampleCell_.size());
+        // max(): a size GCC can see is non-negative (else it warns on new bool[n])
+        List<bool> found(max(label(0), sampleCell_.size()));
         forAll(found, j) found[j] = sampleCell_[j] >= 0;
         Pstream::listCombineGather(found, orEqOp<bool>());
         Pstream::listCombineScatter(found);
