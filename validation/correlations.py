@@ -1,5 +1,7 @@
 #!/usr/bin/python3
-"""Packed-bed pressure-drop correlations and the properties of air, SI units."""
+"""Packed-bed pressure-drop correlations, the properties of air, and the mean porosity of poured
+spheres in a cylinder; SI units."""
+import numpy as np
 
 
 def ergun(us, eps, d, mu, rho):
@@ -22,16 +24,14 @@ def air(T=293.15, p=101325.0):
 
 # Mean porosity of monodisperse spheres in a cylinder against x = d/D, for the whole bed
 # (wall region included, the packer's overall porosity). Coefficients as benchmarks/dem/
-# packing_analysis.py quotes them; numpy so that a curve is one call.
+# packing_analysis.py quotes them; numpy, so that a curve is one call.
 def zou_yu_loose(x):
     """Zou & Yu (1995), loose (poured) random packing."""
-    import numpy as np
     return 0.400 + 0.010 * (np.exp(10.686 * x) - 1.0)
 
 
 def zou_yu_dense(x):
     """Zou & Yu (1995), dense (vibrated) packing."""
-    import numpy as np
     return 0.372 + 0.002 * (np.exp(15.306 * x) - 1.0)
 
 

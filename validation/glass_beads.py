@@ -5,7 +5,7 @@ and the 60 mm flask bulk densities."""
 import bead_recipe
 from correlations import air, dixon, eisfeld_schnitzlein, ergun, zou_yu_dense, zou_yu_loose
 from plots import plot_glass, plot_profiles
-from published import GLASS_RHO, PUB, SET_POINT
+from published import BEADS, FLASK_D, GLASS_RHO, PUB, SET_POINT, flask_porosity
 from report import check, say, wanted
 from runner import mean_sd
 
@@ -15,8 +15,8 @@ def velocity_readings():
     both readings of the published velocities: as printed (3 mm 2.01, 6 mm 1.41 m/s) and swapped."""
     mu, rho = air()
     out = {}
-    for bed, d, bulk in (("3mm", 3.00e-3, 1540), ("6mm", 5.94e-3, 1510)):
-        eps = 1 - bulk / GLASS_RHO
+    for bed in ("3mm", "6mm"):
+        d, eps = BEADS[bed]["diameter_m"], flask_porosity(bed)
         for reading, v in (("as printed", {"3mm": 2.01, "6mm": 1.41}[bed]), ("swapped", {"3mm": 1.41, "6mm": 2.01}[bed])):
             out[(bed, reading)] = (v, eps, ergun(v, eps, d, mu, rho) * PUB["bed_height_m"])
     return out
@@ -90,7 +90,7 @@ def glass_beads(R, a):
             e = ergun(v, eps_m, d32, mu, rho)
             es = eisfeld_schnitzlein(v, eps_m, d32, D, mu, rho)
             dp_m, dp_sd = g_m * scale, g_sd * scale  # over the published 535 mm bed
-            consistent = abs(ergun(v, 1 - (1540 if b['mass_fraction_3mm'] >= 0.5 else 1510) / GLASS_RHO, d32, mu, rho)
+            consistent = abs(ergun(v, flask_porosity("3mm" if b['mass_fraction_3mm'] >= 0.5 else "6mm"), d32, mu, rho)
                              * scale / SET_POINT - 1) < 0.25
             meas = f"{b['measured_Pa']}" if consistent else f"({b['measured_Pa']})"
             dev_meas = f"{100 * (dp_m / b['measured_Pa'] - 1):+.1f} %" if consistent else "n/a (reading not self-consistent)"
@@ -141,18 +141,18 @@ def flask(R, a):
     say("| beads | particles | D/d | porosity | bulk density (kg/m3) | measured | dev | porosity the measurement implies "
         "| Zou-Yu loose (poured) | Zou-Yu dense (vibrated) | Dixon |")
     say("|---|---|---|---|---|---|---|---|---|---|---|")
-    H, D = (0.150 if a.full else 0.060), 0.060
+    H, D = (0.150 if a.full else 0.060), FLASK_D
     below_loose, below_dixon, devs = [], [], []
-    for bed, x3, meas in (("3mm", 1.0, 1540), ("6mm", 0.0, 1510)):
+    for bed, x3 in (("3mm", 1.0), ("6mm", 0.0)):
         _, b = R.pack(f"flask_{bed}_H{H * 1e3:g}", bead_recipe.recipe(x3, D, H, 77))
-        bulk = (1 - b["porosity"]) * GLASS_RHO
-        x = bead_recipe.BEADS[bed]["d"] / D
-        below_loose.append(zou_yu_loose(x) - (1 - meas / GLASS_RHO))
-        below_dixon.append(dixon(x) - (1 - meas / GLASS_RHO))
-        say(f"| {bed} | {b['particles']:,} | {1 / x:.1f} | {b['porosity']:.4f} | {bulk:.0f} | {meas} "
-            f"| {100 * (bulk / meas - 1):+.1f} % | {1 - meas / GLASS_RHO:.3f} | {zou_yu_loose(x):.3f} "
-            f"| {zou_yu_dense(x):.3f} | {dixon(x):.3f} |")
+        bulk, meas = (1 - b["porosity"]) * GLASS_RHO, BEADS[bed]["bulk_density_kg_m3"]
+        x, implied = BEADS[bed]["diameter_m"] / D, flask_porosity(bed)
+        loose, dixon_ = zou_yu_loose(x), dixon(x)
+        below_loose.append(loose - implied)
+        below_dixon.append(dixon_ - implied)
         devs.append((bed, bulk / meas - 1))
+        say(f"| {bed} | {b['particles']:,} | {1 / x:.1f} | {b['porosity']:.4f} | {bulk:.0f} | {meas} "
+            f"| {100 * devs[-1][1]:+.1f} % | {implied:.3f} | {loose:.3f} | {zou_yu_dense(x):.3f} | {dixon_:.3f} |")
     say()
     say("Bulk density = (1 - overall porosity) x 2500 kg/m3 (glass density assumed, the published one is garbled)."
         + ("" if a.full else " Reduced: 60 mm tall beds (their loose top and bottom layers weigh more)."))
