@@ -13,7 +13,10 @@ A mixture is one material whose friction and restitution are the beads' mass-wei
 """
 import math
 
-BEADS = {"3mm": dict(d=3.00e-3, sd=0.03e-3, mu=0.39, e=0.77), "6mm": dict(d=5.94e-3, sd=0.09e-3, mu=0.29, e=0.73)}
+from published import BEADS
+
+# The model's own inputs, where the study's are garbled (published-data.md): glass density,
+# Young's modulus, Poisson ratio.
 RHO, E, NU = 2500.0, 1e7, 0.25
 
 
@@ -22,11 +25,11 @@ def recipe(x3, D, H_bed, seed, freeboard=0.06):
     b3, b6 = BEADS["3mm"], BEADS["6mm"]
     classes = []
     if x3 > 0:
-        classes.append((b3["d"] - b3["sd"], b3["d"] + b3["sd"], x3))
+        classes.append((b3["diameter_m"] - b3["sd_m"], b3["diameter_m"] + b3["sd_m"], x3))
     if x3 < 1:
-        classes.append((b6["d"] - b6["sd"], b6["d"] + b6["sd"], 1 - x3))
-    mu = x3 * b3["mu"] + (1 - x3) * b6["mu"]
-    e = x3 * b3["e"] + (1 - x3) * b6["e"]
+        classes.append((b6["diameter_m"] - b6["sd_m"], b6["diameter_m"] + b6["sd_m"], 1 - x3))
+    mu = x3 * b3["friction"] + (1 - x3) * b6["friction"]
+    e = x3 * b3["restitution"] + (1 - x3) * b6["restitution"]
     dmin = min(c[0] for c in classes)
     dmax = max(c[1] for c in classes)
     H = H_bed + freeboard

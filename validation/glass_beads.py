@@ -5,7 +5,8 @@ and the 60 mm flask bulk densities."""
 import bead_recipe
 from correlations import air, dixon, eisfeld_schnitzlein, ergun, zou_yu_dense, zou_yu_loose
 from plots import plot_glass, plot_profiles
-from published import BEADS, FLASK_D, GLASS_RHO, PUB, SET_POINT, flask_porosity
+from bead_recipe import RHO as GLASS_RHO
+from published import BEADS, FLASK_D, PUB, SET_POINT, flask_porosity
 from report import check, say, wanted
 from runner import mean_sd
 
@@ -16,7 +17,7 @@ def velocity_readings():
     mu, rho = air()
     out = {}
     for bed in ("3mm", "6mm"):
-        d, eps = BEADS[bed]["diameter_m"], flask_porosity(bed)
+        d, eps = BEADS[bed]["diameter_m"], flask_porosity(bed, GLASS_RHO)
         for reading, v in (("as printed", {"3mm": 2.01, "6mm": 1.41}[bed]), ("swapped", {"3mm": 1.41, "6mm": 2.01}[bed])):
             out[(bed, reading)] = (v, eps, ergun(v, eps, d, mu, rho) * PUB["bed_height_m"])
     return out
@@ -90,7 +91,7 @@ def glass_beads(R, a):
             e = ergun(v, eps_m, d32, mu, rho)
             es = eisfeld_schnitzlein(v, eps_m, d32, D, mu, rho)
             dp_m, dp_sd = g_m * scale, g_sd * scale  # over the published 535 mm bed
-            consistent = abs(ergun(v, flask_porosity("3mm" if b['mass_fraction_3mm'] >= 0.5 else "6mm"), d32, mu, rho)
+            consistent = abs(ergun(v, flask_porosity("3mm" if b['mass_fraction_3mm'] >= 0.5 else "6mm", GLASS_RHO), d32, mu, rho)
                              * scale / SET_POINT - 1) < 0.25
             meas = f"{b['measured_Pa']}" if consistent else f"({b['measured_Pa']})"
             dev_meas = f"{100 * (dp_m / b['measured_Pa'] - 1):+.1f} %" if consistent else "n/a (reading not self-consistent)"
@@ -146,7 +147,7 @@ def flask(R, a):
     for bed, x3 in (("3mm", 1.0), ("6mm", 0.0)):
         _, b = R.pack(f"flask_{bed}_H{H * 1e3:g}", bead_recipe.recipe(x3, D, H, 77))
         bulk, meas = (1 - b["porosity"]) * GLASS_RHO, BEADS[bed]["bulk_density_kg_m3"]
-        x, implied = BEADS[bed]["diameter_m"] / D, flask_porosity(bed)
+        x, implied = BEADS[bed]["diameter_m"] / D, flask_porosity(bed, GLASS_RHO)
         loose, dixon_ = zou_yu_loose(x), dixon(x)
         below_loose.append(loose - implied)
         below_dixon.append(dixon_ - implied)
