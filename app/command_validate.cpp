@@ -19,7 +19,7 @@ void addValidateCommand(CLI::App& app)
 {
     struct Options {
         std::string suite = "all", out = "sinterbed-validation", only;
-        bool full = false;
+        bool full = false, noRecorded = false;
         int seeds = 0, threads = 1;
     };
     auto o = std::make_shared<Options>();
@@ -29,6 +29,8 @@ void addValidateCommand(CLI::App& app)
         ->capture_default_str();
     cmd->add_option("-o,--output", o->out, "output folder (report.md, report.html, plots, every case)")->capture_default_str();
     cmd->add_flag("--full", o->full, "the published geometry: 140 mm pot with 535 mm beds, 70 x 200 mm column (hours)");
+    cmd->add_flag("--no-recorded", o->noRecorded,
+                  "with --full: compute every run instead of reusing the results recorded in validation/recorded/full");
     cmd->add_option("--seeds", o->seeds, "random packings per bed (default 1 reduced, 3 full)")->check(CLI::Range(1, 100));
     cmd->add_option("--threads", o->threads, "DEM threads per pack")->check(CLI::Range(1, 256))->capture_default_str();
     cmd->add_option("--only", o->only,
@@ -54,6 +56,7 @@ void addValidateCommand(CLI::App& app)
                                     "--threads {}",
                                     SINTERBED_SOURCE_DIR, o->suite, (buildDirOfThisProgram()).string(), o->out, o->threads);
         if (o->full) c += " --full";
+        if (o->noRecorded) c += " --no-recorded";
         if (o->seeds > 0) c += fmt::format(" --seeds {}", o->seeds);
         if (!o->only.empty()) c += fmt::format(" --only '{}'", o->only);
         std::fflush(stdout);

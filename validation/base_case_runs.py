@@ -31,8 +31,13 @@ def run_base_case(R, name, **kw):
     out = os.path.join(R.a.out, "runs", name)
     os.makedirs(os.path.dirname(out), exist_ok=True)
     if not os.path.exists(os.path.join(out, "summary.json")):
+        rec = R.recorded("runs", name)
+        if rec is not None:
+            return rec
         R.run(["run", base_case_recipe(R, name, **kw), "-o", out, "--threads", R.a.threads], out + ".log")
-    return json.load(open(os.path.join(out, "summary.json")))
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    R.keep_record("runs", name, summary)
+    return summary
 
 
 def run_stats(runs):

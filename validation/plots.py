@@ -76,13 +76,12 @@ def plot_glass(summary, results, D, mu, rho, scale):
 
 def plot_profiles(results):
     """Radial and axial porosity profiles of every bead bed (first seed), from the packer's report."""
-    import h5py
+    import numpy as np
     fig, axs = pyplot().subplots(1, 2, figsize=(10, 4.5))
     for k, res in enumerate(results):
-        with h5py.File(res["rows"][0]["h5"], "r") as f:
-            rad = f["/report/radial_porosity"][...]
-            axi = f["/report/axial_porosity"][...]
-            dmean = float(f["/report"].attrs["mean_diameter"])
+        bed = res["rows"][0]["bed"]
+        rad, axi = np.array(bed["radial_porosity"]), np.array(bed["axial_porosity"])
+        dmean = bed["mean_diameter_m"]
         label = res["spec"]["bed"]
         axs[0].plot(rad[:, 0] / dmean, rad[:, 1], "-", color=f"C{k}", lw=1, label=label)
         axs[1].plot(axi[:, 1], axi[:, 0] / dmean, "-", color=f"C{k}", lw=1, label=label)

@@ -1,6 +1,13 @@
 #!/usr/bin/python3
 """Runs sinterbed for the suite (pack, flow, run), reusing what an earlier call left in the
-output folder, and the statistics over seeds."""
+output folder, and the statistics over seeds.
+
+Full-suite results are also kept as small records (OUT/records/<kind>/<name>.json: the
+numbers the report reads, with when and by which binary they were computed), which
+`record_full_runs.py` copies into validation/recorded/full/ so that a later full-suite call on
+another machine reuses them instead of packing again (a full run takes hours; a machine
+lasts a session). Only --full uses records, and --no-recorded turns them off."""
+import datetime
 import json
 import math
 import os
@@ -8,11 +15,55 @@ import subprocess
 import sys
 import time
 
+HERE = os.path.dirname(os.path.abspath(__file__))
+RECORDED = os.path.join(HERE, "recorded", "full")
+
+
+def bed_summary(h5):
+    """What the suite reads of a packed bed: counts, porosities, height, Sauter diameter, profiles."""
+    import h5py
+    with h5py.File(h5, "r") as f:
+        rep = dict(f["/report"].attrs)
+        r = f["/particles/radius"][...]
+        radial = f["/report/radial_porosity"][...]
+        axial = f["/report/axial_porosity"][...]
+    d32 = float(((2 * r) ** 3).sum() / ((2 * r) ** 2).sum()) if len(r) else 0
+    return {"particles": int(len(r)), "porosity": float(rep["porosity_overall"]),
+            "porosity_core": float(rep["porosity_core"]), "bed_height_m": float(rep["bed_height"]), "d32_m": d32,
+            "mean_diameter_m": float(rep["mean_diameter"]), "radial_porosity": radial.tolist(),
+            "axial_porosity": axial.tolist()}
+
 
 class Runner:
     def __init__(self, a):
         self.a = a
         os.makedirs(a.out, exist_ok=True)
+        self.use_records = a.full and not getattr(a, "no_recorded", False)
+        self.recorded_dir = RECORDED
+        self.records_used = []  # (kind, name, provenance) of the recorded results this call reused
+        self._version = None
+
+    def recorded(self, kind, name):
+        """The result of an earlier full-suite run recorded in validation/recorded/full, or None."""
+        path = os.path.join(self.recorded_dir, kind, name + ".json")
+        if not self.use_records or not os.path.exists(path):
+            return None
+        rec = json.load(open(path))
+        self.records_used.append((kind, name, rec["provenance"]))
+        return rec["result"]
+
+    def keep_record(self, kind, name, result):
+        """Write OUT/records/<kind>/<name>.json for a result computed now in the full geometry."""
+        if not self.a.full:
+            return
+        if self._version is None:
+            res = subprocess.run([self.a.sinterbed, "--version"], capture_output=True, text=True)
+            self._version = res.stdout.strip()
+        path = os.path.join(self.a.out, "records", kind, name + ".json")
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        provenance = {"computed": datetime.date.today().isoformat(), "binary": self._version}
+        with open(path, "w") as f:
+            json.dump({"provenance": provenance, "result": result}, f, indent=1)
 
     def run(self, args, log, may_fail=False):
         """Run sinterbed; a failure ends the suite unless the caller reports it itself (may_fail)."""
@@ -24,30 +75,38 @@ class Runner:
         return time.time() - t0
 
     def pack(self, name, recipe_text):
+        """(bed.h5, bed summary); bed.h5 is None when the bed is a recorded one (then its flows are too)."""
         out = os.path.join(self.a.out, "beds", name)
         h5 = os.path.join(out, "bed.h5")
         if not os.path.exists(h5):
+            rec = self.recorded("beds", name)
+            if rec is not None:
+                return None, rec
             os.makedirs(out, exist_ok=True)
             with open(os.path.join(out, "recipe.toml"), "w") as f:
                 f.write(recipe_text)
             # --resume: a pack killed here before continues from its checkpoint
             self.run(["pack", os.path.join(out, "recipe.toml"), "-o", out, "-q", "--resume", "--threads", self.a.threads],
                      os.path.join(out, "log.pack"))
-        import h5py
-        with h5py.File(h5, "r") as f:
-            rep = dict(f["/report"].attrs)
-            r = f["/particles/radius"][...]
-        d32 = float(((2 * r) ** 3).sum() / ((2 * r) ** 2).sum()) if len(r) else 0
-        return h5, {"particles": int(len(r)), "porosity": float(rep["porosity_overall"]),
-                    "porosity_core": float(rep["porosity_core"]), "bed_height_m": float(rep["bed_height"]),
-                    "d32_m": d32}
+        bed = bed_summary(h5)
+        self.keep_record("beds", name, bed)
+        return h5, bed
 
     def flow(self, name, bed, D, *args):
+        """The flow through a packed bed (bed.h5), or its recorded result when the bed is recorded (None)."""
+        if bed is None:
+            rec = self.recorded("cases", name)
+            if rec is None:
+                sys.exit(f"FAIL: validation/recorded/full has the bed of flow case {name} but not the case itself; "
+                         "record both (record_full_runs.py) or run with --no-recorded")
+            return rec
         path = os.path.join(self.a.out, "cases", name)
         os.makedirs(os.path.dirname(path), exist_ok=True)
         self.run(["flow", "-o", path, "--bed-file", bed, "--diameter-mm", D * 1e3, "--freeboard-mm", 30, *args],
                  path + ".log")
-        return json.load(open(os.path.join(path, "postProcessing/potGrate/summary.json")))
+        summary = json.load(open(os.path.join(path, "postProcessing/potGrate/summary.json")))
+        self.keep_record("cases", name, summary)
+        return summary
 
 
 def mean_sd(xs):

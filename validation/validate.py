@@ -18,7 +18,8 @@ Default (the CI suite): reduced columns and one or two seeds, asserting physics 
 the bead beds, Ergun within 5 %, monotonic fall of the pressure drop with E, full PSD above
 truncated). --full: the published geometry (140 mm pot, 535 mm beds; 70 x 200 mm column).
 --only runs a part of a suite (to spread the full suite over several calls; runs already
-in DIR are reused): bed names 3mm, 6mm, 75/25, 50/50, 25/75 and flask for glass-beads;
+in DIR are reused, and with --full so are the results recorded in validation/recorded/full
+by record_full_runs.py, unless --no-recorded): bed names 3mm, 6mm, 75/25, 50/50, 25/75 and flask for glass-beads;
 young, force-fraction, psd, recovery for calibration. Checks across beds need all five beds.
 Writes DIR/results.json, DIR/report.md, DIR/report.html and PNG plots; exits non-zero when
 an assertion fails.
@@ -48,6 +49,8 @@ def main():
     ap.add_argument("--seeds", type=int, default=0)
     ap.add_argument("--threads", default="1")
     ap.add_argument("--only", default="", help="comma-separated parts: " + ",".join(PARTS))
+    ap.add_argument("--no-recorded", action="store_true",
+                    help="--full: compute every run, not reusing the results recorded in validation/recorded/full")
     a = ap.parse_args()
     for part in a.only.split(",") if a.only else ():
         if part not in PARTS:
@@ -64,6 +67,17 @@ def main():
         results["calibration"] = calibration(R, a)
         if a.full and wanted("recovery"):
             results["recovery"] = recovery(R, a)
+    if R.records_used:
+        say()
+        say("### Recorded results reused")
+        say()
+        say("Full-suite runs computed by earlier calls on other machines (validation/recorded/full; "
+            "`--no-recorded` computes them again):")
+        say()
+        say("| kind | run | computed | binary | source commit |")
+        say("|---|---|---|---|---|")
+        for kind, name, prov in R.records_used:
+            say(f"| {kind} | {name} | {prov.get('computed', '')} | {prov.get('binary', '')} | {prov.get('commit', '')} |")
     say()
     say(f"Run time {time.time() - t0:.0f} s; {len(report.failures)} failed check(s).")
     report.write_markdown()

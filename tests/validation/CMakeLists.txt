@@ -11,3 +11,9 @@ endforeach()
 add_test(NAME validation.calibrate_search
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_search_checks.py)
 set_tests_properties(validation.calibrate_search PROPERTIES LABELS "app" TIMEOUT 120)
+
+# The full suite's recorded results: reused by a later --full call, never by the reduced suite
+# (validation/runner.py, record_full_runs.py; a stand-in simulator; seconds).
+add_test(NAME validation.recorded_runs
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded_runs_checks.py)
+set_tests_properties(validation.recorded_runs PROPERTIES LABELS "app" TIMEOUT 120)

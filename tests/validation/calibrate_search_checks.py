@@ -15,6 +15,8 @@ import subprocess
 import sys
 import tempfile
 
+from standin import write_standin
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 CALIBRATE = os.path.join(HERE, "..", "..", "validation", "calibrate.py")
 A, E0, S = 300.0, 3e5, -0.3
@@ -50,10 +52,7 @@ def calibrate(tmp, target, name):
 
 
 with tempfile.TemporaryDirectory() as tmp:
-    standin = os.path.join(tmp, "sinterbed")
-    with open(standin, "w") as f:
-        f.write(STANDIN)
-    os.chmod(standin, 0o755)
+    standin = write_standin(tmp, STANDIN)
     recipe = os.path.join(tmp, "recipe.toml")
     with open(recipe, "w") as f:
         f.write('[granulation]\nblend = "base_case"\nseed = 1\n[dem]\nyoung_modulus_pa = 1e5\n')

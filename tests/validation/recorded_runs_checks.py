@@ -1,0 +1,139 @@
+#!/usr/bin/python3
+"""The full suite's recorded results (validation/runner.py, validation/record_full_runs.py).
+
+A stand-in plays `sinterbed`: `run RECIPE -o OUT` writes a summary.json whose pressure drop is
+a function of the recipe's Young's modulus, and every call is logged, so the checks can tell a
+computed result from a reused one. Checked:
+- a --full base-case run is computed once and leaves a record (OUT/records) naming the binary;
+- record_full_runs.py copies it with the commit; a second --full call into an empty folder
+  reuses it without calling the binary, and lists it with its provenance;
+- the reduced suite never reuses a record, nor does --no-recorded;
+- a recorded bed whose flow case is missing is refused with a message naming the case;
+- record_full_runs.py refuses a commit that is not a commit id, and reports an unchanged record
+  as unchanged and a changed one as changed.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import types
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+VALIDATION = os.path.join(HERE, "..", "..", "validation")
+sys.path.insert(0, VALIDATION)
+import base_case_runs  # noqa: E402
+from runner import Runner  # noqa: E402
+from standin import write_standin  # noqa: E402
+
+STANDIN = '''#!/usr/bin/python3
+# stand-in for sinterbed: --version, and run RECIPE -o OUT (dP from the recipe's E)
+import json, os, sys, tomllib
+with open(os.environ["STANDIN_LOG"], "a") as f:
+    f.write(" ".join(sys.argv[1:]) + "\\n")
+if sys.argv[1] == "--version":
+    print("sinterbed 9.9.9-standin")
+    sys.exit(0)
+recipe, out = sys.argv[2], sys.argv[sys.argv.index("-o") + 1]
+E = tomllib.load(open(recipe, "rb"))["dem"]["young_modulus_pa"]
+os.makedirs(out, exist_ok=True)
+json.dump({"bed": {"particles": 1000, "porosity_overall": 0.4}, "flow": {"dp_bed_Pa": 1e8 / E}},
+          open(os.path.join(out, "summary.json"), "w"))
+'''
+
+failures = []
+
+
+def check(label, ok, detail=""):
+    print(f"{'ok' if ok else 'FAIL'} {label}{': ' + str(detail) if detail else ''}")
+    if not ok:
+        failures.append(label)
+
+
+def calls(log):
+    return open(log).read().splitlines() if os.path.exists(log) else []
+
+
+def runner(tmp, out, full, recorded, no_recorded=False):
+    a = types.SimpleNamespace(out=os.path.join(tmp, out), sinterbed=os.path.join(tmp, "sinterbed"), threads="1",
+                              full=full, no_recorded=no_recorded)
+    R = Runner(a)
+    R.recorded_dir = recorded
+    return R
+
+
+def point(R, E):
+    return base_case_runs.run_base_case(R, f"E{E:g}_s1", E=E, seed=1, D=0.070, H=0.200)
+
+
+def main():
+    with tempfile.TemporaryDirectory() as tmp:
+        write_standin(tmp, STANDIN)
+        log = os.path.join(tmp, "calls.log")
+        os.environ["STANDIN_LOG"] = log
+        recorded = os.path.join(tmp, "recorded")
+
+        # 1. computed once, with a record naming the binary
+        R = runner(tmp, "first", True, recorded)
+        s = point(R, 2e5)
+        check("a full run is computed by the binary", s["flow"]["dp_bed_Pa"] == 1e8 / 2e5 and
+              sum(c.startswith("run ") for c in calls(log)) == 1, calls(log))
+        rec_path = os.path.join(tmp, "first", "records", "runs", "D70_H200_E200000_s1.json")
+        rec = json.load(open(rec_path)) if os.path.exists(rec_path) else {}
+        check("its record holds the result and the binary's version",
+              rec.get("result") == s and rec.get("provenance", {}).get("binary") == "sinterbed 9.9.9-standin", rec)
+
+        # 2. recorded with the commit, then reused on a fresh folder without calling the binary
+        record = [sys.executable, os.path.join(VALIDATION, "record_full_runs.py"), os.path.join(tmp, "first"),
+                  "--into", recorded]
+        res = subprocess.run(record + ["--commit", "abc1234"], capture_output=True, text=True)
+        check("record_full_runs.py records it", res.returncode == 0 and "1 new" in res.stdout, res.stdout + res.stderr)
+        n_before = len(calls(log))
+        R2 = runner(tmp, "second", True, recorded)
+        s2 = point(R2, 2e5)
+        check("a second full call reuses the record without running the binary",
+              s2 == s and len(calls(log)) == n_before, calls(log)[n_before:])
+        check("the reused record is listed with its commit",
+              [(k, n, p.get("commit")) for k, n, p in R2.records_used] == [("runs", "D70_H200_E200000_s1", "abc1234")],
+              R2.records_used)
+
+        # 3. the reduced suite and --no-recorded compute
+        for label, Rx in (("the reduced suite", runner(tmp, "reduced", False, recorded)),
+                          ("--no-recorded", runner(tmp, "norec", True, recorded, no_recorded=True))):
+            n_before = len(calls(log))
+            point(Rx, 2e5)
+            check(f"{label} does not reuse records", sum(c.startswith("run ") for c in calls(log)[n_before:]) == 1
+                  and not Rx.records_used, calls(log)[n_before:])
+
+        # 4. a recorded bed without its flow case is refused, naming the case
+        os.makedirs(os.path.join(recorded, "beds"))
+        with open(os.path.join(recorded, "beds", "glass_x.json"), "w") as f:
+            json.dump({"provenance": {"commit": "abc1234"}, "result": {"particles": 10}}, f)
+        R4 = runner(tmp, "beds", True, recorded)
+        h5, bed = R4.pack("glass_x", "")
+        check("a recorded bed is reused as a summary without a bed file", h5 is None and bed == {"particles": 10})
+        try:
+            R4.flow("glass_x_v", h5, 0.14, "--velocity", 1.0)
+            check("a recorded bed without its flow case is refused", False, "no error")
+        except SystemExit as e:
+            check("a recorded bed without its flow case is refused, naming the case", "glass_x_v" in str(e), e)
+
+        # 5. record_full_runs.py: bad commit, unchanged and changed records
+        res = subprocess.run(record + ["--commit", "main; rm -rf /"], capture_output=True, text=True)
+        check("a commit that is not a commit id is refused", res.returncode != 0 and "--commit" in res.stderr,
+              res.stderr)
+        res = subprocess.run(record + ["--commit", "abc1234"], capture_output=True, text=True)
+        check("an unchanged record is left alone", "0 new, 0 changed, 1 unchanged" in res.stdout, res.stdout)
+        rec["result"]["flow"]["dp_bed_Pa"] = 1.0
+        with open(rec_path, "w") as f:
+            json.dump(rec, f)
+        res = subprocess.run(record + ["--commit", "def5678"], capture_output=True, text=True)
+        after = json.load(open(os.path.join(recorded, "runs", "D70_H200_E200000_s1.json")))
+        check("a changed record is replaced and reported", "1 changed" in res.stdout and
+              after["provenance"]["commit"] == "def5678" and after["result"]["flow"]["dp_bed_Pa"] == 1.0, res.stdout)
+    if failures:
+        sys.exit(f"{len(failures)} check(s) failed")
+
+
+if __name__ == "__main__":
+    main()
