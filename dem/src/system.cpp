@@ -6,6 +6,7 @@
 #include "system_constants.hpp"
 
 #include <fmt/core.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <chrono>
@@ -86,12 +87,16 @@ void DemSystem::kickDrift()
     const std::size_t n = p.size();
     const double h = 0.5 * dt, dtl = dt;
     double md2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : md2) if (n >= parallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        p.v[i] += (h * p.invMass[i]) * p.f[i];
-        p.w[i] += (h * p.invInertia[i]) * p.t[i];
-        p.x[i] += dtl * p.v[i];
-        md2 = std::max(md2, (p.x[i] - p.xAtBuild[i]).squaredNorm());
+    const int team = n >= parallelMin ? omp_get_max_threads() : 1;
+#pragma omp parallel num_threads(team) reduction(max : md2) if (team > 1)
+    {
+        const auto [i0, i1] = ownedParticles(omp_get_thread_num(), team);
+        for (std::size_t i = i0; i < i1; ++i) {
+            p.v[i] += (h * p.invMass[i]) * p.f[i];
+            p.w[i] += (h * p.invInertia[i]) * p.t[i];
+            p.x[i] += dtl * p.v[i];
+            md2 = std::max(md2, (p.x[i] - p.xAtBuild[i]).squaredNorm());
+        }
     }
     maxDisp2_ = md2;
 }
@@ -100,10 +105,14 @@ void DemSystem::kick()
 {
     const std::size_t n = p.size();
     const double h = 0.5 * dt;
-#pragma omp parallel for schedule(static) if (n >= parallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
-        p.v[i] += (h * p.invMass[i]) * p.f[i];
-        p.w[i] += (h * p.invInertia[i]) * p.t[i];
+    const int team = n >= parallelMin ? omp_get_max_threads() : 1;
+#pragma omp parallel num_threads(team) if (team > 1)
+    {
+        const auto [i0, i1] = ownedParticles(omp_get_thread_num(), team);
+        for (std::size_t i = i0; i < i1; ++i) {
+            p.v[i] += (h * p.invMass[i]) * p.f[i];
+            p.w[i] += (h * p.invInertia[i]) * p.t[i];
+        }
     }
 }
 

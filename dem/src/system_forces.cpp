@@ -25,21 +25,22 @@ void DemSystem::computeForces()
     double maxRatio = 0.0;
     const Vec3 g = gravity;
     const bool par = n >= parallelMin;
-#pragma omp parallel for schedule(static) if (par)
-    for (std::size_t i = 0; i < n; ++i) {
-        p.f[i] = p.mass[i] * g;
-        p.t[i].setZero();
-    }
-    if (p.fExt.size() == n) {
-#pragma omp parallel for schedule(static) if (par)
-        for (std::size_t i = 0; i < n; ++i) p.f[i] += p.fExt[i];
-    }
+    const int team = par ? nt : 1;
+    if (ownerAtRebuild_ != rebuilds || static_cast<int>(ownerBlock_.size()) != team + 1) assignOwners(team);
     const std::size_t nBlocks = nl.blockStart.empty() ? 0 : nl.blockStart.size() - 1;
     const bool fused = fusedKernel && hertzHistoryAll_;
 
-#pragma omp parallel num_threads(nt) reduction(max : maxRatio) if (par)
+#pragma omp parallel num_threads(team) reduction(max : maxRatio) if (par)
     {
         const int tid = omp_get_thread_num();
+        const auto [i0, i1] = ownedParticles(tid, team);
+        for (std::size_t i = i0; i < i1; ++i) {
+            p.f[i] = p.mass[i] * g;
+            p.t[i].setZero();
+        }
+        if (p.fExt.size() == n)
+            for (std::size_t i = i0; i < i1; ++i) p.f[i] += p.fExt[i];
+#pragma omp barrier
         ContactBatch& b = batches_[tid];
         events_[tid].clear();
         b.events = &events_[tid];
@@ -47,21 +48,57 @@ void DemSystem::computeForces()
         b.maxOverlapRatio = 0.0;
         // Even blocks, then odd blocks: a block writes only to itself and the
         // next one, so blocks of one parity never touch the same particle.
+        // Each thread its own contiguous run of blocks (owner-computes).
+        const std::size_t b0 = std::min(ownerBlock_[tid], nBlocks), b1 = std::min(ownerBlock_[tid + 1], nBlocks);
         for (std::size_t parity = 0; parity < 2; ++parity) {
-#pragma omp for schedule(dynamic, 1)
-            for (std::size_t blk = parity; blk < nBlocks; blk += 2) {
+            for (std::size_t blk = b0 + ((b0 & 1) != parity); blk < b1; blk += 2) {
                 if (fused)
                     forceChunkHertzHistory(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
                 else
                     for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
                         forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);
             }
+#pragma omp barrier
         }
         maxRatio = std::max(maxRatio, b.maxOverlapRatio);
     }
     lastMaxOverlapRatio_ = maxRatio;
     processBridgeEvents();
     forcesValid_ = true;
+}
+
+void DemSystem::assignOwners(int nt)
+{
+    // Cost of a block ~ its rows plus its list slots; cut the run of blocks where
+    // the running cost crosses t / nt of the total.
+    const std::size_t nBlocks = nl.blockStart.empty() ? 0 : nl.blockStart.size() - 1;
+    std::vector<double> cum(nBlocks + 1, 0.0);
+    for (std::size_t b = 0; b < nBlocks; ++b) {
+        const std::uint32_t r0 = nl.blockStart[b], r1 = nl.blockStart[b + 1];
+        const double slots = nl.offset.size() > r1 ? double(nl.offset[r1]) - double(nl.offset[r0]) : 0.0;
+        cum[b + 1] = cum[b] + double(r1 - r0) + slots;
+    }
+    ownerBlock_.assign(nt + 1, nBlocks);
+    ownerBlock_[0] = 0;
+    std::size_t b = 0;
+    for (int t = 1; t < nt; ++t) {
+        const double target = cum[nBlocks] * t / nt;
+        while (b < nBlocks && cum[b + 1] <= target) ++b;
+        ownerBlock_[t] = b;
+    }
+    ownerAtRebuild_ = rebuilds;
+}
+
+std::pair<std::size_t, std::size_t> DemSystem::ownedParticles(int t, int nt) const
+{
+    const std::size_t n = p.size();
+    auto start = [&](int k) -> std::size_t {
+        if (k <= 0) return 0;
+        if (k >= nt || ownerBlock_.size() != static_cast<std::size_t>(nt) + 1) return k >= nt ? n : n * k / nt;
+        const std::size_t blk = ownerBlock_[k];
+        return blk < nl.blockStart.size() ? std::min<std::size_t>(n, nl.blockStart[blk]) : n;
+    };
+    return {start(t), std::max(start(t), start(t + 1))};
 }
 
 void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, const LawContext& ctx)

@@ -133,6 +133,14 @@ private:
     std::vector<WallGeom> wallGeom_;
     std::vector<HertzHistoryCoefficients> hhCoeffs_; ///< per interaction
     bool hertzHistoryAll_ = false;
+    /// Owner-computes: thread t takes the blocks [ownerBlock_[t], ownerBlock_[t + 1]) in
+    /// the force pass and their particles in the kicks, drift and body forces, so that a
+    /// particle's arrays stay in one core's cache (dem/README.md, "Threads").
+    std::vector<std::size_t> ownerBlock_;
+    std::uint64_t ownerAtRebuild_ = ~std::uint64_t(0);
+    void assignOwners(int nt);
+    /// Particle range [first, second) of thread t of nt (covers [0, n) whatever the blocks).
+    std::pair<std::size_t, std::size_t> ownedParticles(int t, int nt) const;
 
     HierarchicalGrid grid_;
     std::vector<double> reachOfInteraction_;
