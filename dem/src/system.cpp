@@ -90,7 +90,7 @@ void DemSystem::kickDrift()
     const int team = n >= parallelMin ? omp_get_max_threads() : 1;
 #pragma omp parallel num_threads(team) reduction(max : md2) if (team > 1)
     {
-        const auto [i0, i1] = ownedParticles(omp_get_thread_num(), team);
+        const auto [i0, i1] = ownedParticles(omp_get_thread_num(), omp_get_num_threads());
         for (std::size_t i = i0; i < i1; ++i) {
             p.v[i] += (h * p.invMass[i]) * p.f[i];
             p.w[i] += (h * p.invInertia[i]) * p.t[i];
@@ -108,7 +108,7 @@ void DemSystem::kick()
     const int team = n >= parallelMin ? omp_get_max_threads() : 1;
 #pragma omp parallel num_threads(team) if (team > 1)
     {
-        const auto [i0, i1] = ownedParticles(omp_get_thread_num(), team);
+        const auto [i0, i1] = ownedParticles(omp_get_thread_num(), omp_get_num_threads());
         for (std::size_t i = i0; i < i1; ++i) {
             p.v[i] += (h * p.invMass[i]) * p.f[i];
             p.w[i] += (h * p.invInertia[i]) * p.t[i];

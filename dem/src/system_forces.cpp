@@ -33,7 +33,11 @@ void DemSystem::computeForces()
 #pragma omp parallel num_threads(team) reduction(max : maxRatio) if (par)
     {
         const int tid = omp_get_thread_num();
-        const auto [i0, i1] = ownedParticles(tid, team);
+        // Fewer threads than asked for (OMP_DYNAMIC, a thread limit): thread 0
+        // does everything, in the same order, so no block is left out.
+        const bool planned = omp_get_num_threads() == team;
+        const auto [i0, i1] = planned ? ownedParticles(tid, team)
+                                      : std::pair<std::size_t, std::size_t>(0, tid == 0 ? n : 0);
         for (std::size_t i = i0; i < i1; ++i) {
             p.f[i] = p.mass[i] * g;
             p.t[i].setZero();
@@ -49,7 +53,8 @@ void DemSystem::computeForces()
         // Even blocks, then odd blocks: a block writes only to itself and the
         // next one, so blocks of one parity never touch the same particle.
         // Each thread its own contiguous run of blocks (owner-computes).
-        const std::size_t b0 = std::min(ownerBlock_[tid], nBlocks), b1 = std::min(ownerBlock_[tid + 1], nBlocks);
+        const std::size_t b0 = planned ? std::min(ownerBlock_[tid], nBlocks) : 0;
+        const std::size_t b1 = planned ? std::min(ownerBlock_[tid + 1], nBlocks) : (tid == 0 ? nBlocks : 0);
         for (std::size_t parity = 0; parity < 2; ++parity) {
             for (std::size_t blk = b0 + ((b0 & 1) != parity); blk < b1; blk += 2) {
                 if (fused)

@@ -82,3 +82,30 @@ TEST(FusedKernel, SameResultOnOneAndTwoThreads)
     omp_set_num_threads(saved);
     EXPECT_EQ(state(one.sys), state(two.sys));
 }
+
+// The owner-computes split (one run of blocks per thread) is planned for the
+// threads asked for; when the runtime grants fewer (here: the pour runs inside
+// an active parallel region, so its own regions get one thread while
+// omp_get_max_threads() still says 2), no block may be left out.
+TEST(FusedKernel, FewerThreadsThanPlannedStillComputesEveryBlock)
+{
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
+    PourRun one(true, 0);
+    one.pour->run(nullptr, {}, 0.5, 3000);
+    omp_set_num_threads(2);
+    PourRun granted(true, 0);
+    int inner = 0;
+#pragma omp parallel num_threads(2)
+    {
+#pragma omp single
+        {
+#pragma omp parallel
+            inner = omp_get_num_threads();
+            granted.pour->run(nullptr, {}, 0.5, 3000);
+        }
+    }
+    omp_set_num_threads(saved);
+    ASSERT_EQ(inner, 1) << "the nested region was meant to get fewer threads than omp_get_max_threads()";
+    EXPECT_EQ(state(one.sys), state(granted.sys));
+}
