@@ -35,8 +35,9 @@ def run_base_case(R, name, **kw):
         if rec is not None:
             return rec
         R.run(["run", base_case_recipe(R, name, **kw), "-o", out, "--threads", R.a.threads], out + ".log")
-    summary = json.load(open(os.path.join(out, "summary.json")))
-    R.keep_record("runs", name, summary)
+    summary_path = os.path.join(out, "summary.json")
+    summary = json.load(open(summary_path))
+    R.keep_record("runs", name, summary, summary_path)
     return summary
 
 

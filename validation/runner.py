@@ -52,8 +52,9 @@ class Runner:
         self.records_used.append((kind, name, rec["provenance"]))
         return rec["result"]
 
-    def keep_record(self, kind, name, result):
-        """Write OUT/records/<kind>/<name>.json for a result computed now in the full geometry."""
+    def keep_record(self, kind, name, result, source):
+        """Write OUT/records/<kind>/<name>.json for a full-geometry result read from the file source
+        (its date is that file's, which may be an earlier call's)."""
         if not self.a.full:
             return
         if self._version is None:
@@ -61,7 +62,8 @@ class Runner:
             self._version = res.stdout.strip()
         path = os.path.join(self.a.out, "records", kind, name + ".json")
         os.makedirs(os.path.dirname(path), exist_ok=True)
-        provenance = {"computed": datetime.date.today().isoformat(), "binary": self._version}
+        computed = datetime.date.fromtimestamp(os.path.getmtime(source)).isoformat()
+        provenance = {"computed": computed, "binary": self._version}
         with open(path, "w") as f:
             json.dump({"provenance": provenance, "result": result}, f, indent=1)
 
@@ -89,7 +91,7 @@ class Runner:
             self.run(["pack", os.path.join(out, "recipe.toml"), "-o", out, "-q", "--resume", "--threads", self.a.threads],
                      os.path.join(out, "log.pack"))
         bed = bed_summary(h5)
-        self.keep_record("beds", name, bed)
+        self.keep_record("beds", name, bed, h5)
         return h5, bed
 
     def flow(self, name, bed, D, *args):
@@ -104,8 +106,9 @@ class Runner:
         os.makedirs(os.path.dirname(path), exist_ok=True)
         self.run(["flow", "-o", path, "--bed-file", bed, "--diameter-mm", D * 1e3, "--freeboard-mm", 30, *args],
                  path + ".log")
-        summary = json.load(open(os.path.join(path, "postProcessing/potGrate/summary.json")))
-        self.keep_record("cases", name, summary)
+        summary_path = os.path.join(path, "postProcessing/potGrate/summary.json")
+        summary = json.load(open(summary_path))
+        self.keep_record("cases", name, summary, summary_path)
         return summary
 
 
