@@ -18,6 +18,29 @@ from published import BEADS
 # The model's own inputs, where the study's are garbled (published-data.md): glass density,
 # Young's modulus, Poisson ratio.
 RHO, E, NU = 2500.0, 1e7, 0.25
+G = 9.81
+
+
+def impact_overlap_ratio(dmin, dmax, speed):
+    """Deepest elastic Hertz overlap, over the smaller radius, of the largest bead striking
+    the smallest one held fixed at `speed`: (15 m v^2 / (16 E* sqrt(R*)))^(2/5), the pour's
+    worst two-body impact. With E = 1e7 Pa glass at the pot's 4.4 m/s this is 0.31 for one
+    bead size (size-independent) and 0.67 for a 6 mm bead on a 3 mm one."""
+    e_star = E / (2 * (1 - NU * NU))
+    r_star = dmin * dmax / (2 * (dmin + dmax))
+    mass = RHO * math.pi / 6 * dmax ** 3
+    depth = (15 * mass * speed * speed / (16 * e_star * math.sqrt(r_star))) ** 0.4
+    return depth / (dmin / 2)
+
+
+def overlap_limit(dmin, dmax, H, release_speed=1.0):
+    """checks.max_overlap_ratio for a bead bed: 1.5x the worst impact's overlap, at the speed the
+    packer takes for its time step (sqrt(2 g H) + release speed), and at least the packer's default
+    0.3. The check is there to stop a diverging run, whose overlaps grow past any impact's; with the
+    default a 3 mm bead struck by a 6 mm one (34 % of its radius seen in the full 25/75 pour) read
+    as a blow-up. The 1.5 is margin for a bead struck while it carries the column above it."""
+    speed = math.sqrt(2 * G * H) + release_speed
+    return max(0.3, math.ceil(15 * impact_overlap_ratio(dmin, dmax, speed)) / 10)
 
 
 def recipe(x3, D, H_bed, seed, freeboard=0.06):
@@ -85,6 +108,9 @@ max_speed = 0.05
 
 [time_step]
 safety_rayleigh = 0.15
+
+[checks]
+max_overlap_ratio = {overlap_limit(dmin, dmax, H):g}
 
 [neighbor]
 skin = {0.25 * dmax / dmin:.4g}
