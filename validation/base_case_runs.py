@@ -6,7 +6,7 @@ import os
 
 import calibrate
 from published import PUB
-from runner import mean_sd
+from runner import inputs_key, mean_sd
 
 
 def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None, law=None):
@@ -30,14 +30,16 @@ def run_base_case(R, name, **kw):
     name = f"D{kw['D'] * 1e3:g}_H{kw['H'] * 1e3:g}_{name}"  # cached per geometry
     out = os.path.join(R.a.out, "runs", name)
     os.makedirs(os.path.dirname(out), exist_ok=True)
+    recipe = base_case_recipe(R, name, **kw)
+    inputs = inputs_key(open(recipe).read())
     if not os.path.exists(os.path.join(out, "summary.json")):
-        rec = R.recorded("runs", name)
+        rec = R.recorded("runs", name, inputs)
         if rec is not None:
             return rec
-        R.run(["run", base_case_recipe(R, name, **kw), "-o", out, "--threads", R.a.threads], out + ".log")
+        R.run(["run", recipe, "-o", out, "--threads", R.a.threads], out + ".log")
     summary_path = os.path.join(out, "summary.json")
     summary = json.load(open(summary_path))
-    R.keep_record("runs", name, summary, summary_path)
+    R.keep_record("runs", name, inputs, summary, summary_path)
     return summary
 
 

@@ -9,7 +9,8 @@ OUT is a `validate --full` output folder; the suite wrote OUT/records/<kind>/<na
 every run it finished in the full geometry (beds, flow cases, base-case runs). SHA is the
 source commit the binary was built from: it goes into each record beside the date and the
 binary's version, and the report lists it for every recorded result it reuses. A record that
-already exists is replaced only when its result differs (then the change is printed).
+already exists is replaced only when its result or its inputs digest differs (then the change
+is printed).
 """
 import argparse
 import json
@@ -43,7 +44,7 @@ def main():
             dest = os.path.join(a.into, kind, fn)
             if os.path.exists(dest):
                 old = json.load(open(dest))
-                if old["result"] == rec["result"]:
+                if old["result"] == rec["result"] and old.get("inputs") == rec.get("inputs"):
                     n_same += 1
                     continue
                 n_changed += 1

@@ -6,17 +6,47 @@ Full-suite results are also kept as small records (OUT/records/<kind>/<name>.jso
 numbers the report reads, with when and by which binary they were computed), which
 `record_full_runs.py` copies into validation/recorded/full/ so that a later full-suite call on
 another machine reuses them instead of packing again (a full run takes hours; a machine
-lasts a session). Only --full uses records, and --no-recorded turns them off."""
+lasts a session). Only --full uses records, and --no-recorded turns them off.
+
+A record carries a digest of the inputs that decided it (`inputs_key`: the recipe, or a flow
+case's arguments and its bed's digest) and is reused only for the same inputs: a recipe that
+changed since the record was made is computed again, and the report says why."""
+import collections
 import datetime
+import hashlib
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RECORDED = os.path.join(HERE, "recorded", "full")
+# Recipe tables that cannot change a result: a limit that only stops a diverging run, and which
+# files are written (and how often a checkpoint is).
+RESULT_NEUTRAL_TABLES = {"checks", "output"}
+TABLE_HEADER = re.compile(r"^\[\[?\s*([A-Za-z0-9_-]+)[^\]]*\]\]?$")
+
+# A bed that a recorded result stands for (it has no bed.h5 here); its flow cases are recorded too.
+RecordedBed = collections.namedtuple("RecordedBed", "name inputs")
+
+
+def inputs_key(text):
+    """Digest of the inputs in a recipe (or argument list) that decide its result: the text without
+    blank and comment lines and without the RESULT_NEUTRAL_TABLES."""
+    kept, skipping = [], False
+    for line in text.splitlines():
+        line = line.strip()
+        if not line or line.startswith("#"):
+            continue
+        header = TABLE_HEADER.match(line)
+        if header:
+            skipping = header.group(1) in RESULT_NEUTRAL_TABLES
+        if not skipping:
+            kept.append(line)
+    return hashlib.sha256("\n".join(kept).encode()).hexdigest()[:16]
 
 
 def bed_summary(h5):
@@ -41,18 +71,26 @@ class Runner:
         self.use_records = a.full and not getattr(a, "no_recorded", False)
         self.recorded_dir = RECORDED
         self.records_used = []  # (kind, name, provenance) of the recorded results this call reused
+        self.records_stale = []  # (kind, name) of records not reused: computed from other inputs
         self._version = None
+        self._bed_inputs = {}  # bed.h5 -> inputs_key of its recipe
 
-    def recorded(self, kind, name):
-        """The result of an earlier full-suite run recorded in validation/recorded/full, or None."""
+    def recorded(self, kind, name, inputs):
+        """The result of an earlier full-suite run recorded in validation/recorded/full from the same
+        inputs (inputs_key), or None."""
         path = os.path.join(self.recorded_dir, kind, name + ".json")
         if not self.use_records or not os.path.exists(path):
             return None
         rec = json.load(open(path))
+        if rec.get("inputs") != inputs:
+            self.records_stale.append((kind, name))
+            print(f"recorded {kind}/{name} was computed from other inputs ({rec.get('inputs')}, now {inputs}): "
+                  "not reused", file=sys.stderr)
+            return None
         self.records_used.append((kind, name, rec["provenance"]))
         return rec["result"]
 
-    def keep_record(self, kind, name, result, source):
+    def keep_record(self, kind, name, inputs, result, source):
         """Write OUT/records/<kind>/<name>.json for a full-geometry result read from the file source
         (its date is that file's, which may be an earlier call's)."""
         if not self.a.full:
@@ -65,7 +103,7 @@ class Runner:
         computed = datetime.date.fromtimestamp(os.path.getmtime(source)).isoformat()
         provenance = {"computed": computed, "binary": self._version}
         with open(path, "w") as f:
-            json.dump({"provenance": provenance, "result": result}, f, indent=1)
+            json.dump({"provenance": provenance, "inputs": inputs, "result": result}, f, indent=1)
 
     def run(self, args, log, may_fail=False):
         """Run sinterbed; a failure ends the suite unless the caller reports it itself (may_fail)."""
@@ -77,13 +115,15 @@ class Runner:
         return time.time() - t0
 
     def pack(self, name, recipe_text):
-        """(bed.h5, bed summary); bed.h5 is None when the bed is a recorded one (then its flows are too)."""
+        """(bed, bed summary): bed is the path of bed.h5, or a RecordedBed when the bed is a recorded
+        one (then its flows are too)."""
         out = os.path.join(self.a.out, "beds", name)
         h5 = os.path.join(out, "bed.h5")
+        inputs = inputs_key(recipe_text)
         if not os.path.exists(h5):
-            rec = self.recorded("beds", name)
+            rec = self.recorded("beds", name, inputs)
             if rec is not None:
-                return None, rec
+                return RecordedBed(name, inputs), rec
             os.makedirs(out, exist_ok=True)
             with open(os.path.join(out, "recipe.toml"), "w") as f:
                 f.write(recipe_text)
@@ -91,24 +131,27 @@ class Runner:
             self.run(["pack", os.path.join(out, "recipe.toml"), "-o", out, "-q", "--resume", "--threads", self.a.threads],
                      os.path.join(out, "log.pack"))
         bed = bed_summary(h5)
-        self.keep_record("beds", name, bed, h5)
+        self._bed_inputs[h5] = inputs
+        self.keep_record("beds", name, inputs, bed, h5)
         return h5, bed
 
     def flow(self, name, bed, D, *args):
-        """The flow through a packed bed (bed.h5), or its recorded result when the bed is recorded (None)."""
-        if bed is None:
-            rec = self.recorded("cases", name)
+        """The flow through a packed bed (bed.h5 from pack), or its recorded result when the bed is recorded."""
+        flow_args = ["--diameter-mm", D * 1e3, "--freeboard-mm", 30, *args]
+        bed_inputs = bed.inputs if isinstance(bed, RecordedBed) else self._bed_inputs.get(bed, bed)
+        inputs = inputs_key(f"bed {bed_inputs}\nflow " + " ".join(map(str, flow_args)))
+        if isinstance(bed, RecordedBed):
+            rec = self.recorded("cases", name, inputs)
             if rec is None:
-                sys.exit(f"FAIL: validation/recorded/full has the bed of flow case {name} but not the case itself; "
-                         "record both (record_full_runs.py) or run with --no-recorded")
+                sys.exit(f"FAIL: validation/recorded/full has the bed of flow case {name} but not the case itself "
+                         "(or only from other inputs); record both (record_full_runs.py) or run with --no-recorded")
             return rec
         path = os.path.join(self.a.out, "cases", name)
         os.makedirs(os.path.dirname(path), exist_ok=True)
-        self.run(["flow", "-o", path, "--bed-file", bed, "--diameter-mm", D * 1e3, "--freeboard-mm", 30, *args],
-                 path + ".log")
+        self.run(["flow", "-o", path, "--bed-file", bed, *flow_args], path + ".log")
         summary_path = os.path.join(path, "postProcessing/potGrate/summary.json")
         summary = json.load(open(summary_path))
-        self.keep_record("cases", name, summary, summary_path)
+        self.keep_record("cases", name, inputs, summary, summary_path)
         return summary
 
 

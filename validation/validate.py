@@ -78,6 +78,10 @@ def main():
         say("|---|---|---|---|---|")
         for kind, name, prov in R.records_used:
             say(f"| {kind} | {name} | {prov.get('computed', '')} | {prov.get('binary', '')} | {prov.get('commit', '')} |")
+    if R.records_stale:
+        say()
+        say("Recorded but computed again, because their inputs (recipe or flow arguments) changed since they were "
+            "recorded: " + ", ".join(f"{kind}/{name}" for kind, name in R.records_stale) + ".")
     say()
     say(f"Run time {time.time() - t0:.0f} s; {len(report.failures)} failed check(s).")
     report.write_markdown()

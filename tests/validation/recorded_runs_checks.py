@@ -9,6 +9,10 @@ computed result from a reused one. Checked:
   reuses it without calling the binary, and lists it with its provenance;
 - the reduced suite never reuses a record, nor does --no-recorded;
 - a recorded bed whose flow case is missing is refused with a message naming the case;
+- a record is reused only for the inputs it was computed from: a base-case run whose recipe
+  changed under the same name is computed again and listed as such, a recorded bed's flow case
+  at other arguments is refused; the inputs digest ignores comments and the [checks] and
+  [output] tables (they cannot change a result) but sees every other change;
 - record_full_runs.py refuses a commit that is not a commit id, and reports an unchanged record
   as unchanged and a changed one as changed.
 """
@@ -23,7 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 VALIDATION = os.path.join(HERE, "..", "..", "validation")
 sys.path.insert(0, VALIDATION)
 import base_case_runs  # noqa: E402
-from runner import Runner  # noqa: E402
+from runner import RecordedBed, Runner, inputs_key  # noqa: E402
 from standin import write_standin  # noqa: E402
 
 STANDIN = '''#!/usr/bin/python3
@@ -106,17 +110,49 @@ def main():
                   and not Rx.records_used, calls(log)[n_before:])
 
         # 4. a recorded bed without its flow case is refused, naming the case
+        bed_recipe = "seed = 1\n[pot]\ndiameter = 0.14\n[checks]\nmax_overlap_ratio = 0.3\n"
         os.makedirs(os.path.join(recorded, "beds"))
         with open(os.path.join(recorded, "beds", "glass_x.json"), "w") as f:
-            json.dump({"provenance": {"commit": "abc1234"}, "result": {"particles": 10}}, f)
+            json.dump({"provenance": {"commit": "abc1234"}, "inputs": inputs_key(bed_recipe),
+                       "result": {"particles": 10}}, f)
         R4 = runner(tmp, "beds", True, recorded)
-        h5, bed = R4.pack("glass_x", "")
-        check("a recorded bed is reused as a summary without a bed file", h5 is None and bed == {"particles": 10})
+        h5, bed = R4.pack("glass_x", bed_recipe)
+        check("a recorded bed is reused as a summary without a bed file",
+              isinstance(h5, RecordedBed) and bed == {"particles": 10}, (h5, bed))
         try:
             R4.flow("glass_x_v", h5, 0.14, "--velocity", 1.0)
             check("a recorded bed without its flow case is refused", False, "no error")
         except SystemExit as e:
             check("a recorded bed without its flow case is refused, naming the case", "glass_x_v" in str(e), e)
+
+        # 4b. records are reused only for their own inputs
+        same = "# a comment\n" + bed_recipe.replace("0.3", "1.1") + "[output]\nvtp = true\n"
+        check("the inputs digest ignores comments and the [checks] and [output] tables",
+              inputs_key(same) == inputs_key(bed_recipe))
+        for label, changed in (("a changed value", bed_recipe.replace("seed = 1", "seed = 2")),
+                               ("a table after [checks]", bed_recipe + "[pour]\nmass_rate = 1.0\n"),
+                               ("a changed table name", bed_recipe.replace("[pot]", "[pour]"))):
+            check(f"the inputs digest sees {label}", inputs_key(changed) != inputs_key(bed_recipe), changed)
+        os.makedirs(os.path.join(recorded, "cases"), exist_ok=True)
+        flow_inputs = inputs_key(f"bed {inputs_key(bed_recipe)}\nflow --diameter-mm 140.0 --freeboard-mm 30 --velocity 1.0")
+        with open(os.path.join(recorded, "cases", "glass_x_v.json"), "w") as f:
+            json.dump({"provenance": {"commit": "abc1234"}, "inputs": flow_inputs, "result": {"dp_bed_Pa": 5.0}}, f)
+        R4b = runner(tmp, "beds2", True, recorded)
+        h5, _ = R4b.pack("glass_x", same)
+        check("a recorded bed's flow case at its own arguments is reused",
+              R4b.flow("glass_x_v", h5, 0.14, "--velocity", 1.0) == {"dp_bed_Pa": 5.0})
+        try:
+            R4b.flow("glass_x_v", h5, 0.14, "--velocity", 2.0)
+            check("a recorded flow case at other arguments is refused", False, "no error")
+        except SystemExit as e:
+            check("a recorded flow case at other arguments is refused, naming the case", "glass_x_v" in str(e), e)
+        n_before = len(calls(log))
+        R5 = runner(tmp, "changed", True, recorded)
+        s5 = base_case_runs.run_base_case(R5, "E200000_s1", E=2e5, seed=1, D=0.070, H=0.200, cut=1.0)
+        check("a recorded run whose recipe changed under the same name is computed again and listed",
+              sum(c.startswith("run ") for c in calls(log)[n_before:]) == 1 and not R5.records_used
+              and R5.records_stale == [("runs", "D70_H200_E200000_s1")] and s5["flow"]["dp_bed_Pa"] == 1e8 / 2e5,
+              (calls(log)[n_before:], R5.records_stale))
 
         # 5. record_full_runs.py: bad commit, unchanged and changed records
         res = subprocess.run(record + ["--commit", "main; rm -rf /"], capture_output=True, text=True)
