@@ -23,6 +23,15 @@ def velocity_readings():
     return out
 
 
+def judging_porosity(x3, simulated):
+    """The porosity at which a bed's published velocity is judged against the set point: the one the
+    measured flask density implies for the one-size beds, the simulated one for the mixtures (binary
+    mixtures pack denser than either bead alone, and no density was measured for them)."""
+    if x3 in (0, 1):
+        return flask_porosity("3mm" if x3 == 1 else "6mm", GLASS_RHO)
+    return simulated
+
+
 def glass_beads(R, a):
     full = a.full
     D = 0.140 if full else 0.070
@@ -51,7 +60,8 @@ def glass_beads(R, a):
         "self-consistent as printed; with the two velocities swapped they land at 0.98 and 0.81 of it. "
         "The mixtures' velocities (1.30-1.44 m/s) lie between, as either reading allows. The suite runs every bed at "
         "both readings and compares with the measured value only where a reading is self-consistent (Ergun within "
-        "25 % of the set point).")
+        "25 % of the set point, at the porosity the measured flask density implies for the 3 mm and 6 mm beds; the "
+        "mixtures have no measured density, so theirs is judged at their simulated porosity).")
     say()
     beds = [b for b in PUB["glass_beads"]["beds"] if wanted(b["bed"])]
     results = []
@@ -91,7 +101,7 @@ def glass_beads(R, a):
             e = ergun(v, eps_m, d32, mu, rho)
             es = eisfeld_schnitzlein(v, eps_m, d32, D, mu, rho)
             dp_m, dp_sd = g_m * scale, g_sd * scale  # over the published 535 mm bed
-            consistent = abs(ergun(v, flask_porosity("3mm" if b['mass_fraction_3mm'] >= 0.5 else "6mm", GLASS_RHO), d32, mu, rho)
+            consistent = abs(ergun(v, judging_porosity(b["mass_fraction_3mm"], eps_m), d32, mu, rho)
                              * scale / SET_POINT - 1) < 0.25
             meas = f"{b['measured_Pa']}" if consistent else f"({b['measured_Pa']})"
             dev_meas = f"{100 * (dp_m / b['measured_Pa'] - 1):+.1f} %" if consistent else "n/a (reading not self-consistent)"
