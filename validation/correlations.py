@@ -17,7 +17,10 @@ def eisfeld_schnitzlein(us, eps, d, D, mu, rho):
     return psi * rho * us * us / d
 
 
-def air(T=293.15, p=101325.0):
+AMBIENT_PA = 101325.0  # standard atmosphere, the solver's default ambientPressure at the pot mouth
+
+
+def air(T=293.15, p=AMBIENT_PA):
     mu = 1.716e-5 * (T / 273.15) ** 1.5 * (273.15 + 110.4) / (T + 110.4)  # Sutherland
     return mu, p / (287.05 * T)
 

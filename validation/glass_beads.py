@@ -3,7 +3,7 @@
 published model, Ergun and Eisfeld-Schnitzlein, the evidence about the published velocities,
 and the 60 mm flask bulk densities."""
 import bead_recipe
-from correlations import air, dixon, eisfeld_schnitzlein, ergun, zou_yu_dense, zou_yu_loose
+from correlations import AMBIENT_PA, air, dixon, eisfeld_schnitzlein, ergun, zou_yu_dense, zou_yu_loose
 from plots import plot_glass, plot_profiles
 from bead_recipe import RHO as GLASS_RHO
 from published import BEADS, FLASK_D, PUB, SET_POINT, flask_porosity
@@ -11,10 +11,23 @@ from report import check, say, wanted
 from runner import mean_sd
 
 
+def set_point_air():
+    """(mu, rho) of the air in a pot grate at the set point: sucked in at the mouth at ambient
+    pressure, at the mean bed pressure 1000 mm H2O / 2 below it (as the solver takes its gas)."""
+    return air(p=AMBIENT_PA - SET_POINT / 2)
+
+
+def case_air(cases):
+    """(mu, rho) the solver used in these flow cases (their mean over seeds): the Ergun and
+    Eisfeld-Schnitzlein references are evaluated for the same gas, so that they test the drag
+    and the porosity, not the gas model."""
+    return (mean_sd([c["gas_viscosity_Pa_s"] for c in cases])[0], mean_sd([c["gas_density_kg_per_m3"] for c in cases])[0])
+
+
 def velocity_readings():
     """Ergun at the porosities implied by the measured flask densities, for the 3/6 mm beds at
     both readings of the published velocities: as printed (3 mm 2.01, 6 mm 1.41 m/s) and swapped."""
-    mu, rho = air()
+    mu, rho = set_point_air()
     out = {}
     for bed in ("3mm", "6mm"):
         d, eps = BEADS[bed]["diameter_m"], flask_porosity(bed, GLASS_RHO)
@@ -37,7 +50,7 @@ def glass_beads(R, a):
     D = 0.140 if full else 0.070
     H = PUB["bed_height_m"] if full else 0.150
     seeds = a.seeds or (3 if full else 1)
-    mu, rho = air()
+    mu, rho = set_point_air()
     say("## Glass beads")
     say()
     say(f"Pot {D * 1e3:g} mm (the published D/d = 47 and 24 give 141 and 143 mm; 140 mm taken), bed "
@@ -98,8 +111,9 @@ def glass_beads(R, a):
                 continue
             dps = [r[key]["dp_bed_Pa"] / r[key]["bed_height_m"] for r in res["rows"]]  # Pa/m
             g_m, g_sd = mean_sd(dps)
-            e = ergun(v, eps_m, d32, mu, rho)
-            es = eisfeld_schnitzlein(v, eps_m, d32, D, mu, rho)
+            mu_c, rho_c = case_air([r[key] for r in res["rows"]])
+            e = ergun(v, eps_m, d32, mu_c, rho_c)
+            es = eisfeld_schnitzlein(v, eps_m, d32, D, mu_c, rho_c)
             dp_m, dp_sd = g_m * scale, g_sd * scale  # over the published 535 mm bed
             consistent = abs(ergun(v, judging_porosity(b["mass_fraction_3mm"], eps_m), d32, mu, rho)
                              * scale / SET_POINT - 1) < 0.25
@@ -116,7 +130,9 @@ def glass_beads(R, a):
                                 measured=b["measured_Pa"], model=b["model_Pa"], jpu=jpu_m))
     say()
     say(f"Pressure drops are the simulated gradient times the published 535 mm bed height"
-        f"{'' if full else ' (the reduced beds are shorter)'}. Eisfeld-Schnitzlein sits below Ergun at these particle "
+        f"{'' if full else ' (the reduced beds are shorter)'}. Ergun and Eisfeld-Schnitzlein are evaluated for the gas "
+        "of each flow case (the air sucked in at ambient pressure, at its mean bed pressure: 1.15 kg/m3 at the set "
+        "point); the judgement of the published velocities and the curves of the plot take the set point's air. Eisfeld-Schnitzlein sits below Ergun at these particle "
         "Reynolds numbers (Re_p 200-800) because its inertial coefficient (1/B_w^2 = 1/0.87^2 with the wall term) "
         "replaces Ergun's 1.75 by about 1.3 and its wall factor A_w lowers the resistance near the wall; the "
         "Gidaspow drag of the solver is Ergun's equation in its dense branch, so sinterbed follows Ergun.")

@@ -1,5 +1,6 @@
 #include "gasProperties.H"
 #include "sinterbed/cfd/air_properties.hpp"
+#include "surfaceFields.H"
 
 Foam::scalar Foam::sinterbed::gasProperties::positiveEntry(const word& key) const
 {
@@ -31,8 +32,15 @@ Foam::sinterbed::gasProperties::gasProperties(const fvMesh& mesh)
     densityFromBedPressure_(true),
     rho_(0),
     mu_(0),
-    effectiveViscosityFactor_(getOrDefault<scalar>("effectiveViscosityFactor", 1))
+    effectiveViscosityFactor_(getOrDefault<scalar>("effectiveViscosityFactor", 1)),
+    mouthPatch_(getOrDefault<word>("mouthPatch", "top"))
 {
+    if (mesh.boundaryMesh().findPatchID(mouthPatch_) < 0)
+    {
+        FatalIOErrorInFunction(*this)
+            << "mouthPatch " << mouthPatch_ << " is not allowed: no such patch; valid "
+            << "patches: " << mesh.boundaryMesh().names() << exit(FatalIOError);
+    }
     const word densityModel(get<word>("density"));
     if (densityModel == "constant")
     {
@@ -87,4 +95,13 @@ void Foam::sinterbed::gasProperties::updateDensity(scalar meanGaugePressure)
             << exit(FatalError);
     }
     rho_ = ::sinterbed::gas::idealGasDensity(pAbs, temperature_);
+}
+
+
+Foam::scalar Foam::sinterbed::gasProperties::mouthPressure(const volScalarField& p) const
+{
+    const label patchi = p.mesh().boundaryMesh().findPatchID(mouthPatch_);
+    const scalarField& magSf = p.mesh().magSf().boundaryField()[patchi];
+    const scalar area = gSum(magSf);
+    return area > VSMALL ? gSum(p.boundaryField()[patchi]*magSf)/area : 0;
 }

@@ -82,7 +82,9 @@ int main(int argc, char *argv[])
 
         const scalar pTop = planes.average(p, planes.top());
         const scalar pBottom = planes.average(p, planes.bottom());
-        gas.updateDensity(0.5*(pTop + pBottom));
+        // gauge pressures relative to the pot mouth, which is at ambient
+        // pressure (gasProperties.H); a suction case holds the mouth at 0
+        gas.updateDensity(0.5*(pTop + pBottom) - gas.mouthPressure(p));
         rho.value() = gas.rho();
 
         const scalar dpBed = pTop - pBottom;

@@ -5,7 +5,8 @@ Each check writes a case with `sinterbed case`, runs its Allrun and compares
 what potGrateReport wrote (postProcessing/potGrate/summary.json) with an
 analytic expectation computed here, independently of the C++ code:
 Ergun's equation with sphericity, its inverse for a given pressure drop, the
-parallel-annuli integral for a radial porosity profile, the JPU formula.
+parallel-annuli integral for a radial porosity profile, the JPU formula, the
+ideal gas law at the mean bed pressure.
 
     potgrate_checks.py CHECK --sinterbed PATH --workdir DIR
 """
@@ -218,6 +219,33 @@ def transient(r):
           f"t = {s['time']} s: {s['dp_bed_Pa']:.2f} Pa vs {exact:.2f} Pa ({100 * dev:+.2f} %)")
 
 
+def gas_density(r):
+    """The gas is air sucked in at ambient pressure through the pot mouth: its density is the ideal
+    gas's at the mean bed pressure relative to the mouth, whatever the case fixes at its outlet
+    (a velocity-driven case fixes the outlet at 0, so its mouth is at +dP). Ideal gas law here:
+    rho = p M / (R T), M = 28.9647 g/mol, R = 8.314462618 J/(mol K)."""
+    common = ["--diameter-mm", 50, "--bed-height-mm", 200, "--freeboard-mm", 20, "--cell-size-mm", 5,
+              "--porosity", 0.4]
+    for label, args in (("velocity drive, 2.5 m/s", ["--velocity", 2.5]),
+                        ("suction, 1000 mm H2O", ["--drive", "suction", "--suction-mmH2O", 1000])):
+        path = r.case("gas_" + label.split(",")[0].replace(" ", "_"), *common, *args)
+        entries = {}
+        with open(os.path.join(path, "constant/gasProperties")) as f:
+            for line in f:
+                parts = line.split("//")[0].replace(";", " ").split()
+                if len(parts) == 2:
+                    entries[parts[0]] = parts[1]
+        p_amb, T = float(entries["ambientPressure"]), float(entries["temperature"])
+        s = r.run(path)
+        p_mean = p_amb + 0.5 * (s["p_bed_top_Pa"] + s["p_bed_bottom_Pa"]) - s["p_inlet_Pa"]
+        expected = p_mean * 28.9647e-3 / (8.314462618 * T)
+        dev = s["gas_density_kg_per_m3"] / expected - 1
+        check(f"gas density at the mean bed pressure relative to the mouth, {label}", abs(dev) < 1e-4
+              and p_mean < p_amb - 0.4 * s["dp_bed_Pa"],
+              f"{s['gas_density_kg_per_m3']:.6g} kg/m3 vs {expected:.6g} at {p_mean:.0f} Pa "
+              f"(bed dP {s['dp_bed_Pa']:.0f} Pa, mouth {s['p_inlet_Pa']:.0f} Pa; {100 * dev:+.4f} %)")
+
+
 def bad_input(r):
     """Must-show 6: an invalid entry stops packedBedFoam with a FatalError naming it."""
     cases = [
@@ -229,6 +257,7 @@ def bad_input(r):
         ("unknown endCells", "constant/bedProperties", "endCells", "smart", ["endCells smart", "layered, cellMean"]),
         ("unknown switching", "constant/bedProperties", "GidaspowCoeffs/switching", "soft", ["switching soft", "sharp", "blended"]),
         ("negative temperature", "constant/gasProperties", "temperature", -5, ["temperature", "-5", "> 0"]),
+        ("unknown mouth patch", "constant/gasProperties", "mouthPatch", "sky", ["mouthPatch sky", "no such patch", "top"]),
         ("missing field", "constant/bedProperties", "source", "fields", ["alpha.air", "missing"]),
     ]
     for label, dictionary, entry, value, needles in cases:
@@ -249,7 +278,7 @@ def bad_input(r):
 
 
 CHECKS = {f.__name__: f for f in (ergun_sweep, end_cells, suction, radial_profile, mesh_independence,
-                                  parallel, transient, bad_input)}
+                                  parallel, transient, gas_density, bad_input)}
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
