@@ -13,8 +13,8 @@ Description
     ambient pressure through its open top, whatever the case fixes at its
     outlet. (A velocity-driven case fixes p = 0 at the outlet, so its mouth
     sits at +dP: taken as is, the gas would be a blower's, denser by
-    dP/p_ambient, +11 % at 11 kPa, about +8 % on the pressure drop of a 3 mm
-    bead bed at 1.4 m/s.) The error this leaves is the density
+    dP/p_ambient, +11 % at 11 kPa: +9 % on the pressure drop of the full
+    3 mm bead bed at 1.41 m/s, 10,880 against 9,959 Pa.) The error this leaves is the density
     variation along the bed, +-5 %, which shifts the inertial part of the
     pressure drop by well under 1 % to first order because its mean is
     right.
