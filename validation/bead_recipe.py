@@ -19,6 +19,7 @@ from published import BEADS
 # Young's modulus, Poisson ratio.
 RHO, E, NU = 2500.0, 1e7, 0.25
 G = 9.81
+RELEASE_SPEED = 1.0  # m/s, downwards, as the peer protocol releases its beads
 
 
 def impact_overlap_ratio(dmin, dmax, speed):
@@ -33,7 +34,7 @@ def impact_overlap_ratio(dmin, dmax, speed):
     return depth / (dmin / 2)
 
 
-def overlap_limit(dmin, dmax, H, release_speed=1.0):
+def overlap_limit(dmin, dmax, H, release_speed=RELEASE_SPEED):
     """checks.max_overlap_ratio for a bead bed: 1.5x the worst impact's overlap, at the speed the
     packer takes for its time step (sqrt(2 g H) + release speed), and at least the packer's default
     0.3. The check is there to stop a diverging run, whose overlaps grow past any impact's; with the
@@ -97,7 +98,7 @@ zone_bottom = {zlo:.9g}
 zone_top = {zhi:.9g}
 mass_rate = {mass_rate:.9g}
 batch_interval = 0.035
-initial_velocity = -1.0
+initial_velocity = {-RELEASE_SPEED}
 target_height = {H_bed:.9g}
 
 [settle]

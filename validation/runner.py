@@ -138,7 +138,7 @@ class Runner:
     def flow(self, name, bed, D, *args):
         """The flow through a packed bed (bed.h5 from pack), or its recorded result when the bed is recorded."""
         flow_args = ["--diameter-mm", D * 1e3, "--freeboard-mm", 30, *args]
-        bed_inputs = bed.inputs if isinstance(bed, RecordedBed) else self._bed_inputs.get(bed, bed)
+        bed_inputs = bed.inputs if isinstance(bed, RecordedBed) else self._bed_inputs[bed]  # a bed from pack()
         inputs = inputs_key(f"bed {bed_inputs}\nflow " + " ".join(map(str, flow_args)))
         if isinstance(bed, RecordedBed):
             rec = self.recorded("cases", name, inputs)
