@@ -33,9 +33,10 @@ Foam::sinterbed::gasProperties::gasProperties(const fvMesh& mesh)
     rho_(0),
     mu_(0),
     effectiveViscosityFactor_(getOrDefault<scalar>("effectiveViscosityFactor", 1)),
-    mouthPatch_(getOrDefault<word>("mouthPatch", "top"))
+    mouthPatch_(getOrDefault<word>("mouthPatch", "top")),
+    mouthPatchID_(mesh.boundaryMesh().findPatchID(mouthPatch_))
 {
-    if (mesh.boundaryMesh().findPatchID(mouthPatch_) < 0)
+    if (mouthPatchID_ < 0)
     {
         FatalIOErrorInFunction(*this)
             << "mouthPatch " << mouthPatch_ << " is not allowed: no such patch; valid "
@@ -100,8 +101,7 @@ void Foam::sinterbed::gasProperties::updateDensity(scalar meanGaugePressure)
 
 Foam::scalar Foam::sinterbed::gasProperties::mouthPressure(const volScalarField& p) const
 {
-    const label patchi = p.mesh().boundaryMesh().findPatchID(mouthPatch_);
-    const scalarField& magSf = p.mesh().magSf().boundaryField()[patchi];
+    const scalarField& magSf = p.mesh().magSf().boundaryField()[mouthPatchID_];
     const scalar area = gSum(magSf);
-    return area > VSMALL ? gSum(p.boundaryField()[patchi]*magSf)/area : 0;
+    return area > VSMALL ? gSum(p.boundaryField()[mouthPatchID_]*magSf)/area : 0;
 }

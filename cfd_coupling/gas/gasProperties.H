@@ -53,6 +53,7 @@ class gasProperties
     scalar mu_;
     scalar effectiveViscosityFactor_;
     word mouthPatch_;
+    label mouthPatchID_;
 
     scalar positiveEntry(const word& key) const;
 
