@@ -12,6 +12,7 @@ A mixture is one material whose friction and restitution are the beads' mass-wei
 (the recipe has one particle material; the two beads' values differ by 0.1 and 0.04).
 """
 import math
+import re
 
 from published import BEADS
 
@@ -20,6 +21,11 @@ from published import BEADS
 RHO, E, NU = 2500.0, 1e7, 0.25
 G = 9.81
 RELEASE_SPEED = 1.0  # m/s, downwards, as the peer protocol releases its beads
+# Solids fraction of the zone that each batch (every 0.035 s) fills: the peer protocol's 15 %
+# rains ~390 kg/m2/s through the zone, a dump rather than a pour. A gentler pour packs denser
+# (the pour-intensity study of glass_beads.py); the suite's beds keep the peer's.
+PEER_SOLIDS_FRACTION = 0.15
+BATCH_INTERVAL = 0.035  # s
 
 
 def impact_overlap_ratio(dmin, dmax, speed):
@@ -34,6 +40,13 @@ def impact_overlap_ratio(dmin, dmax, speed):
     return depth / (dmin / 2)
 
 
+def deposition_flux(recipe_text):
+    """The pour's deposition intensity (kg/m2/s): the recipe's mass rate over its zone's cross-section."""
+    def value(key):
+        return float(re.search(rf"^{key} = (\S+)", recipe_text, re.M).group(1))
+    return value("mass_rate") / (math.pi * value("zone_radius") ** 2)
+
+
 def overlap_limit(dmin, dmax, H, release_speed=RELEASE_SPEED):
     """checks.max_overlap_ratio for a bead bed: 1.5x the worst impact's overlap, at the speed the
     packer takes for its time step (sqrt(2 g H) + release speed), and at least the packer's default
@@ -44,8 +57,12 @@ def overlap_limit(dmin, dmax, H, release_speed=RELEASE_SPEED):
     return max(0.3, math.ceil(15 * impact_overlap_ratio(dmin, dmax, speed)) / 10)
 
 
-def recipe(x3, D, H_bed, seed, freeboard=0.06):
-    """x3: mass fraction of 3 mm beads; D pot diameter (m); H_bed fill height (m)."""
+def recipe(x3, D, H_bed, seed, freeboard=0.06, solids_fraction=PEER_SOLIDS_FRACTION):
+    """x3: mass fraction of 3 mm beads; D pot diameter (m); H_bed fill height (m); solids_fraction:
+    the share of the zone each batch fills (the pour's intensity)."""
+    if not 0 < solids_fraction <= 0.3:
+        raise ValueError(f"solids_fraction = {solids_fraction}: must be in (0, 0.3] (above 0.3 the random "
+                         "placement in the zone fails)")
     b3, b6 = BEADS["3mm"], BEADS["6mm"]
     classes = []
     if x3 > 0:
@@ -60,9 +77,9 @@ def recipe(x3, D, H_bed, seed, freeboard=0.06):
     R = D / 2
     # zone bottom 2 cm above the fill height: the bed top is read 1-2 cm below the zone
     rins, zhi, zlo = R - 0.6 * dmax, H - 0.6 * dmax, H_bed + 0.02
-    # mass per batch: 15 % solids of the zone, as the peer protocol
+    # mass per batch: solids_fraction of the zone (15 % as the peer protocol)
     zone_volume = math.pi * rins * rins * (zhi - zlo)
-    mass_rate = 0.15 * zone_volume * RHO / 0.035
+    mass_rate = solids_fraction * zone_volume * RHO / BATCH_INTERVAL
     sieve = ",\n  ".join(f"{{ lower = {a:.6g}, upper = {b:.6g}, mass_fraction = {m:.6g} }}" for a, b, m in classes)
     return f"""# glass-bead validation bed: {100 * x3:g} % 3 mm by mass, pot {D * 1e3:g} mm, fill {H_bed * 1e3:g} mm
 seed = {seed}
@@ -97,7 +114,7 @@ zone_radius = {rins:.9g}
 zone_bottom = {zlo:.9g}
 zone_top = {zhi:.9g}
 mass_rate = {mass_rate:.9g}
-batch_interval = 0.035
+batch_interval = {BATCH_INTERVAL:g}
 initial_velocity = {-RELEASE_SPEED}
 target_height = {H_bed:.9g}
 

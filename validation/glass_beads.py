@@ -4,7 +4,7 @@ published model, Ergun and Eisfeld-Schnitzlein, the evidence about the published
 and the 60 mm flask bulk densities."""
 import bead_recipe
 from correlations import AMBIENT_PA, air, dixon, eisfeld_schnitzlein, ergun, zou_yu_dense, zou_yu_loose
-from plots import plot_glass, plot_profiles
+from plots import plot_glass, plot_pour_intensity, plot_profiles
 from bead_recipe import RHO as GLASS_RHO
 from published import BEADS, FLASK_D, PUB, SET_POINT, flask_porosity
 from report import check, say, wanted
@@ -85,13 +85,7 @@ def glass_beads(R, a):
         rows = []
         for seed in range(1, seeds + 1):
             name = f"glass_{b['bed'].replace('/', '_')}_D{D * 1e3:g}_H{H * 1e3:g}_s{seed}"
-            h5, bed = R.pack(name, bead_recipe.recipe(x3, D, H, 1000 + seed))
-            cells = max(bed["d32_m"] * 1.5, D / 12)
-            s_pub = R.flow(name + "_v", h5, D, "--velocity", v_pub, "--cell-size-mm", round(cells * 1e3, 2))
-            s_alt = s_pub if v_alt == v_pub else R.flow(name + "_valt", h5, D, "--velocity", v_alt,
-                                                        "--cell-size-mm", round(cells * 1e3, 2))
-            s_set = R.flow(name + "_set", h5, D, "--drive", "suction", "--cell-size-mm", round(cells * 1e3, 2))
-            rows.append(dict(seed=seed, bed=bed, h5=h5, pub=s_pub, alt=s_alt, set=s_set))
+            rows.append(dict(seed=seed, **bead_bed_runs(R, name, bead_recipe.recipe(x3, D, H, 1000 + seed), D, v_pub, v_alt)))
         results.append(dict(spec=b, v_alt=v_alt, rows=rows))
 
     say("### Beds (mean +- sd over seeds)")
@@ -158,7 +152,60 @@ def glass_beads(R, a):
         plot_profiles(results)
     if wanted("flask"):
         flask(R, a)
+    if wanted("pour"):
+        pot_pour_sensitivity(R, a, D, H)
     return summary
+
+
+def bead_bed_runs(R, name, recipe_text, D, v_pub, v_alt):
+    """Pack one bead bed and run it at the published velocity, at the other reading of it (when it
+    differs) and at the set point: dict(bed, h5, pub, alt, set). The pot mesh's cells are 1.5 d32, at
+    least D/12."""
+    h5, bed = R.pack(name, recipe_text)
+    cells = round(max(bed["d32_m"] * 1.5, D / 12) * 1e3, 2)
+    s_pub = R.flow(name + "_v", h5, D, "--velocity", v_pub, "--cell-size-mm", cells)
+    s_alt = s_pub if v_alt == v_pub else R.flow(name + "_valt", h5, D, "--velocity", v_alt, "--cell-size-mm", cells)
+    s_set = R.flow(name + "_set", h5, D, "--drive", "suction", "--cell-size-mm", cells)
+    return dict(bed=bed, h5=h5, pub=s_pub, alt=s_alt, set=s_set)
+
+
+def pot_pour_sensitivity(R, a, D, H):
+    """What the unknown filling does to a pot bed's pressure drop: the 6 mm bed (seed 1) poured at the
+    peer's intensity and at a quarter of it (the intensity at which the flask beds reach their measured
+    density), each at both readings of the published velocity. Ergun at each bed's porosity is the
+    independent expectation of the change."""
+    say()
+    say("### The pot bed against the pour's intensity (6 mm beads, seed 1)")
+    say()
+    say("| pour | deposition flux (kg/m2/s) | particles | porosity (core) | U (m/s) | dP (Pa) | Ergun | dev "
+        "| measured | flow at set point (m3/min) | JPU |")
+    say("|---|---|---|---|---|---|---|---|---|---|---|")
+    x3, scale = 0.0, PUB["bed_height_m"]
+    measured = next(b["measured_Pa"] for b in PUB["glass_beads"]["beds"] if b["bed"] == "6mm")
+    grads = {}
+    base = f"glass_6mm_D{D * 1e3:g}_H{H * 1e3:g}_s1"
+    for sf in (bead_recipe.PEER_SOLIDS_FRACTION, GENTLE_SOLIDS_FRACTION):
+        peer = sf == bead_recipe.PEER_SOLIDS_FRACTION
+        text = bead_recipe.recipe(x3, D, H, 1001, solids_fraction=sf)
+        runs = bead_bed_runs(R, base if peer else f"{base}_sf{sf:g}", text, D, 1.41, 2.01)
+        bed, s_set = runs["bed"], runs["set"]
+        for v, s in ((1.41, runs["pub"]), (2.01, runs["alt"])):
+            g = s["dp_bed_Pa"] / s["bed_height_m"]
+            e = ergun(v, bed["porosity"], bed["d32_m"], *case_air([s]))
+            grads[(sf, v)] = (g, e)
+            say(f"| {'peer' if peer else 'a quarter'} ({sf:g}) | {bead_recipe.deposition_flux(text):.0f} "
+                f"| {bed['particles']:,} | {bed['porosity']:.4f} ({bed['porosity_core']:.4f}) | {v:.2f} "
+                f"| {g * scale:,.0f} | {e * scale:,.0f} | {100 * (g / e - 1):+.1f} % | {measured} "
+                f"| {s_set['flow_m3_per_min']:.3f} | {s_set['jpu']:.1f} |")
+    say()
+    say("Pressure drops over the published 535 mm bed height. The measured value is the set point; at 1.41 m/s (the "
+        "velocity as printed) the 6 mm reading is not self-consistent (above).")
+    say()
+    for v in (1.41, 2.01):
+        (g1, e1), (g2, e2) = grads[(bead_recipe.PEER_SOLIDS_FRACTION, v)], grads[(GENTLE_SOLIDS_FRACTION, v)]
+        check(f"6 mm pot bed at {v:.2f} m/s: the gentler pour's pressure rise follows Ergun's within 3 %",
+              abs((g2 / g1) / (e2 / e1) - 1) < 0.03,
+              f"sinterbed x{g2 / g1:.3f}, Ergun x{e2 / e1:.3f} at the two porosities")
 
 
 def flask(R, a):
@@ -196,3 +243,52 @@ def flask(R, a):
         say()
         for bed, dev in devs:
             check(f"flask {bed}: within 2 % of the measured bulk density", abs(dev) < 0.02, f"{100 * dev:+.1f} %")
+    pour_intensity(R, a, H, D)
+
+
+# Pour intensities of the study, as the share of the zone each batch fills (the peer's 15 % first).
+# The full study runs both beads; the reduced one the 6 mm beads at the peer's and a quarter of it.
+INTENSITY_FULL = (0.15, 0.075, 0.0375, 0.0225)
+INTENSITY_REDUCED = (0.15, 0.0375)
+GENTLE_SOLIDS_FRACTION = 0.0375  # a quarter of the peer's: the pour the pot-bed sensitivity compares
+
+
+def pour_intensity(R, a, H, D):
+    """Flask bulk density against the pour's deposition intensity. The filling of the measured
+    flasks is not published, and a poured bed's density depends on how fast it is filled: beads that
+    land one at a time find a low place before the next layer buries them, a dense cloud of them
+    does not (the deposition-intensity effect known from the pluviation of sands)."""
+    fractions = INTENSITY_FULL if a.full else INTENSITY_REDUCED
+    beds = (("3mm", 1.0), ("6mm", 0.0)) if a.full else (("6mm", 0.0),)
+    say()
+    say("### Flask bulk density against the pour's intensity")
+    say()
+    say("| beads | batch solids fraction | deposition flux (kg/m2/s) | particles | porosity | core | bulk density "
+        "(kg/m3) | measured | dev |")
+    say("|---|---|---|---|---|---|---|---|---|")
+    series = {}
+    for bed, x3 in beds:
+        meas = BEADS[bed]["bulk_density_kg_m3"]
+        for sf in fractions:
+            text = bead_recipe.recipe(x3, D, H, 77, solids_fraction=sf)
+            name = f"flask_{bed}_H{H * 1e3:g}" + ("" if sf == bead_recipe.PEER_SOLIDS_FRACTION else f"_sf{sf:g}")
+            _, b = R.pack(name, text)
+            flux, bulk = bead_recipe.deposition_flux(text), (1 - b["porosity"]) * GLASS_RHO
+            series.setdefault(bed, []).append((flux, b["porosity"], bulk))
+            say(f"| {bed} | {sf:g}{' (peer)' if sf == bead_recipe.PEER_SOLIDS_FRACTION else ''} | {flux:.0f} "
+                f"| {b['particles']:,} | {b['porosity']:.4f} | {b['porosity_core']:.4f} | {bulk:.0f} | {meas} "
+                f"| {100 * (bulk / meas - 1):+.1f} % |")
+    say()
+    say("Every bed is poured as the flask beds above, with only the batches' solids fraction changed: the release "
+        "height, speed and the zone are the same, so the flux through the zone is the one thing that varies. The "
+        "suite's pot beds are poured at the peer's intensity.")
+    say()
+    for bed, pts in series.items():
+        peer, quarter = pts[0], pts[fractions.index(GENTLE_SOLIDS_FRACTION)]
+        check(f"flask {bed}: a quarter of the peer's pour intensity packs denser",
+              quarter[1] < peer[1], f"porosity {peer[1]:.4f} at {peer[0]:.0f} kg/m2/s, {quarter[1]:.4f} at {quarter[0]:.0f}")
+        if a.full:
+            dev = quarter[2] / BEADS[bed]["bulk_density_kg_m3"] - 1
+            check(f"flask {bed} poured at a quarter of the peer's intensity: within 2 % of the measured bulk density",
+                  abs(dev) < 0.02, f"{100 * dev:+.1f} %")
+    plot_pour_intensity(series, {bed: BEADS[bed]["bulk_density_kg_m3"] for bed in series})

@@ -99,6 +99,27 @@ def plot_profiles(results):
     say("![porosity profiles](glass_porosity_profiles.png)")
 
 
+def plot_pour_intensity(series, measured):
+    """Flask bulk density against the deposition flux, one line per bead, the measured densities
+    as horizontal lines with their 2 % band."""
+    fig, ax = pyplot().subplots(figsize=(6.5, 4.5))
+    for k, (bed, pts) in enumerate(series.items()):
+        c = f"C{k}"
+        pts = sorted(pts)
+        ax.plot([p[0] for p in pts], [p[2] for p in pts], "o-", color=c, label=f"{bed}: sinterbed")
+        ax.axhline(measured[bed], color=c, ls="--", lw=0.8, label=f"{bed}: measured")
+        ax.axhspan(0.98 * measured[bed], 1.02 * measured[bed], color=c, alpha=0.08)
+    ax.set_xscale("log")
+    ax.set_xlabel("deposition flux through the pour zone (kg/m2/s)")
+    ax.set_ylabel("bulk density (kg/m3, glass 2500 kg/m3)")
+    ax.set_title("60 mm flask: a gentler pour packs denser (band: measured +- 2 %)", fontsize=9)
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    save_figure(fig, "glass_flask_intensity.png")
+    say()
+    say("![flask density against pour intensity](glass_flask_intensity.png)")
+
+
 def plot_sweep(png, xlabel, logx, series, published, x_ref, D, H):
     """A one-at-a-time study: pressure drop and granule count against the parameter, ours (one
     curve per (label, rows) in `series`) and the published model's, each relative to its own

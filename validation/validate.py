@@ -9,7 +9,10 @@ glass-beads  3 mm, 6 mm and the 75/25, 50/50, 25/75 mixtures (by mass), each pou
              other reading of the published 3/6 mm velocities, and at the 1000 mm H2O set
              point (answer: flow, JPU); beside them: measured, the published DEM-CFD result,
              Ergun and Eisfeld-Schnitzlein at the simulated porosity. Plus the flask check:
-             3 mm and 6 mm beads poured into the 60 mm flask against 1.54 / 1.51 g/cm3.
+             3 mm and 6 mm beads poured into the 60 mm flask against 1.54 / 1.51 g/cm3, and
+             the flask density against the pour's intensity (the flask's filling is not
+             published); the 6 mm pot bed poured gently as well as at the peer's intensity
+             (part `pour`: what the unknown filling does to the pressure drop).
 calibration  the base-case sinter mixture: Young's-modulus sweep, adhesion force-fraction
              sweep, full versus 0.5 mm-truncated size distribution, each point with its
              granule count, porosity and pressure drop beside the published prediction.
@@ -19,7 +22,7 @@ the bead beds, Ergun within 5 %, monotonic fall of the pressure drop with E, ful
 truncated). --full: the published geometry (140 mm pot, 535 mm beds; 70 x 200 mm column).
 --only runs a part of a suite (to spread the full suite over several calls; runs already
 in DIR are reused, and with --full so are the results recorded in validation/recorded/full
-by record_full_runs.py, unless --no-recorded): bed names 3mm, 6mm, 75/25, 50/50, 25/75 and flask for glass-beads;
+by record_full_runs.py, unless --no-recorded): bed names 3mm, 6mm, 75/25, 50/50, 25/75, flask and pour for glass-beads;
 young, force-fraction, psd, recovery for calibration. Checks across beds need all five beds.
 Writes DIR/results.json, DIR/report.md, DIR/report.html and PNG plots; exits non-zero when
 an assertion fails.
