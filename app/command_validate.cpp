@@ -34,18 +34,19 @@ void addValidateCommand(CLI::App& app)
     cmd->add_option("--seeds", o->seeds, "random packings per bed (default 1 reduced, 3 full)")->check(CLI::Range(1, 100));
     cmd->add_option("--threads", o->threads, "DEM threads per pack")->check(CLI::Range(1, 256))->capture_default_str();
     cmd->add_option("--only", o->only,
-                    "parts, comma-separated: 3mm,6mm,75/25,50/50,25/75,flask (glass beads); young,force-fraction,psd,"
+                    "parts, comma-separated: 3mm,6mm,75/25,50/50,25/75,flask,pour (glass beads); young,force-fraction,psd,"
                     "recovery (calibration). Runs already in the output folder are reused")
         // Checked here too (validate.py has the same list, PARTS): the value goes into a shell command.
         ->check([](const std::string& v) {
-            static const std::vector<std::string> parts{"3mm", "6mm", "75/25", "50/50", "25/75", "flask", "young",
-                                                        "force-fraction", "psd", "recovery"};
+            static const std::vector<std::string> parts{"3mm",   "6mm",   "75/25",          "50/50", "25/75",
+                                                        "flask", "pour",  "young",          "force-fraction",
+                                                        "psd",   "recovery"};
             std::size_t b = 0;
             while (b <= v.size()) {
                 const std::size_t e = std::min(v.find(',', b), v.size());
                 const std::string p = v.substr(b, e - b);
                 if (std::find(parts.begin(), parts.end(), p) == parts.end())
-                    return fmt::format("unknown part '{}'; allowed: 3mm, 6mm, 75/25, 50/50, 25/75, flask, young, "
+                    return fmt::format("unknown part '{}'; allowed: 3mm, 6mm, 75/25, 50/50, 25/75, flask, pour, young, "
                                        "force-fraction, psd, recovery", p);
                 b = e + 1;
             }
