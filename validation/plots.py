@@ -110,6 +110,11 @@ def plot_pour_intensity(series, measured):
         ax.axhline(measured[bed], color=c, ls="--", lw=0.8, label=f"{bed}: measured")
         ax.axhspan(0.98 * measured[bed], 1.02 * measured[bed], color=c, alpha=0.08)
     ax.set_xscale("log")
+    ticks = [t for t in (20, 50, 100, 200, 400) if any(min(p[0] for p in pts) / 1.5 <= t <= max(p[0] for p in pts) * 1.5
+                                                          for pts in series.values())]
+    ax.set_xticks(ticks)
+    ax.set_xticklabels([f"{t:g}" for t in ticks])
+    ax.minorticks_off()
     ax.set_xlabel("deposition flux through the pour zone (kg/m2/s)")
     ax.set_ylabel("bulk density (kg/m3, glass 2500 kg/m3)")
     ax.set_title("60 mm flask: a gentler pour packs denser (band: measured +- 2 %)", fontsize=9)
