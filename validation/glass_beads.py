@@ -150,11 +150,12 @@ def glass_beads(R, a):
     if summary:
         plot_glass(summary, results, D, mu, rho, scale)
         plot_profiles(results)
+    out = dict(beds=summary)
     if wanted("flask"):
-        flask(R, a)
+        out["flask"] = flask(R, a)
     if wanted("pour"):
-        pot_pour_sensitivity(R, a, D, H)
-    return summary
+        out["pot_pour"] = pot_pour_sensitivity(R, a, D, H)
+    return out
 
 
 def bead_bed_runs(R, name, recipe_text, D, v_pub, v_alt):
@@ -182,7 +183,7 @@ def pot_pour_sensitivity(R, a, D, H):
     say("|---|---|---|---|---|---|---|---|---|---|---|")
     x3, scale = 0.0, PUB["bed_height_m"]
     measured = next(b["measured_Pa"] for b in PUB["glass_beads"]["beds"] if b["bed"] == "6mm")
-    grads = {}
+    grads, rows = {}, []
     base = f"glass_6mm_D{D * 1e3:g}_H{H * 1e3:g}_s1"
     for sf in (bead_recipe.PEER_SOLIDS_FRACTION, GENTLE_SOLIDS_FRACTION):
         peer = sf == bead_recipe.PEER_SOLIDS_FRACTION
@@ -193,6 +194,10 @@ def pot_pour_sensitivity(R, a, D, H):
             g = s["dp_bed_Pa"] / s["bed_height_m"]
             e = ergun(v, bed["porosity"], bed["d32_m"], *case_air([s]))
             grads[(sf, v)] = (g, e)
+            rows.append(dict(solids_fraction=sf, deposition_flux_kg_m2_s=bead_recipe.deposition_flux(text),
+                             particles=bed["particles"], porosity=bed["porosity"], porosity_core=bed["porosity_core"],
+                             velocity_m_s=v, dp_Pa=g * scale, ergun_Pa=e * scale,
+                             set_point_flow_m3_per_min=s_set["flow_m3_per_min"], jpu=s_set["jpu"]))
             say(f"| {'peer' if peer else 'a quarter'} ({sf:g}) | {bead_recipe.deposition_flux(text):.0f} "
                 f"| {bed['particles']:,} | {bed['porosity']:.4f} ({bed['porosity_core']:.4f}) | {v:.2f} "
                 f"| {g * scale:,.0f} | {e * scale:,.0f} | {100 * (g / e - 1):+.1f} % | {measured} "
@@ -206,6 +211,7 @@ def pot_pour_sensitivity(R, a, D, H):
         check(f"6 mm pot bed at {v:.2f} m/s: the gentler pour's pressure rise follows Ergun's within 3 %",
               abs((g2 / g1) / (e2 / e1) - 1) < 0.03,
               f"sinterbed x{g2 / g1:.3f}, Ergun x{e2 / e1:.3f} at the two porosities")
+    return rows
 
 
 def flask(R, a):
@@ -216,7 +222,7 @@ def flask(R, a):
         "| Zou-Yu loose (poured) | Zou-Yu dense (vibrated) | Dixon |")
     say("|---|---|---|---|---|---|---|---|---|---|---|")
     H, D = (0.150 if a.full else 0.060), FLASK_D
-    below_loose, below_dixon, devs = [], [], []
+    below_loose, below_dixon, devs, rows = [], [], [], []
     for bed, x3 in (("3mm", 1.0), ("6mm", 0.0)):
         _, b = R.pack(f"flask_{bed}_H{H * 1e3:g}", bead_recipe.recipe(x3, D, H, 77))
         bulk, meas = (1 - b["porosity"]) * GLASS_RHO, BEADS[bed]["bulk_density_kg_m3"]
@@ -225,6 +231,8 @@ def flask(R, a):
         below_loose.append(loose - implied)
         below_dixon.append(dixon_ - implied)
         devs.append((bed, bulk / meas - 1))
+        rows.append(dict(beads=bed, particles=b["particles"], porosity=b["porosity"], bulk_density_kg_m3=bulk,
+                         measured_kg_m3=meas))
         say(f"| {bed} | {b['particles']:,} | {1 / x:.1f} | {b['porosity']:.4f} | {bulk:.0f} | {meas} "
             f"| {100 * devs[-1][1]:+.1f} % | {implied:.3f} | {loose:.3f} | {zou_yu_dense(x):.3f} | {dixon_:.3f} |")
     say()
@@ -243,7 +251,7 @@ def flask(R, a):
         say()
         for bed, dev in devs:
             check(f"flask {bed}: within 2 % of the measured bulk density", abs(dev) < 0.02, f"{100 * dev:+.1f} %")
-    pour_intensity(R, a, H, D)
+    return dict(peer_pour=rows, intensity=pour_intensity(R, a, H, D))
 
 
 # Pour intensities of the study, as the share of the zone each batch fills (the peer's 15 % first).
@@ -266,7 +274,7 @@ def pour_intensity(R, a, H, D):
     say("| beads | batch solids fraction | deposition flux (kg/m2/s) | particles | porosity | core | bulk density "
         "(kg/m3) | measured | dev |")
     say("|---|---|---|---|---|---|---|---|---|")
-    series = {}
+    series, rows = {}, []
     for bed, x3 in beds:
         meas = BEADS[bed]["bulk_density_kg_m3"]
         for sf in fractions:
@@ -275,6 +283,9 @@ def pour_intensity(R, a, H, D):
             _, b = R.pack(name, text)
             flux, bulk = bead_recipe.deposition_flux(text), (1 - b["porosity"]) * GLASS_RHO
             series.setdefault(bed, []).append((flux, b["porosity"], bulk))
+            rows.append(dict(beads=bed, solids_fraction=sf, deposition_flux_kg_m2_s=flux, particles=b["particles"],
+                             porosity=b["porosity"], porosity_core=b["porosity_core"], bulk_density_kg_m3=bulk,
+                             measured_kg_m3=meas))
             say(f"| {bed} | {sf:g}{' (peer)' if sf == bead_recipe.PEER_SOLIDS_FRACTION else ''} | {flux:.0f} "
                 f"| {b['particles']:,} | {b['porosity']:.4f} | {b['porosity_core']:.4f} | {bulk:.0f} | {meas} "
                 f"| {100 * (bulk / meas - 1):+.1f} % |")
@@ -292,3 +303,4 @@ def pour_intensity(R, a, H, D):
             check(f"flask {bed} poured at a quarter of the peer's intensity: within 2 % of the measured bulk density",
                   abs(dev) < 0.02, f"{100 * dev:+.1f} %")
     plot_pour_intensity(series, {bed: BEADS[bed]["bulk_density_kg_m3"] for bed in series})
+    return rows
