@@ -244,9 +244,9 @@ def flask(R, a):
         return lo if lo == hi else f"{lo}-{hi}"
     say("At 2500 kg/m3 the measured densities imply porosities between Zou & Yu's loose (poured) and dense "
         f"(vibrated) packings at the flask's D/d, {span(below_loose)} below the loose one and {span(below_dixon)} "
-        "below Dixon's: the flask was filled denser than a loose pour (its filling is not published). The packer's pour follows the "
-        "loose-packing correlations (dem/README.md, packing study), so its flask beds come out that much lighter; "
-        "2 % of the density is 0.012 in porosity.")
+        "below Dixon's: the flask was filled denser than a loose pour (its filling is not published). The peer protocol's "
+        "pour follows the loose-packing correlations (dem/README.md, packing study), so its flask beds come out that much "
+        "lighter (2 % of the density is 0.012 in porosity); a gentler pour fills them denser (next table).")
     if a.full:
         say()
         for bed, dev in devs:
