@@ -17,3 +17,9 @@ set_tests_properties(validation.calibrate_search PROPERTIES LABELS "app" TIMEOUT
 add_test(NAME validation.recorded_runs
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded_runs_checks.py)
 set_tests_properties(validation.recorded_runs PROPERTIES LABELS "app" TIMEOUT 120)
+
+# Every recorded bead bed is still the bed the suite would pour: its stored inputs digest equals
+# that of the recipe validation/bead_recipe.py writes for its name now (seconds).
+add_test(NAME validation.recorded_bead_recipes
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded_bead_recipes_checks.py)
+set_tests_properties(validation.recorded_bead_recipes PROPERTIES LABELS "app" TIMEOUT 120)
