@@ -189,16 +189,16 @@ def pot_pour_sensitivity(R, a, D, H):
         peer = sf == bead_recipe.PEER_SOLIDS_FRACTION
         text = bead_recipe.recipe(x3, D, H, 1001, solids_fraction=sf)
         runs = bead_bed_runs(R, base if peer else f"{base}_sf{sf:g}", text, D, 1.41, 2.01)
-        bed, s_set = runs["bed"], runs["set"]
+        bed, s_set, flux = runs["bed"], runs["set"], bead_recipe.deposition_flux(text)
         for v, s in ((1.41, runs["pub"]), (2.01, runs["alt"])):
             g = s["dp_bed_Pa"] / s["bed_height_m"]
             e = ergun(v, bed["porosity"], bed["d32_m"], *case_air([s]))
             grads[(sf, v)] = (g, e)
-            rows.append(dict(solids_fraction=sf, deposition_flux_kg_m2_s=bead_recipe.deposition_flux(text),
+            rows.append(dict(solids_fraction=sf, deposition_flux_kg_m2_s=flux,
                              particles=bed["particles"], porosity=bed["porosity"], porosity_core=bed["porosity_core"],
                              velocity_m_s=v, dp_Pa=g * scale, ergun_Pa=e * scale,
                              set_point_flow_m3_per_min=s_set["flow_m3_per_min"], jpu=s_set["jpu"]))
-            say(f"| {'peer' if peer else 'a quarter'} ({sf:g}) | {bead_recipe.deposition_flux(text):.0f} "
+            say(f"| {'peer' if peer else 'a quarter'} ({sf:g}) | {flux:.0f} "
                 f"| {bed['particles']:,} | {bed['porosity']:.4f} ({bed['porosity_core']:.4f}) | {v:.2f} "
                 f"| {g * scale:,.0f} | {e * scale:,.0f} | {100 * (g / e - 1):+.1f} % | {measured} "
                 f"| {s_set['flow_m3_per_min']:.3f} | {s_set['jpu']:.1f} |")
@@ -222,9 +222,10 @@ def flask(R, a):
         "| Zou-Yu loose (poured) | Zou-Yu dense (vibrated) | Dixon |")
     say("|---|---|---|---|---|---|---|---|---|---|---|")
     H, D = (0.150 if a.full else 0.060), FLASK_D
-    below_loose, below_dixon, devs, rows = [], [], [], []
+    below_loose, below_dixon, devs, rows, peer_beds = [], [], [], [], {}
     for bed, x3 in (("3mm", 1.0), ("6mm", 0.0)):
         _, b = R.pack(f"flask_{bed}_H{H * 1e3:g}", bead_recipe.recipe(x3, D, H, 77))
+        peer_beds[bed] = b
         bulk, meas = (1 - b["porosity"]) * GLASS_RHO, BEADS[bed]["bulk_density_kg_m3"]
         x, implied = BEADS[bed]["diameter_m"] / D, flask_porosity(bed, GLASS_RHO)
         loose, dixon_ = zou_yu_loose(x), dixon(x)
@@ -251,21 +252,22 @@ def flask(R, a):
         say()
         for bed, dev in devs:
             check(f"flask {bed}: within 2 % of the measured bulk density", abs(dev) < 0.02, f"{100 * dev:+.1f} %")
-    return dict(peer_pour=rows, intensity=pour_intensity(R, a, H, D))
+    return dict(peer_pour=rows, intensity=pour_intensity(R, a, H, D, peer_beds))
 
 
 # Pour intensities of the study, as the share of the zone each batch fills (the peer's 15 % first).
 # The full study runs both beads; the reduced one the 6 mm beads at the peer's and a quarter of it.
-INTENSITY_FULL = (0.15, 0.075, 0.0375, 0.0225)
-INTENSITY_REDUCED = (0.15, 0.0375)
 GENTLE_SOLIDS_FRACTION = 0.0375  # a quarter of the peer's: the pour the pot-bed sensitivity compares
+INTENSITY_FULL = (bead_recipe.PEER_SOLIDS_FRACTION, 0.075, GENTLE_SOLIDS_FRACTION, 0.0225)
+INTENSITY_REDUCED = (bead_recipe.PEER_SOLIDS_FRACTION, GENTLE_SOLIDS_FRACTION)
 
 
-def pour_intensity(R, a, H, D):
+def pour_intensity(R, a, H, D, peer_beds):
     """Flask bulk density against the pour's deposition intensity. The filling of the measured
     flasks is not published, and a poured bed's density depends on how fast it is filled: beads that
     land one at a time find a low place before the next layer buries them, a dense cloud of them
-    does not (the deposition-intensity effect known from the pluviation of sands)."""
+    does not (the deposition-intensity effect known from the pluviation of sands). peer_beds: the
+    flask beds above (bed summaries by bead), which are this study's peer-intensity points."""
     fractions = INTENSITY_FULL if a.full else INTENSITY_REDUCED
     beds = (("3mm", 1.0), ("6mm", 0.0)) if a.full else (("6mm", 0.0),)
     say()
@@ -274,19 +276,18 @@ def pour_intensity(R, a, H, D):
     say("| beads | batch solids fraction | deposition flux (kg/m2/s) | particles | porosity | core | bulk density "
         "(kg/m3) | measured | dev |")
     say("|---|---|---|---|---|---|---|---|---|")
-    series, rows = {}, []
+    rows = []
     for bed, x3 in beds:
         meas = BEADS[bed]["bulk_density_kg_m3"]
         for sf in fractions:
             text = bead_recipe.recipe(x3, D, H, 77, solids_fraction=sf)
-            name = f"flask_{bed}_H{H * 1e3:g}" + ("" if sf == bead_recipe.PEER_SOLIDS_FRACTION else f"_sf{sf:g}")
-            _, b = R.pack(name, text)
+            peer = sf == bead_recipe.PEER_SOLIDS_FRACTION
+            b = peer_beds[bed] if peer else R.pack(f"flask_{bed}_H{H * 1e3:g}_sf{sf:g}", text)[1]
             flux, bulk = bead_recipe.deposition_flux(text), (1 - b["porosity"]) * GLASS_RHO
-            series.setdefault(bed, []).append((flux, b["porosity"], bulk))
             rows.append(dict(beads=bed, solids_fraction=sf, deposition_flux_kg_m2_s=flux, particles=b["particles"],
                              porosity=b["porosity"], porosity_core=b["porosity_core"], bulk_density_kg_m3=bulk,
                              measured_kg_m3=meas))
-            say(f"| {bed} | {sf:g}{' (peer)' if sf == bead_recipe.PEER_SOLIDS_FRACTION else ''} | {flux:.0f} "
+            say(f"| {bed} | {sf:g}{' (peer)' if peer else ''} | {flux:.0f} "
                 f"| {b['particles']:,} | {b['porosity']:.4f} | {b['porosity_core']:.4f} | {bulk:.0f} | {meas} "
                 f"| {100 * (bulk / meas - 1):+.1f} % |")
     say()
@@ -294,13 +295,16 @@ def pour_intensity(R, a, H, D):
         "height, speed and the zone are the same, so the flux through the zone is the one thing that varies. The "
         "suite's pot beds are poured at the peer's intensity.")
     say()
-    for bed, pts in series.items():
-        peer, quarter = pts[0], pts[fractions.index(GENTLE_SOLIDS_FRACTION)]
+    for bed, _ in beds:
+        at = {r["solids_fraction"]: r for r in rows if r["beads"] == bed}
+        peer, quarter = at[bead_recipe.PEER_SOLIDS_FRACTION], at[GENTLE_SOLIDS_FRACTION]
         check(f"flask {bed}: a quarter of the peer's pour intensity packs denser",
-              quarter[1] < peer[1], f"porosity {peer[1]:.4f} at {peer[0]:.0f} kg/m2/s, {quarter[1]:.4f} at {quarter[0]:.0f}")
+              quarter["porosity"] < peer["porosity"],
+              f"porosity {peer['porosity']:.4f} at {peer['deposition_flux_kg_m2_s']:.0f} kg/m2/s, "
+              f"{quarter['porosity']:.4f} at {quarter['deposition_flux_kg_m2_s']:.0f}")
         if a.full:
-            dev = quarter[2] / BEADS[bed]["bulk_density_kg_m3"] - 1
+            dev = quarter["bulk_density_kg_m3"] / quarter["measured_kg_m3"] - 1
             check(f"flask {bed} poured at a quarter of the peer's intensity: within 2 % of the measured bulk density",
                   abs(dev) < 0.02, f"{100 * dev:+.1f} %")
-    plot_pour_intensity(series, {bed: BEADS[bed]["bulk_density_kg_m3"] for bed in series})
+    plot_pour_intensity(rows)
     return rows

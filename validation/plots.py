@@ -99,19 +99,20 @@ def plot_profiles(results):
     say("![porosity profiles](glass_porosity_profiles.png)")
 
 
-def plot_pour_intensity(series, measured):
+def plot_pour_intensity(rows):
     """Flask bulk density against the deposition flux, one line per bead, the measured densities
-    as horizontal lines with their 2 % band."""
+    as horizontal lines with their 2 % band. rows: the pour-intensity study's (glass_beads.py)."""
     fig, ax = pyplot().subplots(figsize=(6.5, 4.5))
-    for k, (bed, pts) in enumerate(series.items()):
-        c = f"C{k}"
-        pts = sorted(pts)
-        ax.plot([p[0] for p in pts], [p[2] for p in pts], "o-", color=c, label=f"{bed}: sinterbed")
-        ax.axhline(measured[bed], color=c, ls="--", lw=0.8, label=f"{bed}: measured")
-        ax.axhspan(0.98 * measured[bed], 1.02 * measured[bed], color=c, alpha=0.08)
+    for k, bed in enumerate(dict.fromkeys(r["beads"] for r in rows)):
+        c, pts = f"C{k}", sorted((r for r in rows if r["beads"] == bed), key=lambda r: r["deposition_flux_kg_m2_s"])
+        measured = pts[0]["measured_kg_m3"]
+        ax.plot([r["deposition_flux_kg_m2_s"] for r in pts], [r["bulk_density_kg_m3"] for r in pts], "o-", color=c,
+                label=f"{bed}: sinterbed")
+        ax.axhline(measured, color=c, ls="--", lw=0.8, label=f"{bed}: measured")
+        ax.axhspan(0.98 * measured, 1.02 * measured, color=c, alpha=0.08)
     ax.set_xscale("log")
-    ticks = [t for t in (20, 50, 100, 200, 400) if any(min(p[0] for p in pts) / 1.5 <= t <= max(p[0] for p in pts) * 1.5
-                                                          for pts in series.values())]
+    fluxes = [r["deposition_flux_kg_m2_s"] for r in rows]
+    ticks = [t for t in (20, 50, 100, 200, 400) if min(fluxes) / 1.5 <= t <= max(fluxes) * 1.5]
     ax.set_xticks(ticks)
     ax.set_xticklabels([f"{t:g}" for t in ticks])
     ax.minorticks_off()
