@@ -18,7 +18,7 @@
 void addValidateCommand(CLI::App& app)
 {
     struct Options {
-        std::string suite = "all", out = "sinterbed-validation", only;
+        std::string suite = "all", out = "sinterbed-validation", only, pour = "peer";
         bool full = false, noRecorded = false;
         int seeds = 0, threads = 1;
     };
@@ -33,6 +33,11 @@ void addValidateCommand(CLI::App& app)
                   "with --full: compute every run instead of reusing the results recorded in validation/recorded/full");
     cmd->add_option("--seeds", o->seeds, "random packings per bed (default 1 reduced, 3 full)")->check(CLI::Range(1, 100));
     cmd->add_option("--threads", o->threads, "DEM threads per pack")->check(CLI::Range(1, 256))->capture_default_str();
+    cmd->add_option("--pour", o->pour,
+                    "the bead beds' pour: peer (the peer protocol's intensity) or gentle (a quarter of it, the intensity "
+                    "at which the flask beds reach their measured densities)")
+        ->check(CLI::IsMember({"peer", "gentle"}))
+        ->capture_default_str();
     cmd->add_option("--only", o->only,
                     "parts, comma-separated: 3mm,6mm,75/25,50/50,25/75,flask,pour (glass beads); young,force-fraction,psd,"
                     "recovery (calibration). Runs already in the output folder are reused")
@@ -59,6 +64,7 @@ void addValidateCommand(CLI::App& app)
         if (o->full) c += " --full";
         if (o->noRecorded) c += " --no-recorded";
         if (o->seeds > 0) c += fmt::format(" --seeds {}", o->seeds);
+        if (o->pour != "peer") c += fmt::format(" --pour {}", o->pour);
         if (!o->only.empty()) c += fmt::format(" --only '{}'", o->only);
         std::fflush(stdout);
         if (std::system(c.c_str()) != 0) throw std::runtime_error("validation failed (see " + o->out + "/report.md)");

@@ -50,13 +50,18 @@ def glass_beads(R, a):
     D = 0.140 if full else 0.070
     H = PUB["bed_height_m"] if full else 0.150
     seeds = a.seeds or (3 if full else 1)
+    sf = pour_solids_fraction(a)
     mu, rho = set_point_air()
     say("## Glass beads")
     say()
     say(f"Pot {D * 1e3:g} mm (the published D/d = 47 and 24 give 141 and 143 mm; 140 mm taken), bed "
         f"{H * 1e3:g} mm{'' if full else ' (reduced CI geometry; the published beds are 535 mm in a 140 mm pot)'}, "
         f"{seeds} seed(s) per bed. Glass 2500 kg/m3, E = 1e7 Pa; friction and restitution as published "
-        "(mixtures: mass-weighted).")
+        "(mixtures: mass-weighted). "
+        + ("Poured at the peer protocol's intensity (batch solids fraction 0.15; `--pour gentle` pours at a quarter "
+           "of it, the intensity at which the flask beds reach their measured densities)." if sf == bead_recipe.PEER_SOLIDS_FRACTION
+           else f"Poured gently (`--pour gentle`: batch solids fraction {sf:g}, a quarter of the peer protocol's, the "
+                "intensity at which the flask beds reach their measured densities; see the flask's intensity table)."))
     say()
     say("### The published velocities")
     say()
@@ -84,8 +89,9 @@ def glass_beads(R, a):
         v_alt = {"3mm": 1.41, "6mm": 2.01}.get(b["bed"], v_pub)
         rows = []
         for seed in range(1, seeds + 1):
-            name = f"glass_{b['bed'].replace('/', '_')}_D{D * 1e3:g}_H{H * 1e3:g}_s{seed}"
-            rows.append(dict(seed=seed, **bead_bed_runs(R, name, bead_recipe.recipe(x3, D, H, 1000 + seed), D, v_pub, v_alt)))
+            name = pot_bed_name(b["bed"], D, H, seed, sf)
+            text = bead_recipe.recipe(x3, D, H, 1000 + seed, solids_fraction=sf)
+            rows.append(dict(seed=seed, **bead_bed_runs(R, name, text, D, v_pub, v_alt)))
         results.append(dict(spec=b, v_alt=v_alt, rows=rows))
 
     say("### Beds (mean +- sd over seeds)")
@@ -150,12 +156,27 @@ def glass_beads(R, a):
     if summary:
         plot_glass(summary, results, D, mu, rho, scale)
         plot_profiles(results)
-    out = dict(beds=summary)
+    out = dict(pour_solids_fraction=sf, beds=summary)
     if wanted("flask"):
         out["flask"] = flask(R, a)
     if wanted("pour"):
         out["pot_pour"] = pot_pour_sensitivity(R, a, D, H)
     return out
+
+
+def pour_solids_fraction(a):
+    """The batches' solids fraction of the pot beds: the peer protocol's, or a quarter of it (`--pour gentle`)."""
+    pour = getattr(a, "pour", "peer")
+    if pour not in POURS:
+        raise ValueError(f"--pour: unknown pour '{pour}'; allowed: {', '.join(POURS)}")
+    return POURS[pour]
+
+
+def pot_bed_name(bed, D, H, seed, sf):
+    """A pot bed's run name; a pour other than the peer's is named by its solids fraction (the name the
+    recorded-bed check, tests/validation/recorded_bead_recipes_checks.py, reads the recipe from)."""
+    name = f"glass_{bed.replace('/', '_')}_D{D * 1e3:g}_H{H * 1e3:g}_s{seed}"
+    return name if sf == bead_recipe.PEER_SOLIDS_FRACTION else f"{name}_sf{sf:g}"
 
 
 def bead_bed_runs(R, name, recipe_text, D, v_pub, v_alt):
@@ -184,11 +205,10 @@ def pot_pour_sensitivity(R, a, D, H):
     x3, scale = 0.0, PUB["bed_height_m"]
     measured = next(b["measured_Pa"] for b in PUB["glass_beads"]["beds"] if b["bed"] == "6mm")
     grads, rows = {}, []
-    base = f"glass_6mm_D{D * 1e3:g}_H{H * 1e3:g}_s1"
     for sf in (bead_recipe.PEER_SOLIDS_FRACTION, GENTLE_SOLIDS_FRACTION):
         peer = sf == bead_recipe.PEER_SOLIDS_FRACTION
         text = bead_recipe.recipe(x3, D, H, 1001, solids_fraction=sf)
-        runs = bead_bed_runs(R, base if peer else f"{base}_sf{sf:g}", text, D, 1.41, 2.01)
+        runs = bead_bed_runs(R, pot_bed_name("6mm", D, H, 1, sf), text, D, 1.41, 2.01)
         bed, s_set, flux = runs["bed"], runs["set"], bead_recipe.deposition_flux(text)
         for v, s in ((1.41, runs["pub"]), (2.01, runs["alt"])):
             g = s["dp_bed_Pa"] / s["bed_height_m"]
@@ -260,6 +280,7 @@ def flask(R, a):
 GENTLE_SOLIDS_FRACTION = 0.0375  # a quarter of the peer's: the pour the pot-bed sensitivity compares
 INTENSITY_FULL = (bead_recipe.PEER_SOLIDS_FRACTION, 0.075, GENTLE_SOLIDS_FRACTION, 0.0225)
 INTENSITY_REDUCED = (bead_recipe.PEER_SOLIDS_FRACTION, GENTLE_SOLIDS_FRACTION)
+POURS = {"peer": bead_recipe.PEER_SOLIDS_FRACTION, "gentle": GENTLE_SOLIDS_FRACTION}  # --pour
 
 
 def pour_intensity(R, a, H, D, peer_beds):

@@ -2,7 +2,7 @@
 """The validation suite (what `sinterbed validate` runs).
 
   validate.py glass-beads|calibration|all --sinterbed BIN --out DIR [--full] [--seeds N] [--threads N]
-              [--only PART,...]
+              [--only PART,...] [--pour peer|gentle]
 
 glass-beads  3 mm, 6 mm and the 75/25, 50/50, 25/75 mixtures (by mass), each poured with
              several seeds, run at the published air velocity (answer: pressure drop), at the
@@ -24,6 +24,8 @@ truncated). --full: the published geometry (140 mm pot, 535 mm beds; 70 x 200 mm
 in DIR are reused, and with --full so are the results recorded in validation/recorded/full
 by record_full_runs.py, unless --no-recorded): bed names 3mm, 6mm, 75/25, 50/50, 25/75, flask and pour for glass-beads;
 young, force-fraction, psd, recovery for calibration. Checks across beds need all five beds.
+--pour gentle pours the pot's bead beds at a quarter of the peer protocol's intensity (the one
+at which the flask beds reach their measured densities) instead of at the peer's.
 Writes DIR/results.json, DIR/report.md, DIR/report.html and PNG plots; exits non-zero when
 an assertion fails.
 """
@@ -38,7 +40,7 @@ sys.path.insert(0, HERE)
 import report  # noqa: E402
 from base_case_studies import calibration  # noqa: E402
 from calibration_recovery import recovery  # noqa: E402
-from glass_beads import glass_beads  # noqa: E402
+from glass_beads import POURS, glass_beads  # noqa: E402
 from report import PARTS, say, wanted  # noqa: E402
 from runner import Runner  # noqa: E402
 
@@ -52,6 +54,8 @@ def main():
     ap.add_argument("--seeds", type=int, default=0)
     ap.add_argument("--threads", default="1")
     ap.add_argument("--only", default="", help="comma-separated parts: " + ",".join(PARTS))
+    ap.add_argument("--pour", choices=sorted(POURS), default="peer",
+                    help="the bead beds' pour: the peer protocol's intensity, or a quarter of it (gentle)")
     ap.add_argument("--no-recorded", action="store_true",
                     help="--full: compute every run, not reusing the results recorded in validation/recorded/full")
     a = ap.parse_args()

@@ -23,3 +23,14 @@ set_tests_properties(validation.recorded_runs PROPERTIES LABELS "app" TIMEOUT 12
 add_test(NAME validation.recorded_bead_recipes
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded_bead_recipes_checks.py)
 set_tests_properties(validation.recorded_bead_recipes PROPERTIES LABELS "app" TIMEOUT 120)
+
+# An unknown --pour is refused by both front ends, naming the option, the value and the allowed ones.
+add_test(NAME validation.bad_pour_cli
+  COMMAND $<TARGET_FILE:sinterbed> validate glass-beads --pour rough)
+set_tests_properties(validation.bad_pour_cli PROPERTIES LABELS "app" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "--pour: rough not in \\{peer,gentle\\}")
+add_test(NAME validation.bad_pour_script
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/validate.py glass-beads --pour rough
+          --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/bad_pour)
+set_tests_properties(validation.bad_pour_script PROPERTIES LABELS "app" TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "argument --pour: invalid choice: 'rough' \\(choose from 'gentle', 'peer'\\)")
