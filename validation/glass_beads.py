@@ -140,15 +140,32 @@ def glass_beads(R, a):
     for s in summary:
         check(f"{s['bed']} at {s['velocity']:.2f} m/s: within 5 % of Ergun at the simulated porosity",
               abs(s["grad"] / s["ergun"] - 1) < 0.05, f"{100 * (s['grad'] / s['ergun'] - 1):+.2f} %")
-    # ordering at one common velocity: the finer the bed (larger 3 mm share), the higher the drop
+    # Ordering at one common velocity. Not "the larger the 3 mm share, the higher the drop": a binary
+    # mixture packs denser than either bead, so the 75/25 bed can be as resistant as the 3 mm one or
+    # more, and the measured velocities at the set point say it is under both readings of the table
+    # (1.30 m/s against 2.01 or 1.41). What is asserted: the one-size beds by size (3 mm above 6 mm at
+    # nearly equal porosity), and the mixtures in their measured order (set-point velocities 1.30 <
+    # 1.34 < 1.44 m/s for 75/25, 50/50, 25/75: the same under either reading).
     common = [s for s in summary if s["reading"] == "pub"]
     at = 1.41
     by_x = sorted(common, key=lambda s: s["x3"])
-    scaled = [(s["x3"], s["grad"] * ergun(at, s["eps"], s["d32"], mu, rho) / s["ergun"]) for s in by_x]
+    scaled = {s["bed"]: s["grad"] * ergun(at, s["eps"], s["d32"], mu, rho) / s["ergun"] for s in by_x}
     if len(by_x) == len(PUB["glass_beads"]["beds"]):
-        check("bead beds ordered: the pressure gradient at 1.41 m/s rises with the 3 mm share",
-              all(b2 > b1 for (_, b1), (_, b2) in zip(scaled, scaled[1:])),
-              ", ".join(f"{100 * x:g} % 3 mm: {g:,.0f} Pa/m" for x, g in scaled))
+        listing = ", ".join(f"{s['bed']}: {scaled[s['bed']]:,.0f} Pa/m" for s in by_x)
+        check("one-size bead beds ordered: the 3 mm bed's pressure gradient at 1.41 m/s above the 6 mm bed's",
+              scaled["3mm"] > scaled["6mm"], listing)
+        mixtures = sorted((s for s in by_x if 0 < s["x3"] < 1), key=lambda s: s["velocity"])
+        check("mixture beds in their measured order: the lower the published set-point velocity, the higher the "
+              "pressure gradient at 1.41 m/s (" + " > ".join(f"{s['bed']} ({s['velocity']:.2f} m/s)" for s in mixtures) + ")",
+              all(scaled[a["bed"]] > scaled[b["bed"]] for a, b in zip(mixtures, mixtures[1:])), listing)
+        e75, e3 = (next(s for s in by_x if s["bed"] == b) for b in ("75/25", "3mm"))
+        say(f"At 1.41 m/s (each bed's gradient scaled by Ergun's velocity dependence): {listing}. A binary mixture packs "
+            f"denser than either bead (75/25: porosity {e75['eps']:.4f}, d32 {e75['d32'] * 1e3:.2f} mm; 3 mm: "
+            f"{e3['eps']:.4f}, {e3['d32'] * 1e3:.2f} mm), which offsets its larger Sauter diameter: the 75/25 bed's "
+            f"gradient is {100 * (scaled['75/25'] / scaled['3mm'] - 1):+.1f} % from the 3 mm bed's: the 3 mm share alone "
+            "does not order the beds. The measured set-point velocities put the 75/25 bed above the 3 mm one under both "
+            "readings of the table (1.30 m/s against 2.01 or 1.41).")
+        say()
     for s in summary:
         if s["consistent"] and full:
             check(f"{s['bed']} at {s['velocity']:.2f} m/s: within 10 % of the measured set point",
