@@ -84,13 +84,15 @@ def plot_profiles(results):
         dmean = bed["mean_diameter_m"]
         label = res["spec"]["bed"]
         axs[0].plot(rad[:, 0] / dmean, rad[:, 1], "-", color=f"C{k}", lw=1, label=label)
-        axs[1].plot(axi[:, 1], axi[:, 0] / dmean, "-", color=f"C{k}", lw=1, label=label)
+        inside = axi[:, 0] <= bed["bed_height_m"]  # the slabs above the bed's surface are empty
+        axs[1].plot(axi[inside, 1], axi[inside, 0] * 1e3, "-", color=f"C{k}", lw=1, label=label)
     axs[0].set_xlabel("distance from the wall / mean diameter")
     axs[0].set_ylabel("porosity (annulus)")
     axs[0].set_title("radial profiles: first minimum about d/2 from the wall", fontsize=9)
     axs[1].set_xlabel("porosity (slab)")
-    axs[1].set_ylabel("height / mean diameter")
-    axs[1].set_title("axial profiles (grid at 0)", fontsize=9)
+    axs[1].set_ylabel("height above the grid (mm)")
+    axs[1].set_xlim(0.2, 0.7)
+    axs[1].set_title("axial profiles, up to each bed's surface", fontsize=9)
     for ax in axs:
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
