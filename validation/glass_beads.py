@@ -50,7 +50,7 @@ def glass_beads(R, a):
     D = 0.140 if full else 0.070
     H = PUB["bed_height_m"] if full else 0.150
     seeds = a.seeds or (3 if full else 1)
-    sf = pour_solids_fraction(a)
+    sf = POURS[a.pour]  # validate.py's --pour, checked there
     mu, rho = set_point_air()
     say("## Glass beads")
     say()
@@ -58,7 +58,7 @@ def glass_beads(R, a):
         f"{H * 1e3:g} mm{'' if full else ' (reduced CI geometry; the published beds are 535 mm in a 140 mm pot)'}, "
         f"{seeds} seed(s) per bed. Glass 2500 kg/m3, E = 1e7 Pa; friction and restitution as published "
         "(mixtures: mass-weighted). "
-        + ("Poured at the peer protocol's intensity (batch solids fraction 0.15; `--pour gentle` pours at a quarter "
+        + (f"Poured at the peer protocol's intensity (batch solids fraction {sf:g}; `--pour gentle` pours at a quarter "
            "of it, the intensity at which the flask beds reach their measured densities)." if sf == bead_recipe.PEER_SOLIDS_FRACTION
            else f"Poured gently (`--pour gentle`: batch solids fraction {sf:g}, a quarter of the peer protocol's, the "
                 "intensity at which the flask beds reach their measured densities; see the flask's intensity table)."))
@@ -158,7 +158,7 @@ def glass_beads(R, a):
         check("mixture beds in their measured order: the lower the published set-point velocity, the higher the "
               "pressure gradient at 1.41 m/s (" + " > ".join(f"{s['bed']} ({s['velocity']:.2f} m/s)" for s in mixtures) + ")",
               all(scaled[a["bed"]] > scaled[b["bed"]] for a, b in zip(mixtures, mixtures[1:])), listing)
-        e75, e3 = (next(s for s in by_x if s["bed"] == b) for b in ("75/25", "3mm"))
+        e75, e3 = ({s["bed"]: s for s in by_x}[b] for b in ("75/25", "3mm"))
         say(f"At 1.41 m/s (each bed's gradient scaled by Ergun's velocity dependence): {listing}. A binary mixture packs "
             f"denser than either bead (75/25: porosity {e75['eps']:.4f}, d32 {e75['d32'] * 1e3:.2f} mm; 3 mm: "
             f"{e3['eps']:.4f}, {e3['d32'] * 1e3:.2f} mm), which offsets its larger Sauter diameter: the 75/25 bed's "
@@ -181,19 +181,18 @@ def glass_beads(R, a):
     return out
 
 
-def pour_solids_fraction(a):
-    """The batches' solids fraction of the pot beds: the peer protocol's, or a quarter of it (`--pour gentle`)."""
-    pour = getattr(a, "pour", "peer")
-    if pour not in POURS:
-        raise ValueError(f"--pour: unknown pour '{pour}'; allowed: {', '.join(POURS)}")
-    return POURS[pour]
+def with_pour(name, sf):
+    """A bead bed's run name: a pour other than the peer's is named by its solids fraction (the names
+    tests/validation/recorded_bead_recipes_checks.py reads the recipe from)."""
+    return name if sf == bead_recipe.PEER_SOLIDS_FRACTION else f"{name}_sf{sf:g}"
 
 
 def pot_bed_name(bed, D, H, seed, sf):
-    """A pot bed's run name; a pour other than the peer's is named by its solids fraction (the name the
-    recorded-bed check, tests/validation/recorded_bead_recipes_checks.py, reads the recipe from)."""
-    name = f"glass_{bed.replace('/', '_')}_D{D * 1e3:g}_H{H * 1e3:g}_s{seed}"
-    return name if sf == bead_recipe.PEER_SOLIDS_FRACTION else f"{name}_sf{sf:g}"
+    return with_pour(f"glass_{bed.replace('/', '_')}_D{D * 1e3:g}_H{H * 1e3:g}_s{seed}", sf)
+
+
+def flask_bed_name(bed, H, sf):
+    return with_pour(f"flask_{bed}_H{H * 1e3:g}", sf)
 
 
 def bead_bed_runs(R, name, recipe_text, D, v_pub, v_alt):
@@ -261,7 +260,7 @@ def flask(R, a):
     H, D = (0.150 if a.full else 0.060), FLASK_D
     below_loose, below_dixon, devs, rows, peer_beds = [], [], [], [], {}
     for bed, x3 in (("3mm", 1.0), ("6mm", 0.0)):
-        _, b = R.pack(f"flask_{bed}_H{H * 1e3:g}", bead_recipe.recipe(x3, D, H, 77))
+        _, b = R.pack(flask_bed_name(bed, H, bead_recipe.PEER_SOLIDS_FRACTION), bead_recipe.recipe(x3, D, H, 77))
         peer_beds[bed] = b
         bulk, meas = (1 - b["porosity"]) * GLASS_RHO, BEADS[bed]["bulk_density_kg_m3"]
         x, implied = BEADS[bed]["diameter_m"] / D, flask_porosity(bed, GLASS_RHO)
@@ -320,7 +319,7 @@ def pour_intensity(R, a, H, D, peer_beds):
         for sf in fractions:
             text = bead_recipe.recipe(x3, D, H, 77, solids_fraction=sf)
             peer = sf == bead_recipe.PEER_SOLIDS_FRACTION
-            b = peer_beds[bed] if peer else R.pack(f"flask_{bed}_H{H * 1e3:g}_sf{sf:g}", text)[1]
+            b = peer_beds[bed] if peer else R.pack(flask_bed_name(bed, H, sf), text)[1]
             flux, bulk = bead_recipe.deposition_flux(text), (1 - b["porosity"]) * GLASS_RHO
             rows.append(dict(beads=bed, solids_fraction=sf, deposition_flux_kg_m2_s=flux, particles=b["particles"],
                              porosity=b["porosity"], porosity_core=b["porosity_core"], bulk_density_kg_m3=bulk,
