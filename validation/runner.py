@@ -105,10 +105,11 @@ class Runner:
         with open(path, "w") as f:
             json.dump({"provenance": provenance, "inputs": inputs, "result": result}, f, indent=1)
 
-    def run(self, args, log, may_fail=False):
-        """Run sinterbed; a failure ends the suite unless the caller reports it itself (may_fail)."""
+    def run(self, args, log, may_fail=False, append=False):
+        """Run sinterbed; a failure ends the suite unless the caller reports it itself (may_fail).
+        append: add to the log instead of replacing it (a resumed pack keeps its earlier parts' lines)."""
         t0 = time.time()
-        with open(log, "w") as f:
+        with open(log, "a" if append else "w") as f:
             res = subprocess.run([self.a.sinterbed, *map(str, args)], stdout=f, stderr=subprocess.STDOUT)
         if res.returncode != 0 and not may_fail:
             sys.exit(f"FAIL: sinterbed {' '.join(map(str, args))} (log {log})")
@@ -129,7 +130,7 @@ class Runner:
                 f.write(recipe_text)
             # --resume: a pack killed here before continues from its checkpoint
             self.run(["pack", os.path.join(out, "recipe.toml"), "-o", out, "-q", "--resume", "--threads", self.a.threads],
-                     os.path.join(out, "log.pack"))
+                     os.path.join(out, "log.pack"), append=True)
         bed = bed_summary(h5)
         self._bed_inputs[h5] = inputs
         self.keep_record("beds", name, inputs, bed, h5)

@@ -29,6 +29,10 @@ void DemSystem::computeForces()
     if (ownerAtRebuild_ != rebuilds || static_cast<int>(ownerBlock_.size()) != team + 1) assignOwners(team);
     const std::size_t nBlocks = nl.blockStart.empty() ? 0 : nl.blockStart.size() - 1;
     const bool fused = fusedKernel && hertzHistoryAll_;
+    // Each block's force time, for the next cut between the threads' runs (one
+    // thread has no cut to place, so it is not timed).
+    const bool timed = team > 1;
+    if (timed && blockSeconds_.size() != nBlocks) blockSeconds_.assign(nBlocks, 0.0);
 
 #pragma omp parallel num_threads(team) reduction(max : maxRatio) if (par)
     {
@@ -57,39 +61,98 @@ void DemSystem::computeForces()
         const std::size_t b1 = planned ? std::min(ownerBlock_[tid + 1], nBlocks) : (tid == 0 ? nBlocks : 0);
         for (std::size_t parity = 0; parity < 2; ++parity) {
             for (std::size_t blk = b0 + ((b0 & 1) != parity); blk < b1; blk += 2) {
+                const double tb = timed ? omp_get_wtime() : 0.0;
                 if (fused)
                     forceChunkHertzHistory(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
                 else
                     for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
                         forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);
+                if (timed) blockSeconds_[blk] += omp_get_wtime() - tb;
             }
 #pragma omp barrier
         }
         maxRatio = std::max(maxRatio, b.maxOverlapRatio);
     }
+    if (timed) ++blockTimedSteps_;
     lastMaxOverlapRatio_ = maxRatio;
     processBridgeEvents();
     forcesValid_ = true;
 }
 
-void DemSystem::assignOwners(int nt)
+std::vector<double> DemSystem::blockCosts()
 {
-    // Cost of a block ~ its rows plus its list slots; cut the run of blocks where
-    // the running cost crosses t / nt of the total.
     const std::size_t nBlocks = nl.blockStart.empty() ? 0 : nl.blockStart.size() - 1;
-    std::vector<double> cum(nBlocks + 1, 0.0);
+    // Fold the force time measured since the last cut into the costs of the z
+    // layers: a layer of the bed sits in the same place from one list to the next
+    // while its particles' indices do not, so its cost is what carries over.
+    if (blockTimedSteps_ > 0 && blockSeconds_.size() == blockLayer_.size()) {
+        for (std::size_t b = 0; b < blockLayer_.size(); ++b) {
+            const std::uint32_t layer = blockLayer_[b];
+            if (layer >= layerCost_.size()) layerCost_.resize(layer + 1, -1.0);
+            const double perStep = blockSeconds_[b] / double(blockTimedSteps_);
+            layerCost_[layer] = layerCost_[layer] < 0.0 ? perStep : 0.5 * (layerCost_[layer] + perStep);
+        }
+    }
+    // A block whose layer was never timed (the first list, a restart, a layer the
+    // pour has just reached) costs its rows plus its list slots, in the measured
+    // layers' seconds per row-or-slot.
+    const bool layersKnown = blockLayerNew_.size() == nBlocks;
+    std::vector<double> count(nBlocks), cost(nBlocks, -1.0);
+    double countMeasured = 0.0, secondsMeasured = 0.0;
     for (std::size_t b = 0; b < nBlocks; ++b) {
         const std::uint32_t r0 = nl.blockStart[b], r1 = nl.blockStart[b + 1];
         const double slots = nl.offset.size() > r1 ? double(nl.offset[r1]) - double(nl.offset[r0]) : 0.0;
-        cum[b + 1] = cum[b] + double(r1 - r0) + slots;
+        count[b] = double(r1 - r0) + slots;
+        const std::uint32_t layer = layersKnown ? blockLayerNew_[b] : 0;
+        if (layersKnown && layer < layerCost_.size() && layerCost_[layer] >= 0.0) {
+            cost[b] = layerCost_[layer];
+            countMeasured += count[b];
+            secondsMeasured += cost[b];
+        }
     }
+    const double perCount = countMeasured > 0.0 && secondsMeasured > 0.0 ? secondsMeasured / countMeasured : 1.0;
+    for (std::size_t b = 0; b < nBlocks; ++b)
+        if (cost[b] < 0.0) cost[b] = count[b] * perCount;
+    if (layersKnown) blockLayer_ = blockLayerNew_;
+    else blockLayer_.clear();
+    blockSeconds_.assign(nBlocks, 0.0);
+    blockTimedSteps_ = 0;
+    return cost;
+}
+
+void DemSystem::assignOwners(int nt)
+{
+    const std::vector<double> cost = blockCosts();
+    const std::size_t nBlocks = cost.size();
     ownerBlock_.assign(nt + 1, nBlocks);
     ownerBlock_[0] = 0;
-    std::size_t b = 0;
-    for (int t = 1; t < nt; ++t) {
-        const double target = cum[nBlocks] * t / nt;
-        while (b < nBlocks && cum[b + 1] <= target) ++b;
-        ownerBlock_[t] = b;
+    if (nt == 2) {
+        // The even blocks run between two barriers, then the odd ones: the pass
+        // takes the slower thread's even time plus the slower thread's odd time.
+        // Try every cut and keep the one that minimises that sum.
+        double even = 0.0, odd = 0.0;
+        for (std::size_t b = 0; b < nBlocks; ++b) ((b & 1) ? odd : even) += cost[b];
+        double e0 = 0.0, o0 = 0.0, best = std::max(even, odd) * 2.0 + 1.0;
+        std::size_t cut = 0;
+        for (std::size_t c = 0; c <= nBlocks; ++c) {
+            const double pass = std::max(e0, even - e0) + std::max(o0, odd - o0);
+            if (pass < best) {
+                best = pass;
+                cut = c;
+            }
+            if (c < nBlocks) ((c & 1) ? o0 : e0) += cost[c];
+        }
+        ownerBlock_[1] = cut;
+    } else {
+        // Cut the run of blocks where the running cost crosses t / nt of the total.
+        std::vector<double> cum(nBlocks + 1, 0.0);
+        for (std::size_t b = 0; b < nBlocks; ++b) cum[b + 1] = cum[b] + cost[b];
+        std::size_t b = 0;
+        for (int t = 1; t < nt; ++t) {
+            const double target = cum[nBlocks] * t / nt;
+            while (b < nBlocks && cum[b + 1] <= target) ++b;
+            ownerBlock_[t] = b;
+        }
     }
     ownerAtRebuild_ = rebuilds;
 }

@@ -51,7 +51,7 @@ void DemSystem::rebuildNeighbors()
     const std::size_t oldRows = listRows_;
     nl = NeighborList{};
     nl.stride = stride_;
-    nl.blockStart = grid_.layerStarts();
+    nl.blockStart = grid_.layerStarts(&blockLayerNew_);
 
     // Candidate search in contiguous index ranges per thread; each pair is
     // stored in the row of its lower index. Rows are filled in the order the

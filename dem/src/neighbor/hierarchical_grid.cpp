@@ -118,9 +118,10 @@ std::vector<std::uint32_t> HierarchicalGrid::spatialOrder() const
     return order;
 }
 
-std::vector<std::uint32_t> HierarchicalGrid::layerStarts() const
+std::vector<std::uint32_t> HierarchicalGrid::layerStarts(std::vector<std::uint32_t>* layerIds) const
 {
     std::vector<std::uint32_t> starts;
+    if (layerIds) layerIds->clear();
     const std::size_t n = coarseKey_.size();
     if (levels_.empty()) return {0};
     const Level& C = levels_.back();
@@ -131,6 +132,7 @@ std::vector<std::uint32_t> HierarchicalGrid::layerStarts() const
         if (layer != last) {
             if (last != ~0ull && layer < last) throw std::logic_error("layerStarts: particles not sorted");
             starts.push_back(static_cast<std::uint32_t>(i));
+            if (layerIds) layerIds->push_back(static_cast<std::uint32_t>(layer));
             last = layer;
         }
     }

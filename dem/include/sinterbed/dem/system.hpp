@@ -138,7 +138,16 @@ private:
     /// particle's arrays stay in one core's cache (dem/README.md, "Threads").
     std::vector<std::size_t> ownerBlock_;
     std::uint64_t ownerAtRebuild_ = ~std::uint64_t(0);
+    /// The cut between the threads' runs balances each parity of blocks on the measured
+    /// force time of their coarse z layers (dem/README.md, "Balancing the owners' runs").
+    /// Only where the work goes depends on it, never what is computed.
+    std::vector<std::uint32_t> blockLayer_;    ///< coarse z layer of each block being timed
+    std::vector<std::uint32_t> blockLayerNew_; ///< the same for the list just built
+    std::vector<double> blockSeconds_;         ///< force time of each block since the last cut
+    std::uint64_t blockTimedSteps_ = 0;
+    std::vector<double> layerCost_;            ///< seconds per step of each z layer (smoothed), < 0 unknown
     void assignOwners(int nt);
+    std::vector<double> blockCosts();
     /// Particle range [first, second) of thread t of nt (covers [0, n) whatever the blocks).
     std::pair<std::size_t, std::size_t> ownedParticles(int t, int nt) const;
 

@@ -25,7 +25,8 @@ public:
     /// After sorting by spatialOrder() and rebuilding: first index of each
     /// coarse z layer (plus n at the end). A pair within the cut-off lies in
     /// the same or adjacent layers, since the coarse cell holds the largest cut-off.
-    std::vector<std::uint32_t> layerStarts() const;
+    /// layerIds, if given, receives the coarse z index of each layer returned.
+    std::vector<std::uint32_t> layerStarts(std::vector<std::uint32_t>* layerIds = nullptr) const;
 
     /// Calls f(j) for every candidate partner j of particle i (each pair once overall).
     template <class F>
