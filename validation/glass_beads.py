@@ -158,7 +158,8 @@ def glass_beads(R, a):
         check("mixture beds in their measured order: the lower the published set-point velocity, the higher the "
               "pressure gradient at 1.41 m/s (" + " > ".join(f"{s['bed']} ({s['velocity']:.2f} m/s)" for s in mixtures) + ")",
               all(scaled[a["bed"]] > scaled[b["bed"]] for a, b in zip(mixtures, mixtures[1:])), listing)
-        e75, e3 = ({s["bed"]: s for s in by_x}[b] for b in ("75/25", "3mm"))
+        by_bed = {s["bed"]: s for s in by_x}
+        e75, e3 = by_bed["75/25"], by_bed["3mm"]
         say(f"At 1.41 m/s (each bed's gradient scaled by Ergun's velocity dependence): {listing}. A binary mixture packs "
             f"denser than either bead (75/25: porosity {e75['eps']:.4f}, d32 {e75['d32'] * 1e3:.2f} mm; 3 mm: "
             f"{e3['eps']:.4f}, {e3['d32'] * 1e3:.2f} mm), which offsets its larger Sauter diameter: the 75/25 bed's "
@@ -284,10 +285,16 @@ def flask(R, a):
         "below Dixon's: the flask was filled denser than a loose pour (its filling is not published). The peer protocol's "
         "pour follows the loose-packing correlations (dem/README.md, packing study), so its flask beds come out that much "
         "lighter (2 % of the density is 0.012 in porosity); a gentler pour fills them denser (next table).")
-    if a.full:
+    if a.full and a.pour == "peer":
         say()
         for bed, dev in devs:
             check(f"flask {bed}: within 2 % of the measured bulk density", abs(dev) < 0.02, f"{100 * dev:+.1f} %")
+    elif a.full:
+        # The bulk-density check belongs to the pour the suite's beds are poured with: with --pour
+        # gentle it is judged on the flask beds poured at a quarter of the peer's intensity (next table).
+        say()
+        say("The pot beds of this report are poured gently, so the flask's bulk-density check is judged on the flask "
+            "beds poured the same way (next table); the peer-intensity beds above are the study's reference point.")
     return dict(peer_pour=rows, intensity=pour_intensity(R, a, H, D, peer_beds))
 
 
