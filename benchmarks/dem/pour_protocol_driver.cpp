@@ -37,7 +37,9 @@ int main(int argc, char** argv)
     sys.walls.push_back(std::make_unique<CylinderWall>(0, 0, 0, D / 2));
     sys.domainLo = Vec3(-D / 2 - d, -D / 2 - d, -d);
     sys.domainHi = Vec3(D / 2 + d, D / 2 + d, H + d);
-    sys.skin = 0.25 * d;
+    // SINTERBED_DEM_SKIN: the Verlet skin as a fraction of d (default 0.25, the peer's `neighbor 0.25*d`).
+    const char* skinEnv = std::getenv("SINTERBED_DEM_SKIN");
+    sys.skin = (skinEnv ? std::atof(skinEnv) : 0.25) * d;
     sys.dt = 0.15 * rayleighTime(d / 2, sys.materials[0]);
     PourSpec pour;
     pour.zoneRadius = D / 2 - 0.6 * d;
