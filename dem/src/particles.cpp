@@ -1,4 +1,7 @@
 #include "sinterbed/dem/particles.hpp"
+#include "vector_reuse.hpp"
+
+#include <algorithm>
 
 namespace sinterbed::dem {
 
@@ -26,7 +29,7 @@ namespace {
 template <class T>
 void permuteOne(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp)
 {
-    tmp.resize(order.size());
+    detail::resizeReusing(tmp, order.size());
     for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
     a.swap(tmp);
 }
@@ -34,15 +37,17 @@ void permuteOne(std::vector<T>& a, const std::vector<std::uint32_t>& order, std:
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order)
 {
-    std::vector<double> td;
-    std::vector<Vec3> tv;
-    std::vector<std::uint32_t> tu;
-    std::vector<std::uint16_t> ts;
-    permuteOne(id, order, tu);
-    permuteOne(material, order, ts);
-    for (auto* a : {&radius, &mass, &invMass, &invInertia, &liquid}) permuteOne(*a, order, td);
-    for (auto* a : {&x, &v, &w, &f, &t, &xAtBuild}) permuteOne(*a, order, tv);
-    if (!fExt.empty()) permuteOne(fExt, order, tv);
+    PermuteScratch scratch;
+    permute(order, scratch);
+}
+
+void ParticleStore::permute(const std::vector<std::uint32_t>& order, PermuteScratch& s)
+{
+    permuteOne(id, order, s.u32);
+    permuteOne(material, order, s.u16);
+    for (auto* a : {&radius, &mass, &invMass, &invInertia, &liquid}) permuteOne(*a, order, s.f64);
+    for (auto* a : {&x, &v, &w, &f, &t, &xAtBuild}) permuteOne(*a, order, s.vec);
+    if (!fExt.empty()) permuteOne(fExt, order, s.vec);
 }
 
 void ParticleStore::reserve(std::size_t n)

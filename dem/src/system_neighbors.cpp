@@ -3,6 +3,7 @@
 // and the particle-wall proximity flags.
 #include "sinterbed/dem/system.hpp"
 #include "system_constants.hpp"
+#include "vector_reuse.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>
@@ -11,13 +12,17 @@
 #include <cmath>
 
 namespace sinterbed::dem {
+using detail::assignReusing;
 using detail::kNoInteraction;
+using detail::resizeReusing;
 
 void DemSystem::permuteWallContacts(const std::vector<std::uint32_t>& order)
 {
     const std::size_t nw = walls.size(), blk = nw * static_cast<std::size_t>(stride_);
-    std::vector<double> wh(order.size() * blk);
-    std::vector<std::uint8_t> wa(order.size() * nw);
+    std::vector<double>& wh = wallHistoryScratch_;
+    std::vector<std::uint8_t>& wa = wallActiveScratch_;
+    resizeReusing(wh, order.size() * blk);
+    resizeReusing(wa, order.size() * nw);
     for (std::size_t k = 0; k < order.size(); ++k) {
         std::copy_n(&wallHistory[order[k] * blk], blk, &wh[k * blk]);
         std::copy_n(&wallActive[order[k] * nw], nw, &wa[k * nw]);
@@ -42,14 +47,15 @@ void DemSystem::rebuildNeighbors()
     wallActive.resize(n * nw, 0);
 
     grid_.build(p, domainLo, domainHi, extra_);
-    const std::vector<std::uint32_t> order = grid_.spatialOrder(); // new k <- old order[k]
-    p.permute(order);
+    std::vector<std::uint32_t>& order = order_; // new k <- old order[k]
+    grid_.spatialOrder(order);
+    p.permute(order, permuteScratch_);
     permuteWallContacts(order);
     grid_.build(p, domainLo, domainHi, extra_); // bins in the new order
 
     NeighborList old = std::move(nl);
     const std::size_t oldRows = listRows_;
-    nl = NeighborList{};
+    nl = std::move(spareList_); // every array is refilled below, into the memory it has
     nl.stride = stride_;
     nl.blockStart = grid_.layerStarts(&blockLayerNew_);
 
@@ -58,7 +64,9 @@ void DemSystem::rebuildNeighbors()
     // pairs were generated (by generating particle), which does not depend on
     // the number of ranges, hence not on the thread count.
     const int nt = omp_get_max_threads();
-    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found(nt);
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>>& found = found_;
+    found.resize(nt);
+    for (auto& f : found) f.clear();
     std::vector<std::size_t> rangeBegin(nt + 1);
     for (int t = 0; t <= nt; ++t) rangeBegin[t] = n * t / nt;
     const double extra = extra_;
@@ -75,7 +83,7 @@ void DemSystem::rebuildNeighbors()
             });
         }
     }
-    nl.offset.assign(n + 1, 0);
+    assignReusing(nl.offset, n + 1, 0u);
     std::size_t ns = 0;
     for (const auto& f : found) {
         ns += f.size();
@@ -83,15 +91,17 @@ void DemSystem::rebuildNeighbors()
     }
     if (ns > 0xFFFFFFF0ull) throw DemError("neighbour list exceeds 2^32 slots");
     for (std::size_t i = 0; i < n; ++i) nl.offset[i + 1] += nl.offset[i];
-    nl.partner.resize(ns);
+    resizeReusing(nl.partner, ns);
     {
-        std::vector<std::uint32_t> fill(nl.offset.begin(), nl.offset.end() - 1);
+        std::vector<std::uint32_t>& fill = rowFill_;
+        resizeReusing(fill, n);
+        std::copy_n(nl.offset.begin(), n, fill.begin());
         for (const auto& f : found)
             for (const auto& pr : f) nl.partner[fill[pr.first]++] = pr.second;
     }
-    nl.inter.resize(ns);
-    nl.history.assign(ns * stride_, 0.0);
-    nl.active.assign(ns, 0);
+    resizeReusing(nl.inter, ns);
+    assignReusing(nl.history, ns * stride_, 0.0);
+    assignReusing(nl.active, ns, std::uint8_t{0});
     const std::size_t nm = materials.size();
     bool missing = false;
 #pragma omp parallel for schedule(static) reduction(|| : missing) if (n >= parallelMin)
@@ -125,13 +135,14 @@ void DemSystem::rebuildNeighbors()
     if (missing) throw DemError("a particle-particle interaction is missing for a pair of materials present");
     for (std::size_t i = 0; i < n; ++i) p.xAtBuild[i] = p.x[i];
     // Walls a particle can reach before the next rebuild (it moves < skin/2).
-    wallNear_.assign(n * nw, 0);
+    assignReusing(wallNear_, n * nw, std::uint8_t{0});
     const double wallReach = interactions.maxReach() + skin;
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t w = 0; w < nw; ++w) {
             Vec3 dir;
             wallNear_[i * nw + w] = walls[w]->distance(p.x[i], dir) - p.radius[i] < wallReach;
         }
+    spareList_ = std::move(old);
     listRows_ = n;
     needRebuild_ = false;
     maxDisp2_ = 0;

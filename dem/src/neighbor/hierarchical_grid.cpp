@@ -1,4 +1,5 @@
 #include "sinterbed/dem/neighbor/hierarchical_grid.hpp"
+#include "../vector_reuse.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -19,16 +20,18 @@ void HierarchicalGrid::Level::coords(const Vec3& x, long& ix, long& iy, long& iz
 void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double extra)
 {
     const std::size_t n = p.size();
-    levels_.clear();
-    levelOf_.assign(n, 0);
-    if (n == 0) return;
+    detail::assignReusing(levelOf_, n, std::uint8_t{0});
+    if (n == 0) {
+        levels_.clear();
+        return;
+    }
     double smin = 1e300, smax = 0;
     for (double r : p.radius) {
         smin = std::min(smin, 2 * r + extra);
         smax = std::max(smax, 2 * r + extra);
     }
     const int nl = 1 + std::max(0, static_cast<int>(std::ceil(std::log2(smax / smin) - 1e-9)));
-    levels_.resize(nl);
+    levels_.resize(nl); // a kept level's arrays are reset below, their memory reused
     std::vector<std::size_t> count(nl, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const double s = 2 * p.radius[i] + extra;
@@ -50,14 +53,15 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
         L.dense = ncell <= 8.0 * count[l] + 65536.0;
     }
     // Bin: counting sort by cell for dense levels, sort by key for hashed ones.
-    std::vector<std::uint64_t> key(n);
+    std::vector<std::uint64_t>& key = key_;
+    detail::resizeReusing(key, n);
     for (std::size_t i = 0; i < n; ++i) {
         const Level& L = levels_[levelOf_[i]];
         long ix, iy, iz;
         L.coords(p.x[i], ix, iy, iz);
         key[i] = L.key(ix, iy, iz);
     }
-    coarseKey_.resize(n);
+    detail::resizeReusing(coarseKey_, n);
     {
         const Level& C = levels_.back();
         for (std::size_t i = 0; i < n; ++i) {
@@ -69,16 +73,19 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
     for (int l = 0; l < nl; ++l) {
         Level& L = levels_[l];
         L.members.clear();
-        L.members.reserve(count[l]);
+        L.cells.clear();
+        if (L.members.capacity() < count[l]) L.members.reserve(count[l] + count[l] / 4);
         if (count[l] == 0) continue;
         if (L.dense) {
             const std::size_t nc = static_cast<std::size_t>(L.nx) * L.ny * L.nz;
-            L.cellStart.assign(nc + 1, 0);
+            detail::assignReusing(L.cellStart, nc + 1, 0u);
             for (std::size_t i = 0; i < n; ++i)
                 if (levelOf_[i] == l) ++L.cellStart[key[i] + 1];
             for (std::size_t c = 0; c < nc; ++c) L.cellStart[c + 1] += L.cellStart[c];
             L.members.resize(count[l]);
-            std::vector<std::uint32_t> fill(L.cellStart.begin(), L.cellStart.end() - 1);
+            std::vector<std::uint32_t>& fill = count_;
+            detail::resizeReusing(fill, nc);
+            std::copy_n(L.cellStart.begin(), nc, fill.begin());
             for (std::size_t i = 0; i < n; ++i)
                 if (levelOf_[i] == l) L.members[fill[key[i]]++] = static_cast<std::uint32_t>(i);
         } else {
@@ -86,7 +93,6 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
                 if (levelOf_[i] == l) L.members.push_back(static_cast<std::uint32_t>(i));
             std::stable_sort(L.members.begin(), L.members.end(),
                              [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-            L.cells.clear();
             for (std::uint32_t k = 0; k < L.members.size();) {
                 std::uint32_t e = k;
                 while (e < L.members.size() && key[L.members[e]] == key[L.members[k]]) ++e;
@@ -97,16 +103,17 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
     }
 }
 
-std::vector<std::uint32_t> HierarchicalGrid::spatialOrder() const
+void HierarchicalGrid::spatialOrder(std::vector<std::uint32_t>& order)
 {
     const std::size_t n = coarseKey_.size();
-    std::vector<std::uint32_t> order(n);
-    if (n == 0) return order;
+    detail::resizeReusing(order, n);
+    if (n == 0) return;
     const Level& C = levels_.back();
     const std::size_t nc = static_cast<std::size_t>(C.nx) * C.ny * C.nz;
     if (nc <= 4 * n + 65536) {
         // counting sort: O(n + cells), stable
-        std::vector<std::uint32_t> start(nc + 1, 0);
+        std::vector<std::uint32_t>& start = count_;
+        detail::assignReusing(start, nc + 1, 0u);
         for (std::uint64_t k : coarseKey_) ++start[k + 1];
         for (std::size_t c = 0; c < nc; ++c) start[c + 1] += start[c];
         for (std::size_t i = 0; i < n; ++i) order[start[coarseKey_[i]]++] = static_cast<std::uint32_t>(i);
@@ -115,7 +122,6 @@ std::vector<std::uint32_t> HierarchicalGrid::spatialOrder() const
         std::stable_sort(order.begin(), order.end(),
                          [&](std::uint32_t a, std::uint32_t b) { return coarseKey_[a] < coarseKey_[b]; });
     }
-    return order;
 }
 
 std::vector<std::uint32_t> HierarchicalGrid::layerStarts(std::vector<std::uint32_t>* layerIds) const
@@ -138,6 +144,16 @@ std::vector<std::uint32_t> HierarchicalGrid::layerStarts(std::vector<std::uint32
     }
     starts.push_back(static_cast<std::uint32_t>(n));
     return starts;
+}
+
+std::size_t HierarchicalGrid::memoryBytes() const
+{
+    std::size_t b = levelOf_.capacity() + (coarseKey_.capacity() + key_.capacity()) * 8 + count_.capacity() * 4;
+    for (const Level& L : levels_)
+        b += (L.members.capacity() + L.cellStart.capacity()) * 4 +
+             L.cells.size() * (sizeof(std::uint64_t) + 2 * sizeof(std::uint32_t) + 2 * sizeof(void*)) +
+             L.cells.bucket_count() * sizeof(void*);
+    return b;
 }
 
 } // namespace sinterbed::dem

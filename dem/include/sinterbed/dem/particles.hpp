@@ -32,6 +32,17 @@ struct ParticleStore {
     /// order keeps only the particles it names).
     void permute(const std::vector<std::uint32_t>& order);
 
+    /// Buffers for permute that the caller keeps from one call to the next: each
+    /// field is gathered into one and swapped with it, so repeated sorts (every
+    /// list rebuild) reuse memory instead of asking the system for fresh pages.
+    struct PermuteScratch {
+        std::vector<std::uint32_t> u32;
+        std::vector<std::uint16_t> u16;
+        std::vector<double> f64;
+        std::vector<Vec3> vec;
+    };
+    void permute(const std::vector<std::uint32_t>& order, PermuteScratch& scratch);
+
     void reserve(std::size_t n);
 };
 

@@ -152,6 +152,17 @@ private:
     std::pair<std::size_t, std::size_t> ownedParticles(int t, int nt) const;
 
     HierarchicalGrid grid_;
+    /// Rebuild workspace, kept from one list rebuild to the next: a fresh allocation of
+    /// these megabyte arrays every few steps faults its pages in anew, and on the
+    /// 24,500-bead peer pour that took a third of the rebuild time (dem/README.md,
+    /// "Rebuild workspace"). The spare list is the one before last, whose memory the
+    /// next list reuses (the old list is needed while the new one takes its history).
+    NeighborList spareList_;
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found_; ///< pairs per thread
+    std::vector<std::uint32_t> order_, rowFill_;
+    ParticleStore::PermuteScratch permuteScratch_;
+    std::vector<double> wallHistoryScratch_;
+    std::vector<std::uint8_t> wallActiveScratch_;
     std::vector<double> reachOfInteraction_;
     std::vector<std::vector<std::uint16_t>> wallInteraction_;
     std::vector<std::vector<std::uint8_t>> antisym_;

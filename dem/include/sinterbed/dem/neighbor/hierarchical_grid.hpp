@@ -16,12 +16,14 @@ namespace sinterbed::dem {
 class HierarchicalGrid {
 public:
     /// Bin all particles; `extra` is added to the sum of radii (skin + reach).
+    /// The grid keeps its arrays from one build to the next (a rebuild every few
+    /// steps would otherwise fault fresh pages in each time).
     void build(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double extra);
 
     /// Particle order by cell of the coarsest level, z slowest (stable): nearby
     /// particles get nearby indices, and each z layer of coarse cells is one
     /// contiguous index range.
-    std::vector<std::uint32_t> spatialOrder() const;
+    void spatialOrder(std::vector<std::uint32_t>& order);
     /// After sorting by spatialOrder() and rebuilding: first index of each
     /// coarse z layer (plus n at the end). A pair within the cut-off lies in
     /// the same or adjacent layers, since the coarse cell holds the largest cut-off.
@@ -33,6 +35,7 @@ public:
     void forEachCandidate(std::uint32_t i, const Vec3& xi, F&& f) const;
 
     int levels() const { return static_cast<int>(levels_.size()); }
+    std::size_t memoryBytes() const; ///< bytes held by the grid's arrays (hashed levels' maps estimated)
     double cellSize(int l) const { return levels_[l].h; }
 
 private:
@@ -50,6 +53,8 @@ private:
     std::vector<Level> levels_;
     std::vector<std::uint8_t> levelOf_;
     std::vector<std::uint64_t> coarseKey_;
+    std::vector<std::uint64_t> key_;   // build's cell key of each particle in its level
+    std::vector<std::uint32_t> count_; // counting-sort scratch (build and spatialOrder)
 };
 
 template <class F>
