@@ -31,6 +31,15 @@ void DemSystem::permuteWallContacts(const std::vector<std::uint32_t>& order)
     wallActive.swap(wa);
 }
 
+void DemSystem::releaseRebuildWorkspace()
+{
+    spareList_ = NeighborList{};
+    found_ = {};
+    permuteScratch_ = ParticleStore::PermuteScratch{};
+    wallHistoryScratch_ = {};
+    wallActiveScratch_ = {};
+}
+
 void DemSystem::rebuildNeighbors()
 {
     prepare();
@@ -143,6 +152,8 @@ void DemSystem::rebuildNeighbors()
             wallNear_[i * nw + w] = walls[w]->distance(p.x[i], dir) - p.radius[i] < wallReach;
         }
     spareList_ = std::move(old);
+    if (stepCount - lastRebuildStep_ >= kKeepWorkspaceSteps) releaseRebuildWorkspace();
+    lastRebuildStep_ = stepCount;
     listRows_ = n;
     needRebuild_ = false;
     maxDisp2_ = 0;

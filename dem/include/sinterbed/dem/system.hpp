@@ -163,6 +163,11 @@ private:
     ParticleStore::PermuteScratch permuteScratch_;
     std::vector<double> wallHistoryScratch_;
     std::vector<std::uint8_t> wallActiveScratch_;
+    /// A list that lived this many steps or more was rebuilt rarely (a settled bed): the
+    /// workspace is then given back instead of kept, as its memory would buy little time.
+    static constexpr std::uint64_t kKeepWorkspaceSteps = 200;
+    std::uint64_t lastRebuildStep_ = 0;
+    void releaseRebuildWorkspace();
     std::vector<double> reachOfInteraction_;
     std::vector<std::vector<std::uint16_t>> wallInteraction_;
     std::vector<std::vector<std::uint8_t>> antisym_;
