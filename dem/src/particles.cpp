@@ -1,8 +1,6 @@
 #include "sinterbed/dem/particles.hpp"
 #include "vector_reuse.hpp"
 
-#include <algorithm>
-
 namespace sinterbed::dem {
 
 std::size_t ParticleStore::add(std::uint32_t pid, std::uint16_t mat, double r, double m, double inertia,

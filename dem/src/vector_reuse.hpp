@@ -9,14 +9,22 @@
 
 namespace sinterbed::dem::detail {
 
+/// Capacity for n at least; a vector that must grow is emptied first (nothing to
+/// copy into the new block) and given the headroom.
+template <class T>
+void reserveReusing(std::vector<T>& v, std::size_t n)
+{
+    if (v.capacity() < n) {
+        v.clear();
+        v.reserve(n + n / 4);
+    }
+}
+
 /// v.size() == n afterwards; old contents are kept only where no growth was needed.
 template <class T>
 void resizeReusing(std::vector<T>& v, std::size_t n)
 {
-    if (v.capacity() < n) {
-        v.clear(); // nothing to copy into the new block
-        v.reserve(n + n / 4);
-    }
+    reserveReusing(v, n);
     v.resize(n);
 }
 
@@ -24,10 +32,7 @@ void resizeReusing(std::vector<T>& v, std::size_t n)
 template <class T>
 void assignReusing(std::vector<T>& v, std::size_t n, const T& value)
 {
-    if (v.capacity() < n) {
-        v.clear();
-        v.reserve(n + n / 4);
-    }
+    reserveReusing(v, n);
     v.assign(n, value);
 }
 

@@ -74,7 +74,7 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
         Level& L = levels_[l];
         L.members.clear();
         L.cells.clear();
-        if (L.members.capacity() < count[l]) L.members.reserve(count[l] + count[l] / 4);
+        detail::reserveReusing(L.members, count[l]);
         if (count[l] == 0) continue;
         if (L.dense) {
             const std::size_t nc = static_cast<std::size_t>(L.nx) * L.ny * L.nz;
