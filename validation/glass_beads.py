@@ -259,6 +259,7 @@ def flask(R, a):
         "| Zou-Yu loose (poured) | Zou-Yu dense (vibrated) | Dixon |")
     say("|---|---|---|---|---|---|---|---|---|---|---|")
     H, D = (0.150 if a.full else 0.060), FLASK_D
+    sf = POURS[a.pour]  # the pour of this report's pot beds
     below_loose, below_dixon, devs, rows, peer_beds = [], [], [], [], {}
     for bed, x3 in (("3mm", 1.0), ("6mm", 0.0)):
         _, b = R.pack(flask_bed_name(bed, H, bead_recipe.PEER_SOLIDS_FRACTION), bead_recipe.recipe(x3, D, H, 77))
@@ -285,7 +286,7 @@ def flask(R, a):
         "below Dixon's: the flask was filled denser than a loose pour (its filling is not published). The peer protocol's "
         "pour follows the loose-packing correlations (dem/README.md, packing study), so its flask beds come out that much "
         "lighter (2 % of the density is 0.012 in porosity); a gentler pour fills them denser (next table).")
-    if a.full and a.pour == "peer":
+    if a.full and sf == bead_recipe.PEER_SOLIDS_FRACTION:
         say()
         for bed, dev in devs:
             check(f"flask {bed}: within 2 % of the measured bulk density", abs(dev) < 0.02, f"{100 * dev:+.1f} %")
@@ -337,7 +338,8 @@ def pour_intensity(R, a, H, D, peer_beds):
     say()
     say("Every bed is poured as the flask beds above, with only the batches' solids fraction changed: the release "
         "height, speed and the zone are the same, so the flux through the zone is the one thing that varies. The "
-        "suite's pot beds are poured at the peer's intensity.")
+        "suite's pot beds are poured at " + ("the peer's intensity." if POURS[a.pour] == bead_recipe.PEER_SOLIDS_FRACTION
+                                             else "a quarter of the peer's intensity."))
     say()
     for bed, _ in beds:
         at = {r["solids_fraction"]: r for r in rows if r["beads"] == bed}

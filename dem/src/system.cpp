@@ -198,8 +198,7 @@ std::size_t DemSystem::memoryBytes() const
     // the rebuild's workspace, kept between rebuilds
     b += spareList_.memoryBytes() + grid_.memoryBytes() + (order_.capacity() + rowFill_.capacity()) * 4;
     for (const auto& f : found_) b += f.capacity() * sizeof(f[0]);
-    b += permuteScratch_.u32.capacity() * 4 + permuteScratch_.u16.capacity() * 2 + permuteScratch_.f64.capacity() * 8 +
-         permuteScratch_.vec.capacity() * sizeof(Vec3) + wallHistoryScratch_.capacity() * 8 + wallActiveScratch_.capacity();
+    b += permuteScratch_.memoryBytes() + wallHistoryScratch_.capacity() * 8 + wallActiveScratch_.capacity();
     b += p.id.capacity() * 4 + p.material.capacity() * 2;
     b += (p.radius.capacity() + p.mass.capacity() + p.invMass.capacity() + p.invInertia.capacity() +
           p.liquid.capacity()) * 8;

@@ -40,6 +40,11 @@ struct ParticleStore {
         std::vector<std::uint16_t> u16;
         std::vector<double> f64;
         std::vector<Vec3> vec;
+        std::size_t memoryBytes() const
+        {
+            return u32.capacity() * sizeof(u32[0]) + u16.capacity() * sizeof(u16[0]) + f64.capacity() * sizeof(f64[0]) +
+                   vec.capacity() * sizeof(Vec3);
+        }
     };
     void permute(const std::vector<std::uint32_t>& order, PermuteScratch& scratch);
 
