@@ -36,7 +36,8 @@ def run_base_case(R, name, **kw):
         rec = R.recorded("runs", name, inputs)
         if rec is not None:
             return rec
-        R.run(["run", recipe, "-o", out, "--threads", R.a.threads], out + ".log")
+        # `run` resumes a pack interrupted in this folder; its log keeps the earlier part
+        R.run(["run", recipe, "-o", out, "--threads", R.a.threads], out + ".log", append=True)
     summary_path = os.path.join(out, "summary.json")
     summary = json.load(open(summary_path))
     R.keep_record("runs", name, inputs, summary, summary_path)

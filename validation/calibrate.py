@@ -28,6 +28,8 @@ import subprocess
 import sys
 import tomllib
 
+from run_log import open_run_log
+
 
 def dump_toml(d):
     out = []
@@ -56,8 +58,9 @@ def evaluate(a, base, value, seed):
         path = os.path.join(a.out, "recipes", name + ".toml")
         with open(path, "w") as f:
             f.write(dump_toml(rec))
-        with open(out + ".log", "w") as log:
-            res = subprocess.run([a.sinterbed, "run", path, "-o", out, "--threads", str(a.threads)], stdout=log,
+        args = ["run", path, "-o", out, "--threads", str(a.threads)]
+        with open_run_log(out + ".log", args, append=True) as log:  # `run` resumes an interrupted pack
+            res = subprocess.run([a.sinterbed, *args], stdout=log,
                                  stderr=subprocess.STDOUT)
         if res.returncode != 0:
             sys.exit(f"calibrate: the run for {a.parameter} = {value:g}, seed {seed} failed (log {out}.log)")

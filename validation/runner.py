@@ -22,6 +22,8 @@ import subprocess
 import sys
 import time
 
+from run_log import open_run_log
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 RECORDED = os.path.join(HERE, "recorded", "full")
 # Recipe tables that cannot change a result: a limit that only stops a diverging run, and which
@@ -107,9 +109,10 @@ class Runner:
 
     def run(self, args, log, may_fail=False, append=False):
         """Run sinterbed; a failure ends the suite unless the caller reports it itself (may_fail).
-        append: add to the log instead of replacing it (a resumed pack keeps its earlier parts' lines)."""
+        append: add to the log instead of replacing it (a resumed run keeps its earlier parts' lines,
+        the resumed part under a line saying when it started)."""
         t0 = time.time()
-        with open(log, "a" if append else "w") as f:
+        with open_run_log(log, args, append) as f:
             res = subprocess.run([self.a.sinterbed, *map(str, args)], stdout=f, stderr=subprocess.STDOUT)
         if res.returncode != 0 and not may_fail:
             sys.exit(f"FAIL: sinterbed {' '.join(map(str, args))} (log {log})")

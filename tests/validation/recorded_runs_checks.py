@@ -14,7 +14,9 @@ computed result from a reused one. Checked:
   at other arguments is refused; the inputs digest ignores comments and the [checks] and
   [output] tables (they cannot change a result) but sees every other change;
 - record_full_runs.py refuses a commit that is not a commit id, and reports an unchanged record
-  as unchanged and a changed one as changed.
+  as unchanged and a changed one as changed;
+- a base-case run interrupted and started again keeps its first part's log lines, under which
+  the resumed part follows a line saying it was resumed.
 """
 import json
 import os
@@ -41,6 +43,10 @@ if sys.argv[1] == "--version":
 recipe, out = sys.argv[2], sys.argv[sys.argv.index("-o") + 1]
 E = tomllib.load(open(recipe, "rb"))["dem"]["young_modulus_pa"]
 os.makedirs(out, exist_ok=True)
+print(f"pouring E = {E:g}")
+if os.environ.get("STANDIN_INTERRUPT") == "1":  # as a pack stopped by Ctrl-C: checkpoint, exit 130
+    print("interrupted: checkpoint written")
+    sys.exit(130)
 json.dump({"bed": {"particles": 1000, "porosity_overall": 0.4}, "flow": {"dp_bed_Pa": 1e8 / E}},
           open(os.path.join(out, "summary.json"), "w"))
 '''
@@ -167,6 +173,23 @@ def main():
         after = json.load(open(os.path.join(recorded, "runs", "D70_H200_E200000_s1.json")))
         check("a changed record is replaced and reported", "1 changed" in res.stdout and
               after["provenance"]["commit"] == "def5678" and after["result"]["flow"]["dp_bed_Pa"] == 1.0, res.stdout)
+
+        # 6. an interrupted run's log survives its resumption
+        R6 = runner(tmp, "resumed", True, recorded, no_recorded=True)
+        os.environ["STANDIN_INTERRUPT"] = "1"
+        try:
+            point(R6, 3e5)
+            check("an interrupted run ends the suite", False, "no error")
+        except SystemExit:
+            pass
+        del os.environ["STANDIN_INTERRUPT"]
+        s6 = point(R6, 3e5)
+        lines = open(os.path.join(tmp, "resumed", "runs", "D70_H200_E300000_s1.log")).read().splitlines()
+        resumed = [k for k, t in enumerate(lines) if t.startswith("=== resumed ")]
+        check("a resumed run's log keeps the interrupted part, then the resumed one under a resumed line",
+              s6["flow"]["dp_bed_Pa"] == 1e8 / 3e5 and "interrupted: checkpoint written" in lines
+              and len(resumed) == 1 and lines.index("interrupted: checkpoint written") < resumed[0]
+              and lines[resumed[0] + 1:] == ["pouring E = 300000"], lines)
     if failures:
         sys.exit(f"{len(failures)} check(s) failed")
 
