@@ -139,15 +139,42 @@ summary = {
 if run.get("fill_height_m") and rep["bed_height"] > 0 and "dp_bed_Pa" in flow:
     summary["flow"]["dp_at_fill_height_Pa"] = flow["dp_bed_Pa"] * run["fill_height_m"] / float(rep["bed_height"])
 bc = published["base_case"]
+# The study's base case is the base blend at 0.68 m/s (its measured set point); its DEM-CFD point
+# belongs to one set of inputs only, so it is set beside a run with those inputs and no other.
 is_base_case = run.get("blend") == bc["blend"] and abs(run.get("velocity_m_s", 0) - bc["velocity_m_s"]) < 1e-9 \
     and not run.get("suction", False)
+
+
+def pack_inputs(pack):
+    """(E of the granule material, force fraction of the granule pair or 0, normal law) of a pack recipe."""
+    mat = pack.get("particles", {}).get("material")
+    E = next((m.get("youngs_modulus") for m in pack.get("materials", []) if m.get("name") == mat), None)
+    pp = next((i for i in pack.get("interactions", [])
+               if i.get("pairs", "particle-particle") == "particle-particle" and i.get("materials") == [mat, mat]), {})
+    ff = pp.get("adhesion_params", {}).get("force_fraction", 0.0) if pp.get("adhesion") == "force-fraction" else 0.0
+    return E, ff, pp.get("normal", "?")
+
+
+E_run, ff_run, law_run = pack_inputs(pack)
+model_inputs = dict(E=1.05e5, ff=0.1, cut=0.5e-3, D=bc["column"]["diameter_m"], H=bc["column"]["height_m"])
+same_as_model = is_base_case and E_run is not None and abs(E_run / model_inputs["E"] - 1) < 1e-9 \
+    and abs(ff_run - model_inputs["ff"]) < 1e-12 and abs(run.get("cut_m", 0) - model_inputs["cut"]) < 1e-12 \
+    and abs(run.get("pot_diameter_m", 0) - model_inputs["D"]) < 1e-9 \
+    and abs(run.get("fill_height_m", 0) - model_inputs["H"]) < 1e-9
 if is_base_case:
-    dp = flow["dp_bed_Pa"]
+    # The measured 9806 Pa is the 535 mm pot's: set against this bed per metre of bed, not as is.
+    H_pot = published["bed_height_m"]
+    h_run = run.get("fill_height_m") if "dp_at_fill_height_Pa" in summary["flow"] else float(rep["bed_height"])
+    dp_run = summary["flow"].get("dp_at_fill_height_Pa", flow["dp_bed_Pa"])
+    grad, grad_meas = dp_run / h_run, bc["measured_Pa"] / H_pot
     summary["published"] = {
-        "measured_set_point_Pa": bc["measured_Pa"], "model_Pa": bc["model_Pa"], "model_note": bc["model_note"],
-        "ours_vs_measured_percent": 100 * (dp / bc["measured_Pa"] - 1),
-        "ours_vs_model_percent": 100 * (dp / bc["model_Pa"] - 1),
+        "measured_set_point_Pa": bc["measured_Pa"], "measured_bed_height_m": H_pot,
+        "measured_gradient_Pa_per_m": grad_meas, "ours_gradient_Pa_per_m": grad,
+        "ours_vs_measured_gradient_percent": 100 * (grad / grad_meas - 1),
     }
+    if same_as_model:
+        summary["published"].update({"model_Pa": bc["model_Pa"], "model_note": bc["model_note"],
+                                     "ours_vs_model_percent": 100 * (dp_run / bc["model_Pa"] - 1)})
 json.dump(summary, open(os.path.join(out, "summary.json"), "w"), indent=2)
 
 lines = [f"# sinterbed run: {run.get('recipe', out)}", ""]
@@ -166,7 +193,7 @@ lines += ["| quantity | value |", "|---|---|",
           f"| bed pressure drop | {flow['dp_bed_Pa']:.0f} Pa ({flow['dp_bed_mmH2O']:.1f} mm H2O) |",
           f"| superficial velocity | {flow['superficial_velocity_m_per_s']:.4f} m/s |",
           f"| air flow | {flow['flow_m3_per_min']:.5f} m3/min |",
-          f"| permeability | {flow['jpu']:.2f} JPU |"]
+          f"| JPU formula at this flow (the pot-grate index is read at the 1000 mm H2O set point) | {flow['jpu']:.2f} |"]
 if "dp_at_fill_height_Pa" in summary["flow"]:
     lines.insert(lines.index(next(l for l in lines if l.startswith("| bed pressure drop |"))) + 1,
                  f"| bed pressure drop scaled to the fill height ({run['fill_height_m']*1e3:g} mm) "
@@ -175,11 +202,21 @@ for k, v in timings.items():
     lines.append(f"| time: {k.replace('_seconds', '')} | {v:.1f} s |")
 if is_base_case:
     pub = summary["published"]
-    lines += ["", "## Against the pot-grate study (base case, 70 x 200 mm, 0.68 m/s)", "",
-              "| | dP (Pa) | ours vs it |", "|---|---|---|",
-              f"| measured set point | {bc['measured_Pa']} | {pub['ours_vs_measured_percent']:+.1f} % |",
-              f"| published DEM-CFD model ({bc['model_note']}) | {bc['model_Pa']:,} | {pub['ours_vs_model_percent']:+.1f} % |",
-              f"| sinterbed | {flow['dp_bed_Pa']:.0f} | |"]
+    lines += ["", "## Against the pot-grate study (base blend at 0.68 m/s)", "",
+              "| | bed | dP (Pa) | dP per metre of bed (Pa/m) | ours vs it |", "|---|---|---|---|---|",
+              f"| measured set point | {1e3 * pub['measured_bed_height_m']:.0f} mm pot | {bc['measured_Pa']:,} "
+              f"| {pub['measured_gradient_Pa_per_m']:,.0f} | {pub['ours_vs_measured_gradient_percent']:+.1f} % per metre |"]
+    if same_as_model:
+        lines.append(f"| published DEM-CFD model ({bc['model_note']}) | {1e3 * model_inputs['D']:g} x "
+                     f"{1e3 * model_inputs['H']:g} mm column | {bc['model_Pa']:,} | "
+                     f"{bc['model_Pa'] / model_inputs['H']:,.0f} | {pub['ours_vs_model_percent']:+.1f} % |")
+    lines.append(f"| sinterbed ({law_run} contact, E {E_run:g} Pa, force fraction {ff_run:g}) "
+                 f"| {run.get('pot_diameter_m', 0) * 1e3:g} x {h_run * 1e3:.0f} mm | {dp_run:.0f} | "
+                 f"{pub['ours_gradient_Pa_per_m']:,.0f} | |")
+    if not same_as_model:
+        lines += ["", f"The published DEM-CFD point ({bc['model_Pa']:,} Pa: {bc['model_note']}, in the "
+                  f"{1e3 * model_inputs['D']:g} x {1e3 * model_inputs['H']:g} mm column) is for other inputs than this "
+                  "run's, so it is not compared."]
 lines += ["", "![pressure](pressure.png)", "![porosity](porosity.png)", "![sizes](sizes.png)", ""]
 open(os.path.join(out, "report.md"), "w").write("\n".join(lines))
 print("\n".join(l for l in lines if not l.startswith("![")))
