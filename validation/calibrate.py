@@ -2,7 +2,7 @@
 """Calibrate one granule parameter of a run recipe to a measured pressure drop or JPU
 (what `sinterbed calibrate` runs).
 
-  calibrate.py RECIPE --sinterbed BIN --out DIR (--target-dp-pa X | --target-jpu J)
+  calibrate.py RECIPE --sinterbed BIN --out DIR (--target-dp-pa X [--measured-bed-height-m H] | --target-jpu J)
                [--parameter young_modulus_pa|force_fraction] [--range LO HI] [--seeds N]
                [--tolerance 0.02] [--max-evaluations 8] [--threads 1]
 
@@ -18,7 +18,10 @@ sd(parameter) / parameter = (sd(answer) / answer) / |d ln answer / d ln paramete
 1000 mm H2O set point (suction); a pressure-drop target at the recipe's velocity, compared with
 the simulated drop scaled to the recipe's fill height (gradient x fill height: a bed of 10 mm
 granules ends a few mm off its fill height, seed by seed, and the pot is filled to its rim).
-Writes DIR/calibration.json and prints the table of evaluations.
+A drop measured over another bed height than the recipe's (a pot test, with the simulation in a
+shorter column) is given with --measured-bed-height-m: each run's drop is then scaled to that
+height (gradient x H) before it is compared, as the two beds are the same blend at the same
+velocity. Writes DIR/calibration.json and prints the table of evaluations.
 """
 import argparse
 import json
@@ -65,7 +68,12 @@ def evaluate(a, base, value, seed):
         if res.returncode != 0:
             sys.exit(f"calibrate: the run for {a.parameter} = {value:g}, seed {seed} failed (log {out}.log)")
     s = json.load(open(summary))
-    return s["flow"]["jpu"] if a.target_jpu is not None else dp_at_fill_height(s), s
+    if a.target_jpu is not None:
+        return s["flow"]["jpu"], s
+    dp = dp_at_fill_height(s)
+    if a.measured_bed_height_m is not None:  # the gradient over the measured bed's height
+        dp *= a.measured_bed_height_m / s["inputs"]["fill_height_m"]
+    return dp, s
 
 
 def dp_at_fill_height(s):
@@ -90,6 +98,8 @@ def main():
     g = ap.add_mutually_exclusive_group(required=True)
     g.add_argument("--target-dp-pa", type=float)
     g.add_argument("--target-jpu", type=float)
+    ap.add_argument("--measured-bed-height-m", type=float,
+                    help="bed height over which --target-dp-pa was measured, when it is not the recipe's")
     ap.add_argument("--parameter", default="young_modulus_pa", choices=["young_modulus_pa", "force_fraction"])
     ap.add_argument("--range", type=float, nargs=2, metavar=("LO", "HI"))
     ap.add_argument("--seeds", type=int, default=2)
@@ -101,6 +111,12 @@ def main():
     what = "JPU" if a.target_jpu is not None else "dP (Pa)"
     if not (target > 0):
         sys.exit(f"calibrate: the target {what} = {target:g}: allowed > 0")
+    if a.measured_bed_height_m is not None:
+        if a.target_dp_pa is None:
+            sys.exit("calibrate: --measured-bed-height-m goes with --target-dp-pa (a JPU is already per bed height)")
+        if not (0 < a.measured_bed_height_m <= 10):
+            sys.exit(f"calibrate: --measured-bed-height-m {a.measured_bed_height_m:g}: allowed 0 < H <= 10 m")
+        what = f"dP over {1e3 * a.measured_bed_height_m:g} mm of bed (Pa)"
     lo, hi = a.range or ((1e5, 1e6) if a.parameter == "young_modulus_pa" else (0.02, 0.5))
     if not (0 < lo < hi):
         sys.exit(f"calibrate: --range {lo:g} {hi:g}: allowed 0 < LO < HI (log scale)")
@@ -125,7 +141,8 @@ def main():
     f_lo, _ = point(lo)
     f_hi, _ = point(hi)
     if (f_lo - target) * (f_hi - target) > 0:
-        result = dict(status="not bracketed", target=target, evaluations=evals,
+        result = dict(status="not bracketed", target=target, measured_bed_height_m=a.measured_bed_height_m,
+                      evaluations=evals,
                       message=f"{what} is {f_lo:.6g} at {lo:g} and {f_hi:.6g} at {hi:g}: the target {target:g} lies "
                               f"outside; widen --range")
         json.dump(result, open(os.path.join(a.out, "calibration.json"), "w"), indent=1)
@@ -161,7 +178,8 @@ def main():
     rel_sd = best["sd"] / target  # relative seed spread of the answer
     v_sd = v_star * rel_sd / abs(slope)
     result = dict(status="converged" if resolved(best) else "max evaluations",
-                  parameter=a.parameter, target=target, target_kind=what, value=v_star, sd=v_sd,
+                  parameter=a.parameter, target=target, target_kind=what,
+                  measured_bed_height_m=a.measured_bed_height_m, value=v_star, sd=v_sd,
                   log_slope=slope, seeds=seeds, evaluations=evals)
     json.dump(result, open(os.path.join(a.out, "calibration.json"), "w"), indent=1)
     spread = (f"+- {v_sd:.2g} (seed spread through the fitted slope" if len(seeds) > 1

@@ -34,3 +34,18 @@ add_test(NAME validation.bad_pour_script
           --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/bad_pour)
 set_tests_properties(validation.bad_pour_script PROPERTIES LABELS "app" TIMEOUT 60
   PASS_REGULAR_EXPRESSION "argument --pour: invalid choice: 'rough' \\(choose from 'gentle', 'peer'\\)")
+
+# `sinterbed calibrate`'s options out of range are refused before any run, naming the option, the
+# value and the allowed range (a tolerance of 2 would accept any answer; a bed height of 0.5 mm is
+# a unit mistake).
+foreach(bad "tolerance;2;--tolerance: Value 2 not in range 0.0001"
+            "max-evaluations;1;--max-evaluations: Value 1 not in range 2 to 100"
+            "measured-bed-height-mm;0.5;--measured-bed-height-mm: Value 0.5 not in range 1.0+ to 10000")
+  list(GET bad 0 opt)
+  list(GET bad 1 value)
+  list(GET bad 2 message)
+  add_test(NAME validation.calibrate_bad_${opt}
+    COMMAND $<TARGET_FILE:sinterbed> calibrate --target-dp-pa 900 --${opt} ${value} -o ${CMAKE_CURRENT_BINARY_DIR}/bad_cal)
+  set_tests_properties(validation.calibrate_bad_${opt} PROPERTIES LABELS "app" TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "${message}")
+endforeach()

@@ -6,7 +6,9 @@ dP = A (E / E0)^s, times a fixed factor per seed (the seed scatter), plays the s
 right answer is known in closed form: the E whose seed-mean dP equals the target is
 E0 (target / (A mean_k f_k))^(1/s). Checked: the answer is within its own reported uncertainty
 (and within 2 % here, where the law is an exact power law), the uncertainty equals the seed
-spread through the slope s, and a target outside the range is refused as not bracketed.
+spread through the slope s, a drop measured over another bed height gives the same E once
+compared per metre (and a bad height is refused), and a target outside the range is refused
+as not bracketed.
 """
 import json
 import math
@@ -30,7 +32,8 @@ r = tomllib.load(open(recipe, "rb"))
 E, seed = r["dem"]["young_modulus_pa"], r["granulation"]["seed"]
 dp = {A} * (E / {E0}) ** ({S}) * {SEED_FACTOR!r}[seed]
 os.makedirs(out, exist_ok=True)
-json.dump(dict(flow=dict(dp_at_fill_height_Pa=dp, jpu=1.0)), open(os.path.join(out, "summary.json"), "w"))
+json.dump(dict(inputs=dict(fill_height_m=0.2), flow=dict(dp_at_fill_height_Pa=dp, jpu=1.0)),
+          open(os.path.join(out, "summary.json"), "w"))
 '''
 
 failures = []
@@ -42,10 +45,10 @@ def check(label, ok, detail):
         failures.append(label)
 
 
-def calibrate(tmp, target, name):
+def calibrate(tmp, target, name, *extra):
     out = os.path.join(tmp, name)
     res = subprocess.run([sys.executable, CALIBRATE, recipe, "--sinterbed", standin, "--out", out,
-                          "--target-dp-pa", str(target), "--range", "1e5", "1e6", "--seeds", "2"],
+                          "--target-dp-pa", str(target), "--range", "1e5", "1e6", "--seeds", "2", *extra],
                          capture_output=True, text=True)
     path = os.path.join(out, "calibration.json")
     return res, (json.load(open(path)) if os.path.exists(path) else None)
@@ -72,6 +75,16 @@ with tempfile.TemporaryDirectory() as tmp:
         expected_sd = c["value"] * (sd_factor / mean_factor) / abs(S)
         check("the uncertainty is the seed spread through the slope", abs(c["sd"] / expected_sd - 1) < 0.05,
               f"{c['sd']:.4g} vs {expected_sd:.4g}")
+
+    # A drop measured over a 535 mm pot bed, the stand-in's column filled to 200 mm: the run's drop
+    # is compared per metre, so the same E comes out of a target 535/200 times the column's.
+    res, c = calibrate(tmp, target * 535 / 200, "pot", "--measured-bed-height-m", "0.535")
+    check("a drop measured over another bed height recovers the same E (compared per metre)",
+          c is not None and abs(c.get("value", math.nan) / E_true - 1) < 0.02 and c["measured_bed_height_m"] == 0.535,
+          f"{c.get('value', math.nan):.4g} vs {E_true:.4g} ({c['status']})" if c else res.stderr[-300:])
+    res, c = calibrate(tmp, target, "pot-bad", "--measured-bed-height-m", "-1")
+    check("a measured bed height <= 0 is refused, naming the option, the value and what is allowed",
+          res.returncode != 0 and "--measured-bed-height-m -1: allowed 0 < H <= 10 m" in res.stderr, res.stderr[-200:])
 
     res, c = calibrate(tmp, 1.5 * A * (1e5 / E0) ** S, "outside")
     check("a target above both range ends is refused as not bracketed",
