@@ -7,7 +7,7 @@ from correlations import air, ergun
 from plots import plot_sweep
 from published import PUB
 from report import check, say, wanted
-from runner import mean_sd
+from runner import mean_sd, with_sd
 
 
 # The two normal laws of the E study. The elastic one is the default of `sinterbed run`; the
@@ -53,8 +53,9 @@ def young_sweeps(R, full, seeds, D, H):
             ov = mean_sd([100 * r["bed"].get("overlap_mean_of_d", float("nan")) for r in runs])[0]
             pack = mean_sd([r["seconds"].get("pack_seconds", 0) for r in runs])[0]
             pub = next((p for p in bc["young_modulus_sweep"] if abs(p["E_Pa"] / E - 1) < 1e-6), None)
-            say(f"| {spec['label']} | {cut:g} | {E:.3g} | {n[0]:,.0f} +- {n[1]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} "
-                f"| {ov:.2f} | {dp[0]:,.0f} +- {dp[1]:,.0f} | {' / '.join(f'{x:.0f}' for x in per_seed)} | {pack:.0f} "
+            k = len(runs)
+            say(f"| {spec['label']} | {cut:g} | {E:.3g} | {with_sd(*n, k, ',.0f')} | {with_sd(*eps, k, '.4f')} "
+                f"| {ov:.2f} | {with_sd(*dp, k, ',.0f')} | {' / '.join(f'{x:.0f}' for x in per_seed)} | {pack:.0f} "
                 f"| {pub['granules'] if pub else ''} | {pub['model_Pa'] if pub else ''} |")
             rows.append(dict(E=E, n=n[0], n_sd=n[1], eps=eps[0], dp=dp[0], dp_sd=dp[1], per_seed=per_seed))
         out[spec["law"]] = rows
@@ -80,7 +81,7 @@ def young_sweeps(R, full, seeds, D, H):
           falls, ", ".join(f"{r['E']:.3g} Pa: {r['dp']:,.0f} Pa" for r in rows))
     check("hysteretic law: granule count falls with Young's modulus (published trend)",
           all(b["n"] <= a_["n"] for a_, b in zip(rows, rows[1:])),
-          ", ".join(f"{r['n']:,.0f} +- {r['n_sd']:,.0f}" for r in rows))
+          ", ".join(with_sd(r["n"], r["n_sd"], len(r["per_seed"]), ",.0f") for r in rows))
     return out
 
 
@@ -115,7 +116,7 @@ def calibration(R, a):
                     for s in range(1, seeds + 1)]
             st = run_stats(runs)
             n, eps, dp = st["n"], st["eps"], st["dp"]
-            say(f"| {p['force_fraction']:g} | {n[0]:,.0f} | {eps[0]:.4f} +- {eps[1]:.4f} | {dp[0]:,.0f} +- {dp[1]:,.0f} "
+            say(f"| {p['force_fraction']:g} | {n[0]:,.0f} | {with_sd(*eps, len(runs), '.4f')} | {with_sd(*dp, len(runs), ',.0f')} "
                 f"| {p['model_Pa']:,} |")
             ff_rows.append((p["force_fraction"], dp[0], dp[1], n[0]))
         sweeps["force_fraction"] = ff_rows
@@ -141,14 +142,14 @@ def calibration(R, a):
                           embedded=mean_sd([r["bed"].get("embedded_fines", 0) for r in runs])[0],
                           embedded_g=mean_sd([1e3 * r["bed"].get("embedded_fines_mass_kg", 0) for r in runs])[0],
                           d32=mean_sd([1e3 * r["bed"]["sauter_mean_sampled_m"] for r in runs])[0],
-                          pack=mean_sd([r["seconds"].get("pack_seconds", 0) for r in runs])[0])
+                          pack=mean_sd([r["seconds"].get("pack_seconds", 0) for r in runs])[0], seeds=len(runs))
     say("| PSD | granules | fines embedded (g) | sampled d32 (mm) | porosity | dP (Pa) | dP per seed (Pa) | pack time (s) "
         "| published granules | published dP (Pa) |")
     say("|---|---|---|---|---|---|---|---|---|---|")
     for label, v in psd.items():
         pub = next(p for p in bc["psd"] if (p["cut_m"] > 0) == ("truncated" in label))
         say(f"| {label} | {v['n']:,.0f} | {v['embedded']:,.0f} ({v['embedded_g']:.3g}) | {v['d32']:.3f} | {v['eps']:.4f} "
-            f"| {v['dp']:,.0f} +- {v['dp_sd']:,.0f} | {', '.join(f'{x:.0f}' for x in v['per_seed'])} | {v['pack']:.0f} "
+            f"| {with_sd(v['dp'], v['dp_sd'], v['seeds'], ',.0f')} | {', '.join(f'{x:.0f}' for x in v['per_seed'])} | {v['pack']:.0f} "
             f"| {pub['granules']:,} | {pub['model_Pa']:,} |")
     t, f_ = psd["truncated 0.5-10 mm"], psd["full"]
     mu, rho = air()

@@ -8,7 +8,7 @@ from plots import plot_glass, plot_pour_intensity, plot_profiles
 from bead_recipe import RHO as GLASS_RHO
 from published import BEADS, FLASK_D, PUB, SET_POINT, flask_porosity
 from report import check, say, wanted
-from runner import mean_sd
+from runner import mean_sd, with_sd
 
 
 def set_point_air():
@@ -65,17 +65,21 @@ def glass_beads(R, a):
     say()
     say("### The published velocities")
     say()
+    readings = velocity_readings()
+    of_set = {k: dp / SET_POINT for k, (_, _, dp) in readings.items()}  # Ergun over the set point
     say("Every measured value in the published table is the 1000 mm H2O set point over the 535 mm bed. "
-        "Ergun at the porosities the measured flask densities imply (3 mm: 0.384, 6 mm: 0.396):")
+        f"Ergun at the porosities the measured flask densities imply (3 mm: {readings[('3mm', 'as printed')][1]:.3f}, "
+        f"6 mm: {readings[('6mm', 'as printed')][1]:.3f}):")
     say()
     say("| bed | reading | velocity (m/s) | Ergun dP (Pa) | / 9806 Pa |")
     say("|---|---|---|---|---|")
-    readings = velocity_readings()
     for (bed, reading), (v, eps, dp) in readings.items():
         say(f"| {bed} | {reading} | {v:.2f} | {dp:,.0f} | {dp / SET_POINT:.2f} |")
     say()
-    say("As printed, the 3 mm bed would need twice and the 6 mm bed 0.4 times the set point: the table is not "
-        "self-consistent as printed; with the two velocities swapped they land at 0.98 and 0.81 of it. "
+    say(f"As printed, the 3 mm bed would need {of_set[('3mm', 'as printed')]:.2f} and the 6 mm bed "
+        f"{of_set[('6mm', 'as printed')]:.2f} times the set point: the table is not self-consistent as printed; with "
+        f"the two velocities swapped they land at {of_set[('3mm', 'swapped')]:.2f} and {of_set[('6mm', 'swapped')]:.2f} "
+        "of it. "
         "The mixtures' velocities (1.30-1.44 m/s) lie between, as either reading allows. The suite runs every bed at "
         "both readings and compares with the measured value only where a reading is self-consistent (Ergun within "
         "25 % of the set point, at the porosity the measured flask density implies for the 3 mm and 6 mm beds; the "
@@ -121,10 +125,11 @@ def glass_beads(R, a):
             dev_meas = f"{100 * (dp_m / b['measured_Pa'] - 1):+.1f} %" if consistent else "n/a (reading not self-consistent)"
             flow_m, _ = mean_sd([r["set"]["flow_m3_per_min"] for r in res["rows"]])
             jpu_m, jpu_sd = mean_sd([r["set"]["jpu"] for r in res["rows"]])
-            say(f"| {b['bed']} | {n_m:,.0f} | {eps_m:.4f} +- {eps_sd:.4f} | {v:.2f}{'' if key == 'pub' else ' (swapped)'} "
-                f"| {dp_m:,.0f} +- {dp_sd:,.0f} | {e * scale:,.0f} | {100 * (g_m / e - 1):+.1f} % | {es * scale:,.0f} "
+            ns = len(res["rows"])
+            say(f"| {b['bed']} | {n_m:,.0f} | {with_sd(eps_m, eps_sd, ns, '.4f')} | {v:.2f}{'' if key == 'pub' else ' (swapped)'} "
+                f"| {with_sd(dp_m, dp_sd, ns, ',.0f')} | {e * scale:,.0f} | {100 * (g_m / e - 1):+.1f} % | {es * scale:,.0f} "
                 f"| {100 * (g_m / es - 1):+.1f} % | {meas} | {dev_meas} | {b['model_Pa'] if key == 'pub' else ''} "
-                f"| {flow_m:.3f} | {jpu_m:.1f} +- {jpu_sd:.1f} |")
+                f"| {flow_m:.3f} | {with_sd(jpu_m, jpu_sd, ns, '.1f')} |")
             summary.append(dict(bed=b["bed"], reading=key, velocity=v, eps=eps_m, eps_sd=eps_sd, grad=g_m, grad_sd=g_sd,
                                 ergun=e, es=es, d32=d32, x3=b["mass_fraction_3mm"], consistent=consistent,
                                 measured=b["measured_Pa"], model=b["model_Pa"], jpu=jpu_m))
@@ -133,8 +138,8 @@ def glass_beads(R, a):
         f"{'' if full else ' (the reduced beds are shorter)'}. Ergun and Eisfeld-Schnitzlein are evaluated for the gas "
         "of each flow case (the air sucked in at ambient pressure, at its mean bed pressure: 1.15 kg/m3 at the set "
         "point); the judgement of the published velocities and the curves of the plot take the set point's air. Eisfeld-Schnitzlein sits below Ergun at these particle "
-        "Reynolds numbers (Re_p 200-800) because its inertial coefficient (1/B_w^2 = 1/0.87^2 with the wall term) "
-        "replaces Ergun's 1.75 by about 1.3 and its wall factor A_w lowers the resistance near the wall; the "
+        "Reynolds numbers (Re_p 200-800) because its inertial coefficient (A_w / B_w, with B_w = "
+        "(1.15 (d/D)^2 + 0.87)^2, about 1/0.87^2) replaces Ergun's 1.75 by about 1.3 and its wall factor A_w lowers the resistance near the wall; the "
         "Gidaspow drag of the solver is Ergun's equation in its dense branch, so sinterbed follows Ergun.")
     say()
     for s in summary:

@@ -163,3 +163,8 @@ def mean_sd(xs):
     m = sum(xs) / len(xs)
     sd = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else 0.0
     return m, sd
+
+
+def with_sd(m, sd, n, spec):
+    """'mean +- sd' over n seeds in format spec, or 'mean (1 seed)': one seed has no spread to show."""
+    return f"{m:{spec}} +- {sd:{spec}}" if n > 1 else f"{m:{spec}} (1 seed)"

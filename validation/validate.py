@@ -51,7 +51,8 @@ def main():
     ap.add_argument("--sinterbed", required=True)
     ap.add_argument("--out", required=True)
     ap.add_argument("--full", action="store_true", help="the published geometry (hours on 2 cores)")
-    ap.add_argument("--seeds", type=int, default=0)
+    ap.add_argument("--seeds", type=int, default=0,
+                    help="random packings per bed or point (default: glass beads 1 reduced, 3 full; calibration 2)")
     ap.add_argument("--threads", default="1")
     ap.add_argument("--only", default="", help="comma-separated parts: " + ",".join(PARTS))
     ap.add_argument("--pour", choices=sorted(POURS), default="peer",
@@ -59,6 +60,10 @@ def main():
     ap.add_argument("--no-recorded", action="store_true",
                     help="--full: compute every run, not reusing the results recorded in validation/recorded/full")
     a = ap.parse_args()
+    if a.seeds != 0 and not 1 <= a.seeds <= 100:  # 0: each part's default
+        sys.exit(f"--seeds: {a.seeds} not in 1-100")
+    if not a.threads.isdigit() or not 1 <= int(a.threads) <= 1024:
+        sys.exit(f"--threads: {a.threads} not in 1-1024")
     for part in a.only.split(",") if a.only else ():
         if part not in PARTS:
             sys.exit(f"--only: unknown part '{part}'; allowed: {', '.join(PARTS)}")

@@ -49,3 +49,16 @@ foreach(bad "tolerance;2;--tolerance: Value 2 not in range 0.0001"
   set_tests_properties(validation.calibrate_bad_${opt} PROPERTIES LABELS "app" TIMEOUT 60
     PASS_REGULAR_EXPRESSION "${message}")
 endforeach()
+
+# validate.py's --seeds and --threads out of range are refused before any run (a negative seed
+# count divided by zero in the report before).
+foreach(bad "seeds;-1;--seeds: -1 not in 1-100" "threads;0;--threads: 0 not in 1-1024")
+  list(GET bad 0 opt)
+  list(GET bad 1 value)
+  list(GET bad 2 message)
+  add_test(NAME validation.bad_${opt}_script
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/validate.py glass-beads --${opt} ${value}
+            --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/bad_${opt})
+  set_tests_properties(validation.bad_${opt}_script PROPERTIES LABELS "app" TIMEOUT 60
+    PASS_REGULAR_EXPRESSION "${message}")
+endforeach()
