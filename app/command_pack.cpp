@@ -102,14 +102,17 @@ void runPack(const PackOptions& o)
     }
     DemSystem& sys = *sysp;
     PourSettle& pour = *pourp;
+    // A resumed pack counts its wall time on from the checkpoint's: bed.h5 gives the whole pack's.
+    const double wallBefore = restart.empty() ? 0.0 : checkpointWallSeconds(restart);
     if (!restart.empty())
-        fmt::print("restarted from {} at t = {:.6g} s (step {}, {} particles)\n", restart, sys.time, sys.stepCount,
-                   sys.p.size());
+        fmt::print("restarted from {} at t = {:.6g} s (step {}, {} particles; {:.2f} s of wall time before)\n", restart,
+                   sys.time, sys.stepCount, sys.p.size(), wallBefore);
     std::filesystem::create_directories(o.output);
     fmt::print("sinterbed pack: {} -> {}/ with {} thread(s); {}\n", o.recipe, o.output, omp_get_max_threads(), dtInfo);
     catchStopSignals(true);
     const auto t0 = std::chrono::steady_clock::now();
     auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    auto elapsedTotal = [&] { return wallBefore + elapsed(); };
     const std::uint64_t ckptSteps =
         recipe.checkpointInterval > 0 ? std::max<std::uint64_t>(1, std::llround(recipe.checkpointInterval / sys.dt)) : 0;
     const std::uint64_t steps0 = sys.particleSteps;
@@ -121,7 +124,7 @@ void runPack(const PackOptions& o)
                                 : [&](const Progress& pr) { printProgress(pr, elapsed()); },
                         0.5, until);
         if (g_interrupted.load()) {
-            meta.wallSeconds = elapsed();
+            meta.wallSeconds = elapsedTotal();
             writeCheckpoint(ckpt, sys, pour.state(), meta);
             const int sig = g_signal.load();
             fmt::print(stderr, "\n{} at t = {:.6g} s (step {}): checkpoint written to {}; resume with "
@@ -131,14 +134,23 @@ void runPack(const PackOptions& o)
             std::exit(128 + sig);
         }
         if (!done) {
-            meta.wallSeconds = elapsed();
+            meta.wallSeconds = elapsedTotal();
             writeCheckpoint(ckpt, sys, pour.state(), meta);
         }
     }
     catchStopSignals(false);
     const double wall = elapsed();
     if (!o.quiet) std::fprintf(stderr, "\n");
-    meta.wallSeconds = wall;
+    meta.wallSeconds = wallBefore + wall;
+    // A settle cut off by max_time leaves a bed still moving: said, and marked in bed.h5.
+    meta.settled = pour.settleCriteriaMet();
+    if (!meta.settled)
+        fmt::print(stderr,
+                   "warning: the bed did not settle within settle.max_time = {:g} s: kinetic energy per particle "
+                   "{:.3g} J (settle.kinetic_energy_per_particle {:.3g}), largest speed {:.3g} m/s (settle.max_speed "
+                   "{:.3g}); bed.h5 marks it unsettled (/report settled = 0). Raise settle.max_time.\n",
+                   recipe.settle.maxTime, sys.kineticEnergy() / std::max<std::size_t>(1, sys.p.size()),
+                   recipe.settle.kineticEnergyPerParticle, sys.maxSpeed(), recipe.settle.maxSpeed);
     writeCheckpoint(ckpt, sys, pour.state(), meta);
     const BedReport rep = analyseBed(sys.p, 0.0, 0.0, 0.5 * recipe.potDiameter, 0.0);
     const ContactStats cs = sys.contactStats();
@@ -163,7 +175,12 @@ void runPack(const PackOptions& o)
                d > 0 ? 100 * cs.maxOverlap / d : 0.0);
     fmt::print("kinetic energy         {:.4g} J\n", sys.kineticEnergy());
     fmt::print("simulated time         {:.6g} s in {} steps of {:.5g} s\n", sys.time, sys.stepCount, sys.dt);
-    fmt::print("wall time              {:.2f} s ({} thread(s))\n", wall, omp_get_max_threads());
+    if (wallBefore > 0)
+        fmt::print("wall time              {:.2f} s ({} thread(s)); {:.2f} s with the parts before the restart\n", wall,
+                   omp_get_max_threads(), wallBefore + wall);
+    else
+        fmt::print("wall time              {:.2f} s ({} thread(s))\n", wall, omp_get_max_threads());
+    fmt::print("settled                {}\n", meta.settled ? "yes (below the settle thresholds)" : "NO (stopped at settle.max_time)");
     fmt::print("particle-steps/s       {:.4g}\n", (sys.particleSteps - steps0) / std::max(wall, 1e-9));
     fmt::print("wall time by phase     neighbour lists {:.1f} s ({} rebuilds), forces {:.1f} s, integration {:.1f} s, "
                "checks {:.1f} s\n",

@@ -52,7 +52,9 @@ def inputs_key(text):
 
 
 def bed_summary(h5):
-    """What the suite reads of a packed bed: counts, porosities, height, Sauter diameter, profiles."""
+    """What the suite reads of a packed bed: counts, porosities, height, Sauter diameter, profiles,
+    and what says how far the bed is from rigid spheres at rest (coordination, overlaps over the
+    mean diameter, whether the settle met its thresholds; None for a bed.h5 older than that)."""
     import h5py
     with h5py.File(h5, "r") as f:
         rep = dict(f["/report"].attrs)
@@ -63,7 +65,10 @@ def bed_summary(h5):
     return {"particles": int(len(r)), "porosity": float(rep["porosity_overall"]),
             "porosity_core": float(rep["porosity_core"]), "bed_height_m": float(rep["bed_height"]), "d32_m": d32,
             "mean_diameter_m": float(rep["mean_diameter"]), "radial_porosity": radial.tolist(),
-            "axial_porosity": axial.tolist()}
+            "axial_porosity": axial.tolist(), "coordination_number": float(rep["coordination_number"]),
+            "mean_overlap_of_d": float(rep["mean_overlap"] / rep["mean_diameter"]),
+            "max_overlap_of_d": float(rep["max_overlap"] / rep["mean_diameter"]),
+            "settled": int(rep["settled"]) if "settled" in rep else None}
 
 
 class Runner:

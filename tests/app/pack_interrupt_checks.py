@@ -2,13 +2,15 @@
 """CTest check that a killed pack loses nothing: `sinterbed pack` stopped by SIGTERM (what
 `kill`, timeout(1) or a batch scheduler sends) writes a checkpoint, exits with 128 + 15 and
 says how to resume; `--resume` in the same folder finishes the pour, and the bed equals,
-to the last bit, the bed of the same recipe packed without a stop. A checkpoint written
-from another recipe is not resumed: the pack starts afresh and says so.
+to the last bit, the bed of the same recipe packed without a stop, and its wall time counts the
+killed part too. A checkpoint written from another recipe is not resumed: the pack starts
+afresh and says so.
 
     pack_interrupt_checks.py --sinterbed PATH --recipe-maker make_pour_recipe.py --workdir DIR
 """
 import argparse
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -94,13 +96,29 @@ check("terminated (SIGTERM)" in err and "checkpoint written to" in err and "--re
       f"SIGTERM: the message names the checkpoint and how to resume: {err.strip()[-200:]!r}")
 check(not os.path.exists(os.path.join(cut_dir, "bed.h5")), "SIGTERM: no bed file from an unfinished pour")
 
+with h5py.File(ckpt, "r") as f:
+    wall_killed = float(f.attrs.get("wall_time", 0.0))
+check(wall_killed > 0, f"the checkpoint stores the pack's wall time so far ({wall_killed:.2f} s)")
+t_resume = time.time()
 r = pack(recipe, cut_dir, "--resume")
+t_resume = time.time() - t_resume
 check(r.returncode == 0 and "restarted from" in r.stdout,
       f"--resume continues from the checkpoint (rc {r.returncode}): {r.stdout[:200]!r}")
 if r.returncode == 0 and os.path.exists(os.path.join(ref_dir, "bed.h5")):
     b0, b1 = bed(ref_dir), bed(cut_dir)
     check(len(b0["id"]) > 1000, f"the bed has its beads ({len(b0['id'])})")
     check(same_bed(b0, b1), "the killed-and-resumed bed is bit-identical to the uninterrupted one")
+    with h5py.File(os.path.join(cut_dir, "bed.h5"), "r") as f:
+        wall_bed, settled = float(f["report"].attrs["wall_time"]), int(f["report"].attrs["settled"])
+    # the whole pack: the killed part plus the resumed part's own time, which the resumed pack prints
+    m = re.search(r"wall time +([0-9.]+) s \(1 thread\(s\)\); ([0-9.]+) s with the parts before the restart", r.stdout)
+    part, total = (float(m.group(1)), float(m.group(2))) if m else (float("nan"), float("nan"))
+    check(abs(total - (wall_killed + part)) < 0.011 and abs(wall_bed - total) < 0.006 and part <= t_resume,
+          f"the resumed bed's wall time counts the killed part too: bed {wall_bed:.2f} s = killed part "
+          f"{wall_killed:.2f} s + resumed part {part:.2f} s (printed total {total:.2f} s)")
+    warned = "did not settle within settle.max_time" in r.stderr
+    check(settled in (0, 1) and warned == (settled == 0),
+          f"bed.h5 says whether the settle met its thresholds (settled = {settled}), and an unsettled bed is warned of")
 
 # A checkpoint from another recipe (another seed) is refused for resuming; the pack starts
 # afresh and its bed is that recipe's own (equal to an uninterrupted pack of it).

@@ -84,3 +84,34 @@ TEST(Packing, PouredBedAtDOverD10FollowsZouYuAndHasTheWallLayerAtHalfADiameter)
     EXPECT_LT(rep.radial.front().position, 0.1 * d);
     EXPECT_GT(rep.radial.front().porosity, 0.75);
 }
+
+// A settle cut off by max_time ends with the bed still moving, and says so; one that reaches its
+// thresholds ends before max_time (the pack command warns of the first and marks its bed.h5).
+TEST(Packing, SettleReportsWhetherItsThresholdsWereMet)
+{
+    auto runWithMaxTime = [](const std::string& maxTime, double& settleTime) {
+        std::string text = kFlask6mm;
+        text.replace(text.find("target_count = 1800"), 19, "target_count = 300");
+        text.replace(text.find("min_time = 0.3\nmax_time = 0.3"), 29, "min_time = 0.0\nmax_time = " + maxTime);
+        // rolling resistance, so that beads on the floor come to rest (a free sphere rolls on; a lone
+        // bead spinning about the vertical keeps its energy, hence a few layers of beads)
+        text.replace(text.find("friction = 0.29"), 15, "friction = 0.29\nrolling = \"constant-torque\"\nrolling_friction = 0.1");
+        Recipe recipe = parseRecipe(text);
+        DemSystem sys;
+        buildSystem(recipe, sys);
+        PourSettle pour(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+        EXPECT_TRUE(pour.run());
+        settleTime = (sys.stepCount - pour.state().phaseStartStep) * sys.dt;
+        const double vmax = sys.maxSpeed(), ke = sys.kineticEnergy() / sys.p.size();
+        EXPECT_EQ(pour.settleCriteriaMet(), vmax < recipe.settle.maxSpeed && ke < recipe.settle.kineticEnergyPerParticle)
+            << vmax << " m/s, " << ke << " J";
+        return pour.settleCriteriaMet();
+    };
+    double t = 0;
+    // 300 beads just released from the zone fall for another ~0.1 s: 20 ms of settling is not enough
+    // (the settle is checked every settle.check_interval, 10 ms)
+    EXPECT_FALSE(runWithMaxTime("0.02", t));
+    EXPECT_NEAR(t, 0.02, 1e-4);
+    EXPECT_TRUE(runWithMaxTime("5.0", t));
+    EXPECT_LT(t, 4.9);
+}

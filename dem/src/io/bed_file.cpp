@@ -88,6 +88,7 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
     f.attr("/report", "embedded_fines", static_cast<std::uint64_t>(sys.embeddedCount));
     f.attr("/report", "embedded_fines_mass", sys.embeddedMass);
     f.attr("/report", "wall_time", meta.wallSeconds);
+    f.attr("/report", "settled", static_cast<std::uint64_t>(meta.settled ? 1 : 0));
     f.attr("/report", "threads", static_cast<std::uint64_t>(meta.threads));
     std::vector<double> radial, axial;
     for (const auto& q : rep.radial) radial.insert(radial.end(), {q.position, q.porosity});
@@ -185,9 +186,11 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         const std::string walls = wallSignatures(sys);
         f.attr("/", "recipe", meta.recipeText);
         f.attr("/", "walls", walls);
+        f.attr("/", "wall_time", meta.wallSeconds);
         cs.add(rng.str());
         cs.add(meta.recipeText);
         cs.add(walls);
+        cs.add(meta.wallSeconds);
         f.attr("/", "schema", std::string(kCheckpointSchema));
         f.attr("/", "code_version", std::string(SINTERBED_DEM_VERSION));
         f.attr("/", "checksum", cs.h);
@@ -251,6 +254,13 @@ void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, co
         } catch (const DemError&) {
         }
         if (walls) cs.add(*walls);
+        // ... and none before the pack's wall time was: 0 s then, unchecked.
+        std::optional<double> wallTime;
+        try {
+            wallTime = f.attrDouble("/", "wall_time");
+        } catch (const DemError&) {
+        }
+        if (wallTime) cs.add(*wallTime);
         if (cs.h != f.attrUint("/", "checksum")) throw DemError("checksum mismatch: the file is corrupted");
         const std::size_t n = p.id.size();
         const std::size_t nw = sys.walls.size();
@@ -296,6 +306,15 @@ void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, co
         sys.forcesValid_ = true;
     } catch (const DemError& e) {
         throw DemError(fmt::format("refusing checkpoint {}: {}", path, e.what()));
+    }
+}
+
+double checkpointWallSeconds(const std::string& path)
+{
+    try {
+        return H5File::open(path).attrDouble("/", "wall_time");
+    } catch (const DemError&) {
+        return 0.0; // written before the wall time was stored
     }
 }
 

@@ -150,6 +150,11 @@ bool PourSettle::settled() const
     const double elapsed = (sys_.stepCount - state_.phaseStartStep) * sys_.dt;
     if (elapsed + 0.5 * sys_.dt < settle_.minTime) return false;
     if (elapsed + 0.5 * sys_.dt >= settle_.maxTime) return true;
+    return settleCriteriaMet();
+}
+
+bool PourSettle::settleCriteriaMet() const
+{
     const std::size_t n = std::max<std::size_t>(1, sys_.p.size());
     return sys_.kineticEnergy() / n < settle_.kineticEnergyPerParticle && sys_.maxSpeed() < settle_.maxSpeed;
 }

@@ -13,8 +13,9 @@ struct RunMetadata {
     std::string recipeText;
     std::string recipePath;
     std::uint64_t seed = 0;
-    double wallSeconds = 0;
+    double wallSeconds = 0; ///< of the whole pack, every resumed part included
     int threads = 1;
+    bool settled = true; ///< the settle ended on its thresholds (not by reaching max_time)
 };
 
 /// Schema "sinterbed-bed/1": /particles/{id,material,radius,position,velocity,
@@ -36,5 +37,9 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
 /// with the reason) a file that is not a sinterbed checkpoint, is truncated or
 /// corrupted (checksum), or was written from a different recipe.
 void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, const std::string& recipeText);
+
+/// The pack's wall time up to a checkpoint (0 for a checkpoint written before it was stored), for
+/// a resumed pack to carry on counting; read after readCheckpoint has verified the file.
+double checkpointWallSeconds(const std::string& path);
 
 } // namespace sinterbed::dem

@@ -76,6 +76,10 @@ public:
     PourState& state() { return state_; }
     const PourState& state() const { return state_; }
     std::uint64_t stepsPerBatch() const;
+    /// Whether the settling thresholds hold now (kinetic energy per particle and largest
+    /// speed below theirs). A settle that reaches max_time ends without them: the pack
+    /// command then warns and marks the bed unsettled.
+    bool settleCriteriaMet() const;
 
 private:
     void insertBatch();
