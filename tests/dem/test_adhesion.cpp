@@ -201,3 +201,27 @@ TEST(PullOff, HangingSphereStaysBelowAndFallsAbovePullOffForce)
         }
     }
 }
+
+// The impact-plate study calibrated the surface tension over 0-20 N/m (a coarse-grained or
+// calibrated value, far above water's): its top value is accepted, and one beyond any
+// calibration is refused naming the field.
+TEST(Capillary, AcceptsThePublishedCalibrationRangeOfSurfaceTension)
+{
+    for (double sigma : {20.0, 2e3}) {
+        PairSetup s;
+        s.adhesion = "capillary";
+        s.adhesionParams.set("surface_tension", sigma);
+        s.adhesionParams.set("max_bridge_volume", 1e-9);
+        s.adhesionOnWalls = false;
+        if (sigma <= 20.0) {
+            EXPECT_NO_THROW(Interaction(makeSpec(s, PairKind::ParticleParticle)));
+        } else {
+            try {
+                Interaction(makeSpec(s, PairKind::ParticleParticle));
+                ADD_FAILURE() << "surface_tension = " << sigma << " accepted";
+            } catch (const RecipeError& e) {
+                EXPECT_NE(std::string(e.what()).find("surface_tension"), std::string::npos) << e.what();
+            }
+        }
+    }
+}

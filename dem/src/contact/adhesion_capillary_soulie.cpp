@@ -28,7 +28,9 @@ namespace {
 class AdhesionCapillarySoulie final : public AdhesionLaw {
 public:
     AdhesionCapillarySoulie(const PairProperties&, const LawParams& q)
-        : sigma_(q.require("surface_tension", 0.0, 10.0)),
+        // up to 1e3 N/m: a calibrated or coarse-grained sigma (the impact-plate study calibrated
+        // 0-20 N/m; coarse graining scales it with the particle size) is far above water's 0.072
+        : sigma_(q.require("surface_tension", 0.0, 1e3)),
           theta_(q.get("contact_angle", 0.0, 0.0, 1.5707963267948966)),
           fraction_(q.get("bridge_fraction", 0.1, 0.0, 0.5)),
           vmax_(q.require("max_bridge_volume", 1e-30, 1.0))
