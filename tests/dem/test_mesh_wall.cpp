@@ -301,6 +301,7 @@ static std::string smallPotRecipe(const std::string& walls, const std::string& p
 seed = 2
 [[materials]]
 name = "glass"
+density = 2500
 youngs_modulus = 1e7
 [[interactions]]
 materials = ["glass", "glass"]

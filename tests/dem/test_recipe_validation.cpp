@@ -109,6 +109,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"seed = 3", "seed = -3", "seed"}, Case{"seed = 3", "seed = \"x\"", "seed"},
         Case{"name = \"glass\"", "name = \"\"", "materials[0].name"},
         Case{"density = 2500", "density = -1", "materials[0].density"},
+        // no default: glass's 2500 kg/m3 would silently be a sinter granule's density
+        Case{"density = 2500\n", "", "materials[0].density"},
         Case{"youngs_modulus = 1e7", "youngs_modulus = 0", "materials[0].youngs_modulus"},
         Case{"poisson_ratio = 0.25", "poisson_ratio = 0.6", "materials[0].poisson_ratio"},
         Case{"liquid_fraction = 0.0", "liquid_fraction = 2", "materials[0].liquid_fraction"},
@@ -135,6 +137,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"diameter = 0.003", "sieve = [ { lower = 0.002, upper = 0.003, mass_fraction = 0.5 } ]",
              "particles.sieve"},
         Case{"diameter = 0.003", "", "particles"},
+        Case{"diameter = 0.003", "sieve = [ { lower = 0.0, upper = 0.003, mass_fraction = 1.0 } ]",
+             "particles.sieve[0].lower"},
+        Case{"diameter = 0.003", "sieve = [ { lower = 0.002, upper = 0.003, mass_fraction = 1.5 } ]",
+             "particles.sieve[0].mass_fraction"},
+        Case{"diameter = 0.003", "sieve = [ { lower = 0.002, upper = 0.003, mass_fraction = 1.0 } ]\n"
+                                 "within_class = \"uniform\"", "particles.within_class"},
         Case{"zone_radius = 0.033", "zone_radius = 0.5", "pour.zone_radius"},
         Case{"zone_bottom = 0.16", "zone_bottom = 0.3", "pour.zone_bottom"},
         Case{"zone_top = 0.198", "zone_top = 0.25", "pour.zone_top"},

@@ -182,7 +182,8 @@ Recipe parseRecipe(const std::string& tomlText, const std::string& source)
         if (m.name.empty() || seen.count(m.name))
             throw RecipeError(fmt::format("{}.name = \"{}\": must be a non-empty name not used before", path, m.name));
         seen.insert(m.name);
-        m.density = s.number("density", 1.0, 30000.0, 2500.0, "kg/m3");
+        // required: a default (glass, 2500) would silently give a sinter granule the wrong mass
+        m.density = s.number("density", 1.0, 30000.0, std::nullopt, "kg/m3");
         m.youngsModulus = s.number("youngs_modulus", 1e3, 1e13, std::nullopt, "Pa");
         m.poissonRatio = s.number("poisson_ratio", 0.0, 0.499, 0.25);
         m.liquidFraction = s.number("liquid_fraction", 0.0, 0.5, 0.0, "(liquid volume / particle volume)");
