@@ -209,7 +209,6 @@ std::size_t DemSystem::memoryBytes() const
 
 void DemSystem::checkBlowUp() const
 {
-    const double tRay = 0; (void)tRay;
     for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3& x = p.x[i];
         if (!x.allFinite() || !p.v[i].allFinite())

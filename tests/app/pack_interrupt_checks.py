@@ -4,7 +4,8 @@
 says how to resume; `--resume` in the same folder finishes the pour, and the bed equals,
 to the last bit, the bed of the same recipe packed without a stop, and its wall time counts the
 killed part too. A checkpoint written from another recipe is not resumed: the pack starts
-afresh and says so.
+afresh and says so. Ctrl-C (SIGINT) checkpoints and exits 130 the same way; bed.vtp is VTK XML
+PolyData with one point per bead at its position and radius.
 
     pack_interrupt_checks.py --sinterbed PATH --recipe-maker make_pour_recipe.py --workdir DIR
 """
@@ -119,6 +120,35 @@ if r.returncode == 0 and os.path.exists(os.path.join(ref_dir, "bed.h5")):
     warned = "did not settle within settle.max_time" in r.stderr
     check(settled in (0, 1) and warned == (settled == 0),
           f"bed.h5 says whether the settle met its thresholds (settled = {settled}), and an unsettled bed is warned of")
+
+# The bed as VTK PolyData: one vertex per bead, with the radii and positions of bed.h5.
+vtp = os.path.join(ref_dir, "bed.vtp")
+if os.path.exists(os.path.join(ref_dir, "bed.h5")):
+    import xml.etree.ElementTree as ET
+    try:
+        piece = ET.parse(vtp).getroot().find("PolyData/Piece")
+        arrays = {a_.get("Name"): np.array(a_.text.split(), float) for a_ in piece.iter("DataArray") if a_.get("Name")}
+        pts = np.array(piece.find("Points/DataArray").text.split(), float).reshape(-1, 3)
+        b0 = bed(ref_dir)
+        check(int(piece.get("NumberOfPoints")) == len(b0["id"]) == len(pts)
+              and np.allclose(pts, b0["position"], rtol=0, atol=1e-9)  # written to 9 significant digits
+              and np.allclose(arrays.get("radius", []), b0["radius"], rtol=1e-8, atol=0),
+              f"bed.vtp is a valid VTK XML file with one point per bead, at its position with its radius "
+              f"({piece.get('NumberOfPoints')} points, arrays {sorted(arrays)})")
+    except (ET.ParseError, AttributeError, OSError, ValueError) as e:
+        check(False, f"bed.vtp reads as VTK XML PolyData: {e}")
+
+# Ctrl-C (SIGINT) as SIGTERM: a checkpoint, exit status 130, the message saying how to resume.
+int_dir = os.path.join(a.workdir, "ctrl_c")
+shutil.rmtree(int_dir, ignore_errors=True)
+proc = subprocess.Popen(pack_command(recipe, int_dir), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+t0 = time.time()
+while proc.poll() is None and not os.path.exists(os.path.join(int_dir, "checkpoint.h5")) and time.time() - t0 < 300:
+    time.sleep(0.05)
+proc.send_signal(signal.SIGINT)
+out, err = proc.communicate(timeout=120)
+check(proc.returncode == 128 + signal.SIGINT and "interrupted at t =" in err and "--resume" in err,
+      f"Ctrl-C: checkpoint, exit status 130 and how to resume (got {proc.returncode}: {err.strip()[-160:]!r})")
 
 # A checkpoint from another recipe (another seed) is refused for resuming; the pack starts
 # afresh and its bed is that recipe's own (equal to an uninterrupted pack of it).

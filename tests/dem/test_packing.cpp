@@ -115,3 +115,50 @@ TEST(Packing, SettleReportsWhetherItsThresholdsWereMet)
     EXPECT_TRUE(runWithMaxTime("5.0", t));
     EXPECT_LT(t, 4.9);
 }
+
+// Blow-ups stop the run with a message naming the likely cause: a time step ten times too large
+// for the contacts (a pour with time_step.fixed well above the Hertz contact time), a particle
+// outside the pot's box, a non-finite velocity.
+TEST(BlowUp, EachKindStopsWithTheLikelyCause)
+{
+    auto build = [](const std::string& timeStep, DemSystem& sys) {
+        std::string text = kFlask6mm;
+        text.replace(text.find("safety_rayleigh = 0.15"), 22, timeStep);
+        Recipe recipe = parseRecipe(text);
+        buildSystem(recipe, sys);
+        return recipe;
+    };
+    {
+        DemSystem sys;
+        const Recipe recipe = build("fixed = 2e-3", sys);
+        PourSettle pour(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+        try {
+            pour.run();
+            ADD_FAILURE() << "a pour at dt = 2 ms did not blow up";
+        } catch (const BlowUpError& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find("blow-up at t ="), std::string::npos) << m;
+            EXPECT_NE(m.find("time step"), std::string::npos) << m;
+        }
+    }
+    DemSystem sys;
+    build("safety_rayleigh = 0.15", sys);
+    sys.addParticle(0, 0.003, Vec3(0.0, 0.0, 0.05), Vec3::Zero());
+    sys.addParticle(0, 0.003, Vec3(0.0, 0.0, 0.10), Vec3::Zero());
+    EXPECT_NO_THROW(sys.checkBlowUp());
+    sys.p.x[1] = Vec3(0.0, 0.0, 5.0); // far above the pot
+    try {
+        sys.checkBlowUp();
+        ADD_FAILURE() << "a particle outside the domain was not reported";
+    } catch (const BlowUpError& e) {
+        EXPECT_NE(std::string(e.what()).find("left the domain"), std::string::npos) << e.what();
+    }
+    sys.p.x[1] = Vec3(0.0, 0.0, 0.10);
+    sys.p.v[0] = Vec3(std::nan(""), 0.0, 0.0);
+    try {
+        sys.checkBlowUp();
+        ADD_FAILURE() << "a non-finite velocity was not reported";
+    } catch (const BlowUpError& e) {
+        EXPECT_NE(std::string(e.what()).find("non-finite position or velocity"), std::string::npos) << e.what();
+    }
+}

@@ -107,6 +107,7 @@ void writeVtp(const std::string& path, const DemSystem& sys)
       << "<PolyData><Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
       << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n<Points>\n"
       << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    o.precision(9); // the radii as the positions: 9 significant digits (the stream's default is 6)
     char buf[128];
     for (const Vec3& x : p.x) {
         std::snprintf(buf, sizeof buf, "%.9g %.9g %.9g\n", x.x(), x.y(), x.z());
