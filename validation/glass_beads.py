@@ -2,6 +2,8 @@
 """The glass-bead part of the suite: the 3 mm, 6 mm and mixture beds against measurement, the
 published model, Ergun and Eisfeld-Schnitzlein, the evidence about the published velocities,
 and the 60 mm flask bulk densities."""
+import math
+
 import bead_recipe
 from correlations import AMBIENT_PA, air, dixon, eisfeld_schnitzlein, ergun, zou_yu_dense, zou_yu_loose
 from plots import plot_glass, plot_pour_intensity, plot_profiles
@@ -43,6 +45,24 @@ def judging_porosity(x3, simulated):
     if x3 in (0, 1):
         return flask_porosity("3mm" if x3 == 1 else "6mm", GLASS_RHO)
     return simulated
+
+
+def set_point_velocity(cases, height):
+    """The superficial velocity at which the bed's gradient makes the 1000 mm H2O set point over
+    `height` (the published 535 mm): Forchheimer's g(U) = a U + b U^2 fitted by least squares through
+    the bed's flow cases (the published velocity, its other reading, and the set point over the bed
+    as poured, a few mm taller or shorter), then solved for g = set point / height. The cases' gas
+    densities differ by a few % (their mean bed pressures); the fit takes them as one gas."""
+    us = [c["superficial_velocity_m_per_s"] for c in cases]
+    gs = [c["dp_bed_Pa"] / c["bed_height_m"] for c in cases]
+    s11, s12, s22 = sum(u * u for u in us), sum(u ** 3 for u in us), sum(u ** 4 for u in us)
+    t1, t2 = sum(g * u for g, u in zip(gs, us)), sum(g * u * u for g, u in zip(gs, us))
+    det = s11 * s22 - s12 * s12
+    ca, cb = (t1 * s22 - t2 * s12) / det, (s11 * t2 - s12 * t1) / det
+    g = SET_POINT / height
+    if cb <= 1e-9 * abs(ca):  # no inertial curvature resolved (cannot happen for a packed bed): Darcy
+        return g / ca
+    return (-ca + (ca * ca + 4 * cb * g) ** 0.5) / (2 * cb)
 
 
 def glass_beads(R, a):
@@ -134,6 +154,32 @@ def glass_beads(R, a):
                                 ergun=e, es=es, d32=d32, x3=b["mass_fraction_3mm"], consistent=consistent,
                                 measured=b["measured_Pa"], model=b["model_Pa"], jpu=jpu_m))
     say()
+    say("### Flow at the set point (what the pot grate measures)")
+    say()
+    say("The air velocity at which each bed's gradient makes 1000 mm H2O over the published 535 mm (the set-point "
+        "case runs the bed at its own height, a few mm off 535 mm in the full suite; the velocity is read off a "
+        "Forchheimer fit through the "
+        "bed's flow cases), against the published velocity where its reading is self-consistent (above); JPU over "
+        "535 mm at that flow.")
+    say()
+    say("| bed | seeds | U at the set point (m/s) | published U (m/s) | dev | flow (m3/min) | JPU |")
+    say("|---|---|---|---|---|---|---|")
+    set_flow = []
+    for res in results:
+        b = res["spec"]
+        u_star = [set_point_velocity([r[k] for k in ("pub", "alt", "set")] if res["v_alt"] != b["velocity_m_s"]
+                                     else [r["pub"], r["set"]], scale) for r in res["rows"]]
+        u_m, u_sd = mean_sd(u_star)
+        pub = [x for x in summary if x["bed"] == b["bed"] and x["consistent"]]
+        v_meas = pub[0]["velocity"] if pub else None
+        area = math.pi * D * D / 4
+        jpu = 60 * u_m * (scale * 1e3 / 1000.0) ** 0.6  # (F/A in m/min) (h mm / dP mm H2O)^0.6
+        dev = f"{100 * (u_m / v_meas - 1):+.1f} %" if v_meas else "n/a (no self-consistent reading)"
+        say(f"| {b['bed']} | {len(u_star)} | {with_sd(u_m, u_sd, len(u_star), '.3f')} "
+            f"| {f'{v_meas:.2f}' if v_meas else '-'} | {dev} | {60 * u_m * area:.3f} | {jpu:.1f} |")
+        set_flow.append(dict(bed=b["bed"], velocity_at_set_point=u_m, velocity_sd=u_sd, published_velocity=v_meas,
+                             flow_m3_per_min=60 * u_m * area, jpu=jpu))
+    say()
     say(f"Pressure drops are the simulated gradient times the published 535 mm bed height"
         f"{'' if full else ' (the reduced beds are shorter)'}. Ergun and Eisfeld-Schnitzlein are evaluated for the gas "
         "of each flow case (the air sucked in at ambient pressure, at its mean bed pressure: 1.15 kg/m3 at the set "
@@ -179,7 +225,7 @@ def glass_beads(R, a):
     if summary:
         plot_glass(summary, results, D, mu, rho, scale)
         plot_profiles(results)
-    out = dict(pour_solids_fraction=sf, beds=summary)
+    out = dict(pour_solids_fraction=sf, beds=summary, set_point_flow=set_flow)
     if wanted("flask"):
         out["flask"] = flask(R, a)
     if wanted("pour"):

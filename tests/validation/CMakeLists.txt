@@ -62,3 +62,8 @@ foreach(bad "seeds;-1;--seeds: -1 not in 1-100" "threads;0;--threads: 0 not in 1
   set_tests_properties(validation.bad_${opt}_script PROPERTIES LABELS "app" TIMEOUT 60
     PASS_REGULAR_EXPRESSION "${message}")
 endforeach()
+
+# The set-point velocity of a bead bed read off its flow cases (Forchheimer fit) against a closed form.
+add_test(NAME validation.set_point_velocity
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/set_point_velocity_checks.py)
+set_tests_properties(validation.set_point_velocity PROPERTIES LABELS "app" TIMEOUT 60)
