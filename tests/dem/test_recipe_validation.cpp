@@ -166,6 +166,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"batch_interval = 0.035", "batch_interval = -1", "pour.batch_interval"},
         Case{"initial_velocity = -1.0", "initial_velocity = 2.0", "pour.initial_velocity"},
         Case{"max_attempts = 200", "max_attempts = 0", "pour.max_attempts"},
+        Case{"max_attempts = 200", "max_attempts = 200\nfollow_gap = 0.5", "pour.follow_gap"},
+        // a zone that follows the bed needs particles leaving it fast enough not to be taken for the bed top
+        Case{"initial_velocity = -1.0", "initial_velocity = -0.3\nfollow_gap = 0.01",
+             "pour.initial_velocity = -0.3: with pour.follow_gap"},
         Case{"target_count = 1000", "target_count = 0", "pour.target_count"},
         Case{"target_count = 1000", "target_mass = -1.0", "pour.target_mass"},
         Case{"target_count = 1000", "target_height = 0.5", "pour.target_height"},
