@@ -86,9 +86,11 @@ void runPack(const PackOptions& o)
     buildFresh();
     RunMetadata meta{recipe.text, o.recipe, recipe.seed, 0.0, omp_get_max_threads()};
     std::string restart = o.restart;
+    // A resumed pack counts its wall time on from the checkpoint's: bed.h5 gives the whole pack's.
+    double wallBefore = 0.0;
     if (o.resume && restart.empty() && std::filesystem::exists(ckpt)) {
         try {
-            readCheckpoint(ckpt, *sysp, pourp->state(), recipe.text);
+            wallBefore = readCheckpoint(ckpt, *sysp, pourp->state(), recipe.text);
             restart = ckpt;
         } catch (const DemError& e) {
             // Not ours to continue (another recipe, or damaged): a fresh pack
@@ -98,12 +100,10 @@ void runPack(const PackOptions& o)
             buildFresh();
         }
     } else if (!restart.empty()) {
-        readCheckpoint(restart, *sysp, pourp->state(), recipe.text);
+        wallBefore = readCheckpoint(restart, *sysp, pourp->state(), recipe.text);
     }
     DemSystem& sys = *sysp;
     PourSettle& pour = *pourp;
-    // A resumed pack counts its wall time on from the checkpoint's: bed.h5 gives the whole pack's.
-    const double wallBefore = restart.empty() ? 0.0 : checkpointWallSeconds(restart);
     if (!restart.empty())
         fmt::print("restarted from {} at t = {:.6g} s (step {}, {} particles; {:.2f} s of wall time before)\n", restart,
                    sys.time, sys.stepCount, sys.p.size(), wallBefore);

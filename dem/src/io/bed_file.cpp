@@ -199,7 +199,7 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw DemError(fmt::format("cannot rename {} to {}", tmp, path));
 }
 
-void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, const std::string& recipeText)
+double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, const std::string& recipeText)
 {
     try {
         H5File f = H5File::open(path);
@@ -305,17 +305,9 @@ void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, co
         if (!rs) throw DemError("random generator state is unreadable");
         sys.needRebuild_ = false;
         sys.forcesValid_ = true;
+        return wallTime.value_or(0.0);
     } catch (const DemError& e) {
         throw DemError(fmt::format("refusing checkpoint {}: {}", path, e.what()));
-    }
-}
-
-double checkpointWallSeconds(const std::string& path)
-{
-    try {
-        return H5File::open(path).attrDouble("/", "wall_time");
-    } catch (const DemError&) {
-        return 0.0; // written before the wall time was stored
     }
 }
 

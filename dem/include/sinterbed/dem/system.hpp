@@ -186,7 +186,7 @@ private:
 
     friend void writeCheckpoint(const std::string&, const DemSystem&, const struct PourState&,
                                 const struct RunMetadata&);
-    friend void readCheckpoint(const std::string&, DemSystem&, struct PourState&, const std::string&);
+    friend double readCheckpoint(const std::string&, DemSystem&, struct PourState&, const std::string&);
 };
 
 } // namespace sinterbed::dem

@@ -35,11 +35,9 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
 
 /// Restore into a system already built from the same recipe. Refuses (DemError
 /// with the reason) a file that is not a sinterbed checkpoint, is truncated or
-/// corrupted (checksum), or was written from a different recipe.
-void readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, const std::string& recipeText);
-
-/// The pack's wall time up to a checkpoint (0 for a checkpoint written before it was stored), for
-/// a resumed pack to carry on counting; read after readCheckpoint has verified the file.
-double checkpointWallSeconds(const std::string& path);
+/// corrupted (checksum), or was written from a different recipe. Returns the
+/// pack's wall time up to the checkpoint (0 for one written before it was
+/// stored), for a resumed pack to carry on counting.
+double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, const std::string& recipeText);
 
 } // namespace sinterbed::dem
