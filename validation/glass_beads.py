@@ -94,7 +94,7 @@ def glass_beads(R, a):
     say("| bed | reading | velocity (m/s) | Ergun dP (Pa) | / 9806 Pa |")
     say("|---|---|---|---|---|")
     for (bed, reading), (v, eps, dp) in readings.items():
-        say(f"| {bed} | {reading} | {v:.2f} | {dp:,.0f} | {dp / SET_POINT:.2f} |")
+        say(f"| {bed} | {reading} | {v:.2f} | {dp:,.0f} | {of_set[(bed, reading)]:.2f} |")
     say()
     say(f"As printed, the 3 mm bed would need {of_set[('3mm', 'as printed')]:.2f} and the 6 mm bed "
         f"{of_set[('6mm', 'as printed')]:.2f} times the set point: the table is not self-consistent as printed; with "
@@ -164,7 +164,7 @@ def glass_beads(R, a):
     say()
     say("| bed | seeds | U at the set point (m/s) | published U (m/s) | dev | flow (m3/min) | JPU |")
     say("|---|---|---|---|---|---|---|")
-    set_flow = []
+    set_flow, area = [], math.pi * D * D / 4
     for res in results:
         b = res["spec"]
         u_star = [set_point_velocity([r[k] for k in ("pub", "alt", "set")] if res["v_alt"] != b["velocity_m_s"]
@@ -172,13 +172,13 @@ def glass_beads(R, a):
         u_m, u_sd = mean_sd(u_star)
         pub = [x for x in summary if x["bed"] == b["bed"] and x["consistent"]]
         v_meas = pub[0]["velocity"] if pub else None
-        area = math.pi * D * D / 4
+        flow = 60 * u_m * area  # m3/min
         jpu = 60 * u_m * (scale * 1e3 / 1000.0) ** 0.6  # (F/A in m/min) (h mm / dP mm H2O)^0.6
         dev = f"{100 * (u_m / v_meas - 1):+.1f} %" if v_meas else "n/a (no self-consistent reading)"
         say(f"| {b['bed']} | {len(u_star)} | {with_sd(u_m, u_sd, len(u_star), '.3f')} "
-            f"| {f'{v_meas:.2f}' if v_meas else '-'} | {dev} | {60 * u_m * area:.3f} | {jpu:.1f} |")
+            f"| {f'{v_meas:.2f}' if v_meas else '-'} | {dev} | {flow:.3f} | {jpu:.1f} |")
         set_flow.append(dict(bed=b["bed"], velocity_at_set_point=u_m, velocity_sd=u_sd, published_velocity=v_meas,
-                             flow_m3_per_min=60 * u_m * area, jpu=jpu))
+                             flow_m3_per_min=flow, jpu=jpu))
     say()
     say(f"Pressure drops are the simulated gradient times the published 535 mm bed height"
         f"{'' if full else ' (the reduced beds are shorter)'}. Ergun and Eisfeld-Schnitzlein are evaluated for the gas "
