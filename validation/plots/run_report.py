@@ -156,7 +156,8 @@ def pack_inputs(pack):
 
 
 E_run, ff_run, law_run = pack_inputs(pack)
-model_inputs = dict(E=1.05e5, ff=0.1, cut=0.5e-3, D=bc["column"]["diameter_m"], H=bc["column"]["height_m"])
+model_inputs = dict(E=bc["model_inputs"]["E_Pa"], ff=bc["model_inputs"]["force_fraction"], cut=bc["model_inputs"]["cut_m"],
+                    D=bc["column"]["diameter_m"], H=bc["column"]["height_m"])
 same_as_model = is_base_case and E_run is not None and abs(E_run / model_inputs["E"] - 1) < 1e-9 \
     and abs(ff_run - model_inputs["ff"]) < 1e-12 and abs(run.get("cut_m", 0) - model_inputs["cut"]) < 1e-12 \
     and abs(run.get("pot_diameter_m", 0) - model_inputs["D"]) < 1e-9 \
