@@ -7,6 +7,7 @@
 // kt and gt come from the normal law (Mindlin for Hertz). Fn is the normal
 // contact force without adhesion.
 #include "sinterbed/dem/contact/contact_law.hpp"
+#include "sinterbed/dem/contact/history_rotation.hpp"
 
 #include <cmath>
 
@@ -30,12 +31,7 @@ public:
             }
             const Vec3& n = b.n[c];
             Vec3 xi(h[0], h[1], h[2]);
-            const double len2 = xi.squaredNorm();
-            if (len2 > 0.0) {
-                xi -= xi.dot(n) * n;
-                const double l2 = xi.squaredNorm();
-                if (l2 > 0.0) xi *= std::sqrt(len2 / l2);
-            }
+            rotateHistory(xi, n);
             xi += b.vt[c] * ctx.dt;
             const double kt = b.kt[c];
             const double elastic2 = kt * kt * xi.squaredNorm();

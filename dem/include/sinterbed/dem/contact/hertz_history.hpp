@@ -9,6 +9,7 @@
 // tests/dem/test_fused_kernel.cpp).
 #pragma once
 #include "sinterbed/dem/contact/contact_law.hpp"
+#include "sinterbed/dem/contact/history_rotation.hpp"
 #include "sinterbed/dem/contact/restitution.hpp"
 
 #include <cmath>
@@ -55,12 +56,7 @@ inline __attribute__((always_inline)) Vec3 hertzHistoryForce(const HertzHistoryC
     const double fn = kn * delta + gn * vn;
     // tangential (TangentialHistory::apply)
     Vec3 xi(h[0], h[1], h[2]);
-    const double len2 = xi.squaredNorm();
-    if (len2 > 0.0) {
-        xi -= xi.dot(n) * n;
-        const double l2 = xi.squaredNorm();
-        if (l2 > 0.0) xi *= std::sqrt(len2 / l2);
-    }
+    rotateHistory(xi, n);
     xi += vt * dt;
     const double elastic2 = kt * kt * xi.squaredNorm();
     const double limit = c.mu * std::abs(fn);
