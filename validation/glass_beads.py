@@ -121,7 +121,7 @@ def glass_beads(R, a):
     say("### Beds (mean +- sd over seeds)")
     say()
     say("| bed | particles | porosity | U (m/s) | dP sinterbed (Pa) | Ergun at sim. eps | dev | Eisfeld-Schnitzlein | dev "
-        "| measured | dev | published DEM-CFD | flow at set point (m3/min) | JPU |")
+        "| measured | dev | published DEM-CFD | flow at set point over 535 mm (m3/min) | JPU |")
     say("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     scale = PUB["bed_height_m"]
     summary = []
@@ -143,8 +143,9 @@ def glass_beads(R, a):
                              * scale / SET_POINT - 1) < 0.25
             meas = f"{b['measured_Pa']}" if consistent else f"({b['measured_Pa']})"
             dev_meas = f"{100 * (dp_m / b['measured_Pa'] - 1):+.1f} %" if consistent else "n/a (reading not self-consistent)"
-            flow_m, _ = mean_sd([r["set"]["flow_m3_per_min"] for r in res["rows"]])
-            jpu_m, jpu_sd = mean_sd([r["set"]["jpu"] for r in res["rows"]])
+            at_set = [set_point_flow(r, D) for r in res["rows"]]
+            flow_m, _ = mean_sd([x[1] for x in at_set])
+            jpu_m, jpu_sd = mean_sd([x[2] for x in at_set])
             ns = len(res["rows"])
             say(f"| {b['bed']} | {n_m:,.0f} | {with_sd(eps_m, eps_sd, ns, '.4f')} | {v:.2f}{'' if key == 'pub' else ' (swapped)'} "
                 f"| {with_sd(dp_m, dp_sd, ns, ',.0f')} | {e * scale:,.0f} | {100 * (g_m / e - 1):+.1f} % | {es * scale:,.0f} "
@@ -164,16 +165,15 @@ def glass_beads(R, a):
     say()
     say("| bed | seeds | U at the set point (m/s) | published U (m/s) | dev | flow (m3/min) | JPU |")
     say("|---|---|---|---|---|---|---|")
-    set_flow, area = [], math.pi * D * D / 4
+    set_flow = []
     for res in results:
         b = res["spec"]
-        u_star = [set_point_velocity([r[k] for k in ("pub", "alt", "set")] if res["v_alt"] != b["velocity_m_s"]
-                                     else [r["pub"], r["set"]], scale) for r in res["rows"]]
+        at_set = [set_point_flow(r, D) for r in res["rows"]]
+        u_star = [x[0] for x in at_set]
         u_m, u_sd = mean_sd(u_star)
         pub = [x for x in summary if x["bed"] == b["bed"] and x["consistent"]]
         v_meas = pub[0]["velocity"] if pub else None
-        flow = 60 * u_m * area  # m3/min
-        jpu = 60 * u_m * (scale * 1e3 / 1000.0) ** 0.6  # (F/A in m/min) (h mm / dP mm H2O)^0.6
+        flow, jpu = mean_sd([x[1] for x in at_set])[0], mean_sd([x[2] for x in at_set])[0]
         dev = f"{100 * (u_m / v_meas - 1):+.1f} %" if v_meas else "n/a (no self-consistent reading)"
         say(f"| {b['bed']} | {len(u_star)} | {with_sd(u_m, u_sd, len(u_star), '.3f')} "
             f"| {f'{v_meas:.2f}' if v_meas else '-'} | {dev} | {flow:.3f} | {jpu:.1f} |")
@@ -233,6 +233,17 @@ def glass_beads(R, a):
     return out
 
 
+def set_point_flow(run, D):
+    """(U, flow in m3/min, JPU) of one packed bed at the 1000 mm H2O set point over the published 535 mm:
+    U read off the Forchheimer fit through its flow cases (set_point_velocity), since the set-point case
+    itself runs the bed at its own height, a few mm off 535 mm."""
+    cases = [run["pub"], run["set"]] if run["alt"] is run["pub"] else [run["pub"], run["alt"], run["set"]]
+    height = PUB["bed_height_m"]
+    u = set_point_velocity(cases, height)
+    # JPU = (F/A in m/min) (h in mm / dP in mm H2O)^0.6, at dP = 1000 mm H2O
+    return u, 60 * u * math.pi * D * D / 4, 60 * u * (height * 1e3 / 1000.0) ** 0.6
+
+
 def with_pour(name, sf):
     """A bead bed's run name: a pour other than the peer's is named by its solids fraction (the names
     tests/validation/recorded_bead_recipes_checks.py reads the recipe from)."""
@@ -268,7 +279,7 @@ def pot_pour_sensitivity(R, a, D, H):
     say("### The pot bed against the pour's intensity (6 mm beads, seed 1)")
     say()
     say("| pour | deposition flux (kg/m2/s) | particles | porosity (core) | U (m/s) | dP (Pa) | Ergun | dev "
-        "| measured | flow at set point (m3/min) | JPU |")
+        "| measured | flow at set point over 535 mm (m3/min) | JPU |")
     say("|---|---|---|---|---|---|---|---|---|---|---|")
     x3, scale = 0.0, PUB["bed_height_m"]
     measured = next(b["measured_Pa"] for b in PUB["glass_beads"]["beds"] if b["bed"] == "6mm")
@@ -277,7 +288,8 @@ def pot_pour_sensitivity(R, a, D, H):
         peer = sf == bead_recipe.PEER_SOLIDS_FRACTION
         text = bead_recipe.recipe(x3, D, H, 1001, solids_fraction=sf)
         runs = bead_bed_runs(R, pot_bed_name("6mm", D, H, 1, sf), text, D, 1.41, 2.01)
-        bed, s_set, flux = runs["bed"], runs["set"], bead_recipe.deposition_flux(text)
+        bed, flux = runs["bed"], bead_recipe.deposition_flux(text)
+        _, set_flow_m3, set_jpu = set_point_flow(runs, D)
         for v, s in ((1.41, runs["pub"]), (2.01, runs["alt"])):
             g = s["dp_bed_Pa"] / s["bed_height_m"]
             e = ergun(v, bed["porosity"], bed["d32_m"], *case_air([s]))
@@ -285,11 +297,11 @@ def pot_pour_sensitivity(R, a, D, H):
             rows.append(dict(solids_fraction=sf, deposition_flux_kg_m2_s=flux,
                              particles=bed["particles"], porosity=bed["porosity"], porosity_core=bed["porosity_core"],
                              velocity_m_s=v, dp_Pa=g * scale, ergun_Pa=e * scale,
-                             set_point_flow_m3_per_min=s_set["flow_m3_per_min"], jpu=s_set["jpu"]))
+                             set_point_flow_m3_per_min=set_flow_m3, jpu=set_jpu))
             say(f"| {'peer' if peer else 'a quarter'} ({sf:g}) | {flux:.0f} "
                 f"| {bed['particles']:,} | {bed['porosity']:.4f} ({bed['porosity_core']:.4f}) | {v:.2f} "
                 f"| {g * scale:,.0f} | {e * scale:,.0f} | {100 * (g / e - 1):+.1f} % | {measured} "
-                f"| {s_set['flow_m3_per_min']:.3f} | {s_set['jpu']:.1f} |")
+                f"| {set_flow_m3:.3f} | {set_jpu:.1f} |")
     say()
     say("Pressure drops over the published 535 mm bed height. The measured value is the set point; at 1.41 m/s (the "
         "velocity as printed) the 6 mm reading is not self-consistent (above).")

@@ -27,7 +27,8 @@ young, force-fraction, psd, recovery for calibration. Checks across beds need al
 --pour gentle pours the pot's bead beds at a quarter of the peer protocol's intensity (the one
 at which the flask beds reach their measured densities) instead of at the peer's.
 Writes DIR/results.json, DIR/report.md, DIR/report.html and PNG plots; exits non-zero when
-an assertion fails.
+an assertion fails. A run that fails stops the suite, which still writes the report of what it
+computed until then, with a last section naming the failed run.
 """
 import argparse
 import json
@@ -73,12 +74,23 @@ def main():
     say(f"# sinterbed validation: {a.suite} ({'full' if a.full else 'reduced CI'} suite)")
     say()
     results = {}
-    if a.suite in ("glass-beads", "all"):
-        results["glass_beads"] = glass_beads(R, a)
-    if a.suite in ("calibration", "all"):
-        results["calibration"] = calibration(R, a)
-        if a.full and wanted("recovery"):
-            results["recovery"] = recovery(R, a)
+    stopped = None
+    try:
+        if a.suite in ("glass-beads", "all"):
+            results["glass_beads"] = glass_beads(R, a)
+        if a.suite in ("calibration", "all"):
+            results["calibration"] = calibration(R, a)
+            if a.full and wanted("recovery"):
+                results["recovery"] = recovery(R, a)
+    except SystemExit as e:
+        # A run failed or a recorded bed lacks its flow case: keep what was computed up to there
+        # (report, results), say where it stopped, and still exit with the message.
+        if e.code in (None, 0):
+            raise
+        stopped = str(e.code)
+        say()
+        say(f"## Stopped before the end\n\n{stopped}\n\nThe report above is what was computed until then; "
+            "the runs that finished are kept in the output folder and reused by the next call.")
     if R.records_used:
         say()
         say("### Recorded results reused")
@@ -101,6 +113,8 @@ def main():
     with open(report.out_path("results.json"), "w") as f:
         json.dump(results, f, indent=1, default=str)
     print(f"report: {report.out_path('report.md')} and report.html")
+    if stopped is not None:
+        sys.exit(stopped)
     if report.failures:
         sys.exit(f"{len(report.failures)} check(s) failed: {', '.join(report.failures)}")
 

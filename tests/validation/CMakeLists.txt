@@ -67,3 +67,9 @@ endforeach()
 add_test(NAME validation.set_point_velocity
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/set_point_velocity_checks.py)
 set_tests_properties(validation.set_point_velocity PROPERTIES LABELS "app" TIMEOUT 60)
+
+# A suite stopped by a failed run still writes its report so far and says where it stopped
+# (a simulator that always fails; seconds).
+add_test(NAME validation.stopped_report
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stopped_report_checks.py)
+set_tests_properties(validation.stopped_report PROPERTIES LABELS "app" TIMEOUT 120)
