@@ -33,8 +33,10 @@ inline double DemSystem::wallDistance(std::size_t w, const Vec3& x, Vec3& n) con
 // wall contacts, each one detected, evaluated and applied to both partners at
 // once. Every particle receives the same contributions in the same order as
 // in forceChunk (rows before i as partner j, then its own row, then its
-// walls), and every contact's arithmetic is that of the laws, so the result
-// is bit-identical to the generic path. i's force and torque stay in
+// walls), and every contact's arithmetic is that of the laws except that a
+// sphere pair's two spin terms and two torques each share one cross product
+// (its contact point lies on the normal), so the result equals the generic
+// path's to rounding (tested) and is bit-identical for any thread count. i's force and torque stay in
 // registers during its row (no later row of the block touches them).
 void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
 {
@@ -95,23 +97,24 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
             const double dist = std::sqrt(dist2);
             const Vec3 n = d * (1.0 / dist);
             const double delta = rsum - dist;
-            const Vec3 ci = (ri - 0.5 * delta) * n;
-            const Vec3 cj = -(rj - 0.5 * delta) * n;
+            // Contact point at ai n from i and -aj n from j: the two spins' contributions
+            // share one cross product, and so do the two torques below.
+            const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
             const double mj = mass[j];
             const double rEff = ri * rj / (ri + rj);
             const double mEff = mi * mj / (mi + mj);
-            Vec3 vrel = vi + wi.cross(ci);
-            vrel -= v[j] + w[j].cross(cj);
+            const Vec3 vrel = vi - v[j] + (ai * wi + aj * w[j]).cross(n);
             const double vn = vrel.dot(n);
             const Vec3 vt = vrel - vn * n;
             // overlap ratio for the blow-up check; the division only when it may be a new maximum
             const double rmin = std::min(ri, rj);
             if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
             const Vec3 F = hertzHistoryForce(co[inter[s]], delta, rEff, mEff, vn, vt, n, hist + s * stride, h);
+            const Vec3 nxF = n.cross(F);
             fi += F;
-            ti += ci.cross(F) + zero;
+            ti += ai * nxF;
             f[j] -= F;
-            tq[j] -= cj.cross(F) + zero;
+            tq[j] += aj * nxF;
             active[s] = 1;
         }
         for (std::size_t k = 0; k < nw; ++k) {

@@ -1,7 +1,9 @@
 // The fused hertz + history force loop (DemSystem::forceChunkHertzHistory) is
-// an optimisation only: a pour with it must follow exactly the trajectory of
-// the generic law-by-law path (ContactBatch + virtual laws), whose physics the
-// other tests check against theory, and must not depend on the thread count.
+// an optimisation only: from the same state it must give the forces, torques
+// and spring histories of the generic law-by-law path (ContactBatch + virtual
+// laws), whose physics the other tests check against theory, to rounding (it
+// shares the sphere's two cross products, so the last bits differ), and it
+// must not depend on the thread count (bit for bit).
 #include "dem_test_support.hpp"
 #include "sinterbed/dem/pour/pour_settle.hpp"
 #include "sinterbed/dem/recipe.hpp"
@@ -58,16 +60,62 @@ std::vector<double> state(const DemSystem& s)
 
 } // namespace
 
-TEST(FusedKernel, SameTrajectoryAsTheGenericLawPath)
+// Largest difference between two arrays of vectors, over the largest magnitude in the first.
+double relativeGap(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
+{
+    double gap = 0, scale = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        gap = std::max(gap, (a[i] - b[i]).norm());
+        scale = std::max(scale, a[i].norm());
+    }
+    return gap / scale;
+}
+
+double relativeGap(const std::vector<double>& a, const std::vector<double>& b)
+{
+    double gap = 0, scale = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        gap = std::max(gap, std::abs(a[i] - b[i]));
+        scale = std::max(scale, std::abs(a[i]));
+    }
+    return gap / scale;
+}
+
+TEST(FusedKernel, SameForcesAsTheGenericLawPathToRounding)
+{
+    // Two identical generic pours (the generic path is deterministic), then one
+    // force pass from that same state by each path.
+    PourRun generic(false, 2000), fused(false, 2000);
+    generic.pour->run(nullptr, {}, 0.5, 3000);
+    fused.pour->run(nullptr, {}, 0.5, 3000);
+    ASSERT_EQ(state(fused.sys), state(generic.sys));
+    ASSERT_GT(fused.sys.p.size(), 100u);
+    const ContactStats c = fused.sys.contactStats();
+    ASSERT_GT(c.pairContacts, 50u); // a bed has formed: pair and wall contacts are exercised
+    ASSERT_GT(c.wallContacts, 10u);
+    fused.sys.fusedKernel = true;
+    generic.sys.computeForces();
+    fused.sys.computeForces();
+    EXPECT_LT(relativeGap(generic.sys.p.f, fused.sys.p.f), 1e-12);
+    EXPECT_LT(relativeGap(generic.sys.p.t, fused.sys.p.t), 1e-12);
+    EXPECT_LT(relativeGap(generic.sys.nl.history, fused.sys.nl.history), 1e-12);
+    EXPECT_EQ(generic.sys.nl.active, fused.sys.nl.active);
+    EXPECT_LT(relativeGap(generic.sys.wallHistory, fused.sys.wallHistory), 1e-12);
+    EXPECT_EQ(generic.sys.wallActive, fused.sys.wallActive);
+    EXPECT_DOUBLE_EQ(fused.sys.lastMaxOverlapRatio(), generic.sys.lastMaxOverlapRatio());
+}
+
+// A whole pour on the fused path ends in the same bed as on the generic one:
+// trajectories part at rounding level, the bed's statistics do not.
+TEST(FusedKernel, SamePouredBedAsTheGenericLawPath)
 {
     PourRun generic(false, 2000), fused(true, 2000);
     generic.pour->run(nullptr, {}, 0.5, 3000);
     fused.pour->run(nullptr, {}, 0.5, 3000);
-    ASSERT_GT(fused.sys.p.size(), 100u);
-    ASSERT_GT(fused.sys.contactStats().pairContacts, 50u); // a bed has formed: contacts were exercised
-    EXPECT_EQ(state(fused.sys), state(generic.sys));       // bit-identical
-    // the fused loop divides only for a candidate maximum: equal to within rounding
-    EXPECT_DOUBLE_EQ(fused.sys.lastMaxOverlapRatio(), generic.sys.lastMaxOverlapRatio());
+    ASSERT_EQ(fused.sys.p.size(), generic.sys.p.size());
+    const ContactStats a = generic.sys.contactStats(), b = fused.sys.contactStats();
+    EXPECT_NEAR(b.coordination, a.coordination, 0.01 * a.coordination);
+    EXPECT_NEAR(b.meanOverlap, a.meanOverlap, 0.01 * a.meanOverlap);
 }
 
 TEST(FusedKernel, SameResultOnOneAndTwoThreads)

@@ -50,7 +50,7 @@ public:
     int checkInterval = 50;           ///< steps between blow-up checks
     std::size_t parallelMin = 2000;   ///< below this many particles a thread team costs more than it saves
     /// When every interaction is hertz + history without rolling or adhesion, run the
-    /// fused force loop (same arithmetic, same order, bit-identical to the generic path;
+    /// fused force loop (the generic path's forces to rounding, same order of contributions;
     /// 1.3x faster on the quiet 2-core EPYC test machine, see dem/README.md).
     bool fusedKernel = true;
 

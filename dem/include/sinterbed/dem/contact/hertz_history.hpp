@@ -5,7 +5,8 @@
 // The formulas and the order of every floating-point operation are those of
 // HertzMindlin (hertz_mindlin.cpp) and TangentialHistory
 // (tangential_history.cpp); HertzMindlin takes its constants from the same
-// struct, so both paths give bit-identical forces (tested in
+// struct, so both paths give the same contact force bit for bit (the fused
+// loop's kinematics and torques differ at rounding level; tested in
 // tests/dem/test_fused_kernel.cpp).
 #pragma once
 #include "sinterbed/dem/contact/contact_law.hpp"
