@@ -62,7 +62,10 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
     const double h = dt;
     const Vec3 zero = Vec3::Zero();
     double mr = maxRatio;
+    // Per-row scratch of the touching pairs (slot, |d|^2, rj, then 1/|d|,
+    // overlap, sqrt(R* overlap)): a few kB that stay in L1.
     static thread_local std::vector<std::uint32_t> touching;
+    static thread_local std::vector<double> scratch;
     for (std::uint32_t i = i0; i < i1; ++i) {
         const Vec3 xi = x[i], vi = v[i], wi = w[i];
         const double ri = rad[i], mi = mass[i];
@@ -71,45 +74,72 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
         // unpredictable, so it selects instead of branching); retire the
         // contacts that ended (rare, hence a predictable branch).
         const std::uint32_t s0 = offset[i], s1 = offset[i + 1];
-        if (touching.size() < s1 - s0) touching.resize(s1 - s0);
+        const std::size_t rowLen = s1 - s0;
+        if (touching.size() < rowLen) {
+            touching.resize(rowLen);
+            scratch.resize(5 * rowLen);
+        }
         std::uint32_t* tch = touching.data();
+        const std::size_t cap = touching.size();
+        double* sd2 = scratch.data();
+        double* srj = sd2 + cap;
+        double* sInv = srj + cap;
+        double* sDelta = sInv + cap;
+        double* sSqrtRd = sDelta + cap;
         std::uint32_t nt = 0;
         for (std::uint32_t s = s0; s < s1; ++s) {
             const std::uint32_t j = partner[s];
             const Vec3 d = x[j] - xi;
-            const double rsum = rad[j] + ri; // reach is 0 for these laws
-            const bool touch = d.squaredNorm() < rsum * rsum;
+            const double rj = rad[j];
+            const double rsum = rj + ri; // reach is 0 for these laws
+            const double d2 = d.squaredNorm();
+            const bool touch = d2 < rsum * rsum;
             tch[nt] = s;
+            sd2[nt] = d2;
+            srj[nt] = rj;
             nt += touch;
             if (!touch & (active[s] != 0)) {
                 active[s] = 0;
                 std::fill_n(hist + s * stride, stride, 0.0);
             }
         }
+        // The touching pairs' square roots and divisions, all at once: independent
+        // of each other, so they overlap (and vectorise) instead of each one
+        // stalling its contact. The same operations as the laws', in their order.
+#pragma omp simd
+        for (std::uint32_t k = 0; k < nt; ++k) {
+            const double dist = std::sqrt(sd2[k]);
+            const double rj = srj[k];
+            const double delta = (rj + ri) - dist;
+            const double rEff = ri * rj / (ri + rj);
+            // delta >= 0: |d|^2 < rsum^2 and the square root is correctly rounded
+            const double sqrtRd = std::sqrt(rEff * delta);
+            sInv[k] = 1.0 / dist;
+            sDelta[k] = delta;
+            sSqrtRd[k] = sqrtRd;
+        }
         // Pass 2: the touching pairs, in slot order.
         for (std::uint32_t k = 0; k < nt; ++k) {
             const std::uint32_t s = tch[k];
             const std::uint32_t j = partner[s];
             const Vec3 d = x[j] - xi;
-            const double dist2 = d.squaredNorm();
-            const double rj = rad[j];
-            const double rsum = rj + ri;
-            const double dist = std::sqrt(dist2);
-            const Vec3 n = d * (1.0 / dist);
-            const double delta = rsum - dist;
+            const double rj = srj[k];
+            const Vec3 n = d * sInv[k];
+            const double delta = sDelta[k];
             // Contact point at ai n from i and -aj n from j: the two spins' contributions
             // share one cross product, and so do the two torques below.
             const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
-            const double mj = mass[j];
-            const double rEff = ri * rj / (ri + rj);
-            const double mEff = mi * mj / (mi + mj);
             const Vec3 vrel = vi - v[j] + (ai * wi + aj * w[j]).cross(n);
             const double vn = vrel.dot(n);
             const Vec3 vt = vrel - vn * n;
             // overlap ratio for the blow-up check; the division only when it may be a new maximum
             const double rmin = std::min(ri, rj);
             if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
-            const Vec3 F = hertzHistoryForce(co[inter[s]], delta, rEff, mEff, vn, vt, n, hist + s * stride, h);
+            const double mj = mass[j];
+            const double mEff = mi * mj / (mi + mj);
+            const HertzHistoryCoefficients& c = co[inter[s]];
+            const Vec3 F = hertzHistoryForceAt(c, delta, sSqrtRd[k], hertzDampingRoot(c, sSqrtRd[k], mEff), vn, vt, n,
+                                               hist + s * stride, h);
             const Vec3 nxF = n.cross(F);
             fi += F;
             ti += ai * nxF;

@@ -36,22 +36,30 @@ struct HertzHistoryCoefficients {
     }
 };
 
-/// One contact: overlap delta, R*, m*, normal approach speed vn, tangential
-/// relative velocity vt, unit normal n, spring history h[0..2] (updated).
-/// Returns the force on i: -Fn n + Ft.
-inline __attribute__((always_inline)) Vec3 hertzHistoryForce(const HertzHistoryCoefficients& c, double delta, double rEff, double mEff, double vn,
-                              const Vec3& vt, const Vec3& n, double* h, double dt)
+/// sqrt(Sn m*) of the normal damping, Sn = 2 E* sqrt(R* delta).
+inline double hertzDampingRoot(const HertzHistoryCoefficients& c, double sqrtRd, double mEff)
+{
+    return std::sqrt(2.0 * c.E * sqrtRd * mEff);
+}
+
+/// One contact: overlap delta, sqrt(R* delta) and sqrt(Sn m*) (computed
+/// beforehand, so that a loop over contacts can take its square roots off each
+/// contact's critical path; hertzDampingRoot), normal approach speed vn,
+/// tangential relative velocity vt, unit normal n, spring history h[0..2]
+/// (updated). Returns the force on i: -Fn n + Ft.
+inline __attribute__((always_inline)) Vec3 hertzHistoryForceAt(const HertzHistoryCoefficients& c, double delta,
+                                                               double sqrtRd, double dampingRoot, double vn,
+                                                               const Vec3& vt, const Vec3& n, double* h, double dt)
 {
     if (delta <= 0.0) {
         h[0] = h[1] = h[2] = 0.0;
         return (0.0 - 0.0) * n + Vec3::Zero();
     }
     // normal (HertzMindlin::apply)
-    const double sqrtRd = std::sqrt(rEff * delta);
     const double Sn = 2.0 * c.E * sqrtRd;
     const double St = 8.0 * c.G * sqrtRd;
     const double kn = (2.0 / 3.0) * Sn;
-    const double gn = c.damp * std::sqrt(Sn * mEff);
+    const double gn = c.damp * dampingRoot;
     const double kt = St;
     const double gt = c.shearRatio * gn;
     const double fn = kn * delta + gn * vn;
@@ -73,6 +81,15 @@ inline __attribute__((always_inline)) Vec3 hertzHistoryForce(const HertzHistoryC
     h[2] = xi.z();
     // Newton pass of the generic path: F = (fadh - fn) n + ft with fadh = 0
     return (0.0 - fn) * n + ft;
+}
+
+/// The same with R*: sqrt(R* delta) taken here (HertzMindlin::apply's order).
+inline __attribute__((always_inline)) Vec3 hertzHistoryForce(const HertzHistoryCoefficients& c, double delta,
+                                                             double rEff, double mEff, double vn, const Vec3& vt,
+                                                             const Vec3& n, double* h, double dt)
+{
+    const double sqrtRd = delta > 0.0 ? std::sqrt(rEff * delta) : 0.0;
+    return hertzHistoryForceAt(c, delta, sqrtRd, hertzDampingRoot(c, sqrtRd, mEff), vn, vt, n, h, dt);
 }
 
 } // namespace sinterbed::dem
