@@ -116,7 +116,8 @@ def glass_beads(R, a):
             name = pot_bed_name(b["bed"], D, H, seed, sf)
             text = bead_recipe.recipe(x3, D, H, 1000 + seed, solids_fraction=sf)
             rows.append(dict(seed=seed, **bead_bed_runs(R, name, text, D, v_pub, v_alt)))
-        results.append(dict(spec=b, v_alt=v_alt, rows=rows))
+        # each seed's (U, flow, JPU) at the set point over 535 mm, for both tables below
+        results.append(dict(spec=b, v_alt=v_alt, rows=rows, at_set=[set_point_flow(r, D) for r in rows]))
 
     say("### Beds (mean +- sd over seeds)")
     say()
@@ -143,9 +144,8 @@ def glass_beads(R, a):
                              * scale / SET_POINT - 1) < 0.25
             meas = f"{b['measured_Pa']}" if consistent else f"({b['measured_Pa']})"
             dev_meas = f"{100 * (dp_m / b['measured_Pa'] - 1):+.1f} %" if consistent else "n/a (reading not self-consistent)"
-            at_set = [set_point_flow(r, D) for r in res["rows"]]
-            flow_m, _ = mean_sd([x[1] for x in at_set])
-            jpu_m, jpu_sd = mean_sd([x[2] for x in at_set])
+            flow_m, _ = mean_sd([x[1] for x in res["at_set"]])
+            jpu_m, jpu_sd = mean_sd([x[2] for x in res["at_set"]])
             ns = len(res["rows"])
             say(f"| {b['bed']} | {n_m:,.0f} | {with_sd(eps_m, eps_sd, ns, '.4f')} | {v:.2f}{'' if key == 'pub' else ' (swapped)'} "
                 f"| {with_sd(dp_m, dp_sd, ns, ',.0f')} | {e * scale:,.0f} | {100 * (g_m / e - 1):+.1f} % | {es * scale:,.0f} "
@@ -168,7 +168,7 @@ def glass_beads(R, a):
     set_flow = []
     for res in results:
         b = res["spec"]
-        at_set = [set_point_flow(r, D) for r in res["rows"]]
+        at_set = res["at_set"]
         u_star = [x[0] for x in at_set]
         u_m, u_sd = mean_sd(u_star)
         pub = [x for x in summary if x["bed"] == b["bed"] and x["consistent"]]

@@ -1,6 +1,5 @@
 // The tangential spring's turn with the contact normal, shared by the generic
-// tangential-history law and the fused Hertz kernel (the same arithmetic, so
-// both paths stay bit-identical).
+// tangential-history law and the fused Hertz kernel (one arithmetic for both).
 #pragma once
 #include "sinterbed/dem/types.hpp"
 
