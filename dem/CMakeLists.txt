@@ -46,11 +46,16 @@ target_link_libraries(sinterbed_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt:
                       PRIVATE PkgConfig::TOMLPP ${HDF5_C_LIBRARIES})
 target_include_directories(sinterbed_dem PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(sinterbed_dem PRIVATE SINTERBED_DEM_VERSION="${PROJECT_VERSION}")
-# The force loop is the hot path: let the compiler use the host's vector unit
-# only when asked (portable binaries by default).
 # sqrt without the errno branch: same results (sqrtsd), fewer instructions in the force loop.
 target_compile_options(sinterbed_dem PRIVATE -fno-math-errno)
-option(SINTERBED_DEM_NATIVE "Compile the DEM engine with -march=native" OFF)
+# The force loop is the hot path and the engine is built on the machine that runs it, so by
+# default it uses that machine's vector unit and fused multiply-adds (as GROMACS picks its SIMD
+# level at configure time): 7-10 % off the 24,500-bead peer pour on the AVX-512 test host
+# (dem/README.md "Fused force loop"). Results then differ from a portable build's at rounding
+# level. -DSINTERBED_DEM_NATIVE=OFF builds a binary that runs on any x86-64.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native SINTERBED_HAVE_MARCH_NATIVE)
+option(SINTERBED_DEM_NATIVE "Compile the DEM engine with -march=native" ${SINTERBED_HAVE_MARCH_NATIVE})
 if(SINTERBED_DEM_NATIVE)
   target_compile_options(sinterbed_dem PRIVATE -march=native)
 endif()
