@@ -5,8 +5,11 @@
 // The formulas and the order of every floating-point operation are those of
 // HertzMindlin (hertz_mindlin.cpp) and TangentialHistory
 // (tangential_history.cpp); HertzMindlin takes its constants from the same
-// struct, so both paths give the same contact force bit for bit (the fused
-// loop's kinematics and torques differ at rounding level; tested in
+// struct, so in a portable build (SINTERBED_DEM_NATIVE=OFF, no fused
+// multiply-adds) both paths give the same contact force bit for bit. With
+// -march=native (the default) the compiler may fuse the two call sites'
+// products differently, and the fused loop's kinematics and torques differ
+// at rounding level anyway: the paths agree to rounding (tested in
 // tests/dem/test_fused_kernel.cpp).
 #pragma once
 #include "sinterbed/dem/contact/contact_law.hpp"
