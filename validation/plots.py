@@ -16,7 +16,7 @@ def pyplot():
 def save_figure(fig, png):
     """Write a report figure into the output folder and close it."""
     fig.tight_layout()
-    fig.savefig(out_path(png), dpi=110)
+    fig.savefig(out_path(png), dpi=110, bbox_inches="tight")  # keeps legends placed below the axes
     pyplot().close(fig)
 
 
@@ -159,7 +159,8 @@ def plot_sweep(png, xlabel, logx, series, published, x_ref, D, H):
         if logx:
             ax.set_xscale("log")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=7)
+        # below the axes: inside, the legend hid the sweep's far end (the published 1e6 Pa point)
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14))
     save_figure(fig, png)
     say()
     say(f"![{xlabel} sweep]({png})")
