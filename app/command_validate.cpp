@@ -31,7 +31,7 @@ void addValidateCommand(CLI::App& app)
     cmd->add_flag("--full", o->full, "the published geometry: 140 mm pot with 535 mm beds, 70 x 200 mm column (hours)");
     cmd->add_flag("--no-recorded", o->noRecorded,
                   "with --full: compute every run instead of reusing the results recorded in validation/recorded/full");
-    cmd->add_option("--seeds", o->seeds, "random packings per bed or point (default: glass beads 1 reduced, 3 full; calibration 2)")->check(CLI::Range(1, 100));
+    cmd->add_option("--seeds", o->seeds, "random packings per bed or point (default: glass beads 1 reduced, 3 full; calibration 1 reduced, 2 full)")->check(CLI::Range(1, 100));
     cmd->add_option("--threads", o->threads, "DEM threads per pack")->check(CLI::Range(1, 256))->capture_default_str();
     cmd->add_option("--pour", o->pour,
                     "the bead beds' pour: peer (the peer protocol's intensity) or gentle (a quarter of it, the intensity "

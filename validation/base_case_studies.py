@@ -17,9 +17,12 @@ from runner import mean_sd, with_sd
 # and half the granules; the 0.5-1 mm class is 1.2 % of the mass), in the reduced suite on one
 # seed at the ends of the published range. Measured in the 50 x 80 mm column, seed 1: cut 0.5
 # and 1 mm give 461 / 412 Pa at 1e5 Pa and 260 / 205 Pa at 1e6 Pa (packs 639 s / 179 s at 1e5).
+# reduced: whether the reduced (CI) suite runs the law. It asserts on the hysteretic law only, so
+# the elastic law, shown beside it for contrast, runs in the full suite only (in the reduced
+# column its four runs, two seeds at each end, took 1,387 s of the 2 GHz Zen 1 host).
 YOUNG_LAWS = (
-    dict(law="linear-size", label="elastic (linear-size)", tag="", cut=0.5, reduced_seeds=None),
-    dict(law="linear-hysteretic", label="hysteretic (Walton-Braun)", tag="hyst_", cut=1.0, reduced_seeds=1),
+    dict(law="linear-size", label="elastic (linear-size)", tag="", cut=0.5, reduced=False),
+    dict(law="linear-hysteretic", label="hysteretic (Walton-Braun)", tag="hyst_", cut=1.0, reduced=True),
 )
 
 
@@ -38,16 +41,16 @@ def young_sweeps(R, full, seeds, D, H):
     say("|---|---|---|---|---|---|---|---|---|---|---|")
     E_all = [p["E_Pa"] for p in bc["young_modulus_sweep"]]
     out, series = {}, []
-    for spec in YOUNG_LAWS:
+    laws = [spec for spec in YOUNG_LAWS if full or spec["reduced"]]
+    for spec in laws:
         cut = spec["cut"]
-        n_seeds = seeds if full or spec["reduced_seeds"] is None else min(seeds, spec["reduced_seeds"])
-        # Reduced: the ends of the published range only; between 2e5 and 1e6 Pa the elastic law's
-        # change (a few %) is below the seed scatter of a 50 x 80 mm column.
+        # Reduced: the ends of the published range only; the hysteretic law's fall between them
+        # (-46 % in the 50 x 80 mm column, seed 1) is far above one seed's scatter.
         E_points = E_all if full else [1.0e5, 1.0e6]
         rows = []
         for E in E_points:
             runs = [run_base_case(R, f"{spec['tag']}c{cut:g}_E{E:g}_s{s}" if spec["tag"] else f"E{E:g}_s{s}", E=E,
-                                  seed=s, D=D, H=H, cut=cut, law=spec["law"]) for s in range(1, n_seeds + 1)]
+                                  seed=s, D=D, H=H, cut=cut, law=spec["law"]) for s in range(1, seeds + 1)]
             st = run_stats(runs)
             n, eps, dp, per_seed = st["n"], st["eps"], st["dp"], st["per_seed"]
             ov = mean_sd([100 * r["bed"].get("overlap_mean_of_d", float("nan")) for r in runs])[0]
@@ -66,7 +69,9 @@ def young_sweeps(R, full, seeds, D, H):
                [(p["E_Pa"], p["model_Pa"], p["granules"]) for p in bc["young_modulus_sweep"]], 1.0e5, D, H)
     pub = bc["young_modulus_sweep"]
     pub_fall = pub[-1]["model_Pa"] / pub[0]["model_Pa"] - 1
-    for spec in YOUNG_LAWS:
+    if not full:
+        say("- Reduced suite: the hysteretic law only (its checks below); the elastic law runs with `--full`.")
+    for spec in laws:
         rows = out[spec["law"]]
         fall = rows[-1]["dp"] / rows[0]["dp"] - 1
         say(f"- {spec['label']}: dP {fall:+.0%} from {rows[0]['E']:.3g} to {rows[-1]['E']:.3g} Pa, granules "
@@ -88,7 +93,7 @@ def young_sweeps(R, full, seeds, D, H):
 def calibration(R, a):
     full = a.full
     D, H = (0.070, 0.200) if full else (0.050, 0.080)
-    seeds = a.seeds or 2
+    seeds = a.seeds or (2 if full else 1)
     bc = PUB["base_case"]
     say("## Base-case sinter mixture")
     say()
@@ -123,6 +128,16 @@ def calibration(R, a):
         plot_sweep("calibration_force_fraction.png", "adhesion force fraction", False, [("elastic (linear-size)", ff_rows)],
                    [(p["force_fraction"], p["model_Pa"], None) for p in bc["force_fraction_sweep"]], 0.1, D, H)
     if not wanted("psd"):
+        return sweeps
+    if not full:
+        # The full distribution's fines (0.125 mm, a quarter of the truncated bed's smallest size)
+        # set a 4x smaller time step over 2.5x the granules: one such pack of the 50 x 80 mm column
+        # takes 11 min on the Zen 5 host and about 33 min on the Zen 1 one (stopped 19 min in, 44 %
+        # through, 14 min to go), against 3 min for a truncated one; two seeds of it are more than
+        # the whole CI budget leaves, so the comparison is a full-suite study.
+        say()
+        say("The full versus truncated size distribution runs with `--full` only (part `psd`): a full-distribution "
+            "pack of even the reduced column takes about half an hour on one core of a slow host.")
         return sweeps
     say()
     say("### Full versus truncated size distribution (E 1.05e5 Pa)")

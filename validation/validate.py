@@ -17,9 +17,10 @@ calibration  the base-case sinter mixture: Young's-modulus sweep, adhesion force
              sweep, full versus 0.5 mm-truncated size distribution, each point with its
              granule count, porosity and pressure drop beside the published prediction.
 
-Default (the CI suite): reduced columns and one or two seeds, asserting physics (ordering of
-the bead beds, Ergun within 5 %, monotonic fall of the pressure drop with E, full PSD above
-truncated). --full: the published geometry (140 mm pot, 535 mm beds; 70 x 200 mm column).
+Default (the CI suite): reduced columns and one seed, asserting physics (ordering of the bead
+beds, Ergun within 5 %, fall of the pressure drop and granule count with E on the hysteretic
+law). --full: the published geometry (140 mm pot, 535 mm beds; 70 x 200 mm column), and the
+studies too slow for CI: the elastic law's E points, full versus truncated size distribution.
 --only runs a part of a suite (to spread the full suite over several calls; runs already
 in DIR are reused, and with --full so are the results recorded in validation/recorded/full
 by record_full_runs.py, unless --no-recorded): bed names 3mm, 6mm, 75/25, 50/50, 25/75, flask and pour for glass-beads;
@@ -53,7 +54,7 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--full", action="store_true", help="the published geometry (hours on 2 cores)")
     ap.add_argument("--seeds", type=int, default=0,
-                    help="random packings per bed or point (default: glass beads 1 reduced, 3 full; calibration 2)")
+                    help="random packings per bed or point (default: glass beads 1 reduced, 3 full; calibration 1 reduced, 2 full)")
     ap.add_argument("--threads", default="1")
     ap.add_argument("--only", default="", help="comma-separated parts: " + ",".join(PARTS))
     ap.add_argument("--pour", choices=sorted(POURS), default="peer",

@@ -12,4 +12,6 @@ if(SINTERBED_WITH_OPENFOAM)
               --workdir ${CMAKE_CURRENT_BINARY_DIR}/coupling_${check})
     set_tests_properties(coupling.${check} PROPERTIES LABELS "coupling" TIMEOUT 1800)
   endforeach()
+  # The longest coupling check (seconds on a 2 GHz Zen 1 core): `ctest -j` starts it early.
+  set_tests_properties(coupling.two_way PROPERTIES COST 110)
 endif()

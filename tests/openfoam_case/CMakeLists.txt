@@ -13,4 +13,6 @@ if(SINTERBED_WITH_OPENFOAM)
               --workdir ${CMAKE_CURRENT_BINARY_DIR}/cases_${check})
     set_tests_properties(openfoam.${check} PROPERTIES LABELS "openfoam" TIMEOUT 1800)
   endforeach()
+  # The longest solver check (seconds on a 2 GHz Zen 1 core): `ctest -j` starts it early.
+  set_tests_properties(openfoam.mesh_independence PROPERTIES COST 450)
 endif()

@@ -1,10 +1,15 @@
 # The reduced validation suite (issue 5): smaller columns, one seed, physics asserted
 # (validation/validate.py lists each check); the full suite is `sinterbed validate --full`.
-foreach(suite glass-beads calibration)
+# COST (seconds on one core of a 2 GHz first-generation Zen, 2026-12-21) makes `ctest -j`
+# start these two first: started last, as CTest does without a cost, they ran alone at the end
+# of a CI run while the other core idled.
+foreach(suite_cost "glass-beads;1750" "calibration;1840")
+  list(GET suite_cost 0 suite)
+  list(GET suite_cost 1 cost)
   add_test(NAME validation.${suite}
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/validate.py ${suite}
             --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/${suite} --threads 1)
-  set_tests_properties(validation.${suite} PROPERTIES LABELS "validation" TIMEOUT 5400)
+  set_tests_properties(validation.${suite} PROPERTIES LABELS "validation" TIMEOUT 5400 COST ${cost})
 endforeach()
 
 # The search of `sinterbed calibrate` against an analytic law (a stand-in simulator; seconds).
