@@ -129,15 +129,16 @@ def calibration(R, a):
                    [(p["force_fraction"], p["model_Pa"], None) for p in bc["force_fraction_sweep"]], 0.1, D, H)
     if not wanted("psd"):
         return sweeps
-    if not full:
+    if not full and "psd" not in a.only.split(","):
         # The full distribution's fines (0.125 mm, a quarter of the truncated bed's smallest size)
-        # set a 4x smaller time step over 2.5x the granules: one such pack of the 50 x 80 mm column
-        # takes 11 min on the Zen 5 host and about 33 min on the Zen 1 one (stopped 19 min in, 44 %
-        # through, 14 min to go), against 3 min for a truncated one; two seeds of it are more than
-        # the whole CI budget leaves, so the comparison is a full-suite study.
+        # set a 4x smaller time step (7.0e-6 s against 2.8e-5 s) over 3.3x the particles: one such
+        # pack of the 50 x 80 mm column takes 11 min on the Zen 5 host and about 33 min on the Zen 1
+        # one (stopped 19 min in, 44 % through, 14 min to go), against 3 min for a truncated one; two
+        # seeds of it are more than the whole CI budget leaves. So the reduced suite runs it only
+        # when asked for by name (`--only psd`), and the full suite always.
         say()
-        say("The full versus truncated size distribution runs with `--full` only (part `psd`): a full-distribution "
-            "pack of even the reduced column takes about half an hour on one core of a slow host.")
+        say("The full versus truncated size distribution runs with `--full`, or in this column with `--only psd`: "
+            "a full-distribution pack of even the reduced column takes about half an hour on one core of a slow host.")
         return sweeps
     say()
     say("### Full versus truncated size distribution (E 1.05e5 Pa)")

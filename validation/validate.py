@@ -20,7 +20,8 @@ calibration  the base-case sinter mixture: Young's-modulus sweep, adhesion force
 Default (the CI suite): reduced columns and one seed, asserting physics (ordering of the bead
 beds, Ergun within 5 %, fall of the pressure drop and granule count with E on the hysteretic
 law). --full: the published geometry (140 mm pot, 535 mm beds; 70 x 200 mm column), and the
-studies too slow for CI: the elastic law's E points, full versus truncated size distribution.
+studies too slow for CI: the elastic law's E points, full versus truncated size distribution
+(the latter also in the reduced column when named: --only psd).
 --only runs a part of a suite (to spread the full suite over several calls; runs already
 in DIR are reused, and with --full so are the results recorded in validation/recorded/full
 by record_full_runs.py, unless --no-recorded): bed names 3mm, 6mm, 75/25, 50/50, 25/75, flask and pour for glass-beads;
