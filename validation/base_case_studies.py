@@ -132,8 +132,8 @@ def calibration(R, a):
     if not full and "psd" not in a.only.split(","):
         # The full distribution's fines (0.125 mm, a quarter of the truncated bed's smallest size)
         # set a 4x smaller time step (7.0e-6 s against 2.8e-5 s) over 3.3x the particles: one such
-        # pack of the 50 x 80 mm column takes 11 min on the Zen 5 host and 40 min or more on the Zen 1
-        # one (seeds 1 and 2 half-way after 20 min), against 3 min for a truncated one; two
+        # pack of the 50 x 80 mm column takes 11 min on the Zen 5 host and 37 min on the Zen 1
+        # one (seed 1: 2,230 s), against 3 min for a truncated one; two
         # seeds of it are more than the whole CI budget leaves. So the reduced suite runs it only
         # when asked for by name (`--only psd`), and the full suite always.
         say()
