@@ -6,7 +6,7 @@ from base_case_runs import run_base_case, run_stats
 from correlations import air, ergun
 from plots import plot_sweep
 from published import PUB
-from report import check, say, wanted
+from report import check, named, say, wanted
 from runner import mean_sd, with_sd
 
 
@@ -45,7 +45,8 @@ def young_sweeps(R, full, seeds, D, H):
     for spec in laws:
         cut = spec["cut"]
         # Reduced: the ends of the published range only; the hysteretic law's fall between them
-        # (-46 % in the 50 x 80 mm column, seed 1) is far above one seed's scatter.
+        # (-46 % in the 50 x 80 mm column, seed 1) is far above the seed-to-seed sd of the
+        # elastic law's dP there (217 +- 15 Pa, 7 %, seeds 1-2 at 1e5 Pa).
         E_points = E_all if full else [1.0e5, 1.0e6]
         rows = []
         for E in E_points:
@@ -129,7 +130,7 @@ def calibration(R, a):
                    [(p["force_fraction"], p["model_Pa"], None) for p in bc["force_fraction_sweep"]], 0.1, D, H)
     if not wanted("psd"):
         return sweeps
-    if not full and "psd" not in a.only.split(","):
+    if not full and not named("psd"):
         # The full distribution's fines (0.125 mm, a quarter of the truncated bed's smallest size)
         # set a 4x smaller time step (7.0e-6 s against 2.8e-5 s) over 3.3x the particles: one such
         # pack of the 50 x 80 mm column takes 11 min on the Zen 5 host and 37 min on the Zen 1
@@ -138,7 +139,7 @@ def calibration(R, a):
         # when asked for by name (`--only psd`), and the full suite always.
         say()
         say("The full versus truncated size distribution runs with `--full`, or in this column with `--only psd`: "
-            "a full-distribution pack of even the reduced column takes about half an hour on one core of a slow host.")
+            "a full-distribution pack of even the reduced column takes over half an hour on one core of a slow host.")
         return sweeps
     say()
     say("### Full versus truncated size distribution (E 1.05e5 Pa)")

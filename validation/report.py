@@ -26,6 +26,11 @@ def wanted(part):
     return not _only or part in _only
 
 
+def named(part):
+    """Whether --only asks for this part by name (not merely by running everything)."""
+    return part in _only
+
+
 def say(s=""):
     print(s, flush=True)
     lines.append(s)
