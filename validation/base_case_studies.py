@@ -173,8 +173,13 @@ def calibration(R, a):
     u = PUB["base_case"]["velocity_m_s"]
     e_ratio = ergun(u, f_["eps"], 1e-3 * f_["d32"], mu, rho) / ergun(u, t["eps"], 1e-3 * t["d32"], mu, rho)
     say()
-    say(f"The full distribution's fines fill voids (porosity {f_['eps']:.4f} vs {t['eps']:.4f}) and lower the "
-        f"sampled Sauter mean ({f_['d32']:.3f} vs {t['d32']:.3f} mm); Ergun at those porosities and diameters "
+    # The direction of each change is read from the runs, not assumed: with one seed the sampled
+    # Sauter mean of the full distribution has come out above the truncated one's.
+    def lower_or_higher(full, truncated):
+        return "lower" if full < truncated else "higher" if full > truncated else "the same"
+    say(f"With the full distribution the porosity is {lower_or_higher(f_['eps'], t['eps'])} "
+        f"({f_['eps']:.4f} vs {t['eps']:.4f}) and the sampled Sauter mean {lower_or_higher(f_['d32'], t['d32'])} "
+        f"({f_['d32']:.3f} vs {t['d32']:.3f} mm) than with the truncated one; Ergun at those porosities and diameters "
         f"predicts {100 * (e_ratio - 1):+.1f} %. {f_['embedded']:,.0f} fines per bed ({f_['embedded_g']:.3g} g; the "
         f"sizes below 0.5 mm are 0.26 % of the mass) joined a larger granule. Published: +10.1 % (11,481 vs 10,430 Pa).")
     check("the full size distribution raises the pressure drop over the truncated one (published +10 %)",

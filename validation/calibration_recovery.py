@@ -1,7 +1,6 @@
 #!/usr/bin/python3
 """The calibration command run backwards: does `sinterbed calibrate` recover a known Young's
 modulus from the pressure drop computed with it?"""
-import json
 import os
 import sys
 
@@ -25,15 +24,9 @@ def recovery(R, a):
              for s in range(1, seeds + 1)]
     target, target_sd = run_stats(truth)["dp"]
     base = base_case_recipe(R, "recovery_base", seed=1, D=D, H=H, law=law, cut=cut)
-    out = os.path.join(R.a.out, "recovery")
-    result = os.path.join(out, "calibration.json")
-    if os.path.exists(result):
-        os.remove(result)  # never report a previous call's answer
-    R.run(["calibrate", base, "--target-dp-pa", f"{target:.6g}", "--range", "1e5", "1e6", "--seeds", seeds,
-           "-o", out, "--threads", R.a.threads], out + ".log", may_fail=True)
-    if not os.path.exists(result):
-        sys.exit(f"FAIL: sinterbed calibrate gave no answer (log {out}.log)")
-    c = json.load(open(result))  # written also when the target is not bracketed
+    c = R.calibration("recovery", base, ["--target-dp-pa", f"{target:.6g}", "--range", "1e5", "1e6", "--seeds", seeds])
+    if c is None:
+        sys.exit(f"FAIL: sinterbed calibrate gave no answer (log {os.path.join(R.a.out, 'recovery')}.log)")
     if c["status"] == "not bracketed":
         say(f"Column {D * 1e3:g} x {H * 1e3:g} mm, seeds 1-{seeds}. Truth: E = {E_true:.3g} Pa gives dP = {target:.1f} +- "
             f"{target_sd:.1f} Pa. `sinterbed calibrate` refused: {c['message']}.")

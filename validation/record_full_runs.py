@@ -6,7 +6,8 @@ again: a full-suite run takes hours and a machine here lasts one session.
   record_full_runs.py OUT --commit SHA [--dry-run] [--into DIR]
 
 OUT is a `validate --full` output folder; the suite wrote OUT/records/<kind>/<name>.json for
-every run it finished in the full geometry (beds, flow cases, base-case runs). SHA is the
+every run it finished in the full geometry (beds, flow cases, base-case runs, the
+calibration recovery's `sinterbed calibrate`). SHA is the
 source commit the binary was built from: it goes into each record beside the date and the
 binary's version, and the report lists it for every recorded result it reuses. A record that
 already exists is replaced only when its result or its inputs digest differs (then the change
@@ -20,7 +21,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEST = os.path.join(HERE, "recorded", "full")
-KINDS = ("beds", "cases", "runs")
+KINDS = ("beds", "cases", "runs", "calibrations")
 
 
 def main():

@@ -8,8 +8,8 @@ numbers the report reads, with when and by which binary they were computed), whi
 another machine reuses them instead of packing again (a full run takes hours; a machine
 lasts a session). Only --full uses records, and --no-recorded turns them off.
 
-A record carries a digest of the inputs that decided it (`inputs_key`: the recipe, or a flow
-case's arguments and its bed's digest) and is reused only for the same inputs: a recipe that
+A record carries a digest of the inputs that decided it (`inputs_key`: the recipe, a flow
+case's arguments and its bed's digest, or a calibration's arguments and its base recipe's digest) and is reused only for the same inputs: a recipe that
 changed since the record was made is computed again, and the report says why."""
 import collections
 import datetime
@@ -162,6 +162,27 @@ class Runner:
         summary = json.load(open(summary_path))
         self.keep_record("cases", name, inputs, summary, summary_path)
         return summary
+
+    def calibration(self, name, base_recipe, args):
+        """`sinterbed calibrate BASE_RECIPE ARGS -o OUT/<name>`: the calibration.json it wrote (also
+        when the target is not bracketed), the recorded one from the same inputs (the base recipe and
+        the arguments, not the thread count), or None when calibrate gave no answer (its log is
+        OUT/<name>.log). Its evaluations' runs stay in OUT/<name>/runs, so a call killed half-way
+        picks up at its next evaluation."""
+        out = os.path.join(self.a.out, name)
+        inputs = inputs_key(f"base {inputs_key(open(base_recipe).read())}\ncalibrate " + " ".join(map(str, args)))
+        rec = self.recorded("calibrations", name, inputs)
+        if rec is not None:
+            return rec
+        result = os.path.join(out, "calibration.json")
+        if os.path.exists(result):
+            os.remove(result)  # never report a previous call's answer
+        self.run(["calibrate", base_recipe, *args, "-o", out, "--threads", self.a.threads], out + ".log", may_fail=True)
+        if not os.path.exists(result):
+            return None
+        c = json.load(open(result))
+        self.keep_record("calibrations", name, inputs, c, result)
+        return c
 
 
 def mean_sd(xs):

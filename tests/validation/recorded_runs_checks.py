@@ -15,6 +15,8 @@ computed result from a reused one. Checked:
   [output] tables (they cannot change a result) but sees every other change;
 - record_full_runs.py refuses a commit that is not a commit id, and reports an unchanged record
   as unchanged and a changed one as changed;
+- a --full `sinterbed calibrate` (the calibration recovery) leaves a record, is reused from it
+  without calling the binary, and is computed again for another target;
 - a base-case run interrupted and started again keeps its first part's log lines, under which
   the resumed part follows a line saying it was resumed.
 """
@@ -33,7 +35,8 @@ from runner import RecordedBed, Runner, inputs_key  # noqa: E402
 from standin import write_standin  # noqa: E402
 
 STANDIN = '''#!/usr/bin/python3
-# stand-in for sinterbed: --version, and run RECIPE -o OUT (dP from the recipe's E)
+# stand-in for sinterbed: --version, run RECIPE -o OUT (dP from the recipe's E), and
+# calibrate BASE --target-dp-pa DP ... -o OUT (the E that dP = 1e8 / E gives)
 import json, os, sys, tomllib
 with open(os.environ["STANDIN_LOG"], "a") as f:
     f.write(" ".join(sys.argv[1:]) + "\\n")
@@ -41,6 +44,12 @@ if sys.argv[1] == "--version":
     print("sinterbed 9.9.9-standin")
     sys.exit(0)
 recipe, out = sys.argv[2], sys.argv[sys.argv.index("-o") + 1]
+if sys.argv[1] == "calibrate":
+    os.makedirs(out, exist_ok=True)
+    dp = float(sys.argv[sys.argv.index("--target-dp-pa") + 1])
+    json.dump({"status": "converged", "value": 1e8 / dp, "sd": 0.0, "evaluations": []},
+              open(os.path.join(out, "calibration.json"), "w"))
+    sys.exit(0)
 E = tomllib.load(open(recipe, "rb"))["dem"]["young_modulus_pa"]
 os.makedirs(out, exist_ok=True)
 print(f"pouring E = {E:g}")
@@ -159,6 +168,30 @@ def main():
               sum(c.startswith("run ") for c in calls(log)[n_before:]) == 1 and not R5.records_used
               and R5.records_stale == [("runs", "D70_H200_E200000_s1")] and s5["flow"]["dp_bed_Pa"] == 1e8 / 2e5,
               (calls(log)[n_before:], R5.records_stale))
+
+        # 4c. a calibration (the recovery's `sinterbed calibrate`) is recorded and reused
+        Rc = runner(tmp, "cal", True, recorded)
+        base = base_case_runs.base_case_recipe(Rc, "recovery_base", seed=1, D=0.050, H=0.080)
+        n_before = len(calls(log))
+        c = Rc.calibration("recovery", base, ["--target-dp-pa", "400", "--range", "1e5", "1e6"])
+        check("a full calibration is computed by the binary and recorded",
+              c is not None and c["value"] == 2.5e5 and sum(x.startswith("calibrate ") for x in calls(log)[n_before:]) == 1
+              and os.path.exists(os.path.join(tmp, "cal", "records", "calibrations", "recovery.json")), c)
+        res = subprocess.run([sys.executable, os.path.join(VALIDATION, "record_full_runs.py"), os.path.join(tmp, "cal"),
+                              "--into", recorded, "--commit", "abc1234"], capture_output=True, text=True)
+        check("record_full_runs.py records the calibration", "new: calibrations/recovery.json" in res.stdout,
+              res.stdout + res.stderr)
+        n_before = len(calls(log))
+        Rc2 = runner(tmp, "cal2", True, recorded)
+        base2 = base_case_runs.base_case_recipe(Rc2, "recovery_base", seed=1, D=0.050, H=0.080)
+        c2 = Rc2.calibration("recovery", base2, ["--target-dp-pa", "400", "--range", "1e5", "1e6"])
+        check("a recorded calibration is reused without running the binary and listed",
+              c2 == c and len(calls(log)) == n_before and [(k, n) for k, n, _ in Rc2.records_used] ==
+              [("calibrations", "recovery")], (calls(log)[n_before:], Rc2.records_used))
+        c3 = Rc2.calibration("recovery", base2, ["--target-dp-pa", "500", "--range", "1e5", "1e6"])
+        check("a recorded calibration for another target is computed again and listed as stale",
+              c3["value"] == 2e5 and sum(x.startswith("calibrate ") for x in calls(log)[n_before:]) == 1
+              and Rc2.records_stale == [("calibrations", "recovery")], (c3, Rc2.records_stale))
 
         # 5. record_full_runs.py: bad commit, unchanged and changed records
         res = subprocess.run(record + ["--commit", "main; rm -rf /"], capture_output=True, text=True)
