@@ -78,6 +78,29 @@ TEST(Restart, CheckpointedRunFollowsTheSameTrajectory)
     std::filesystem::remove(path);
 }
 
+// `sinterbed run` names the user's recipe path in a comment of the pack recipe it writes, so the
+// same run started again from another directory differs from its checkpoint only in comments
+// and layout; it must still continue, and along the same trajectory.
+TEST(Restart, RecipeDifferingOnlyInCommentsAndLayoutResumes)
+{
+    const std::uint64_t total = 3000, half = 1200;
+    PourRun a;
+    a.pour->run(nullptr, {}, 0.5, total);
+
+    PourRun b;
+    b.pour->run(nullptr, {}, 0.5, half);
+    const std::string path = tmpPath("restart_comments.h5");
+    writeCheckpoint(path, b.sys, b.pour->state(), RunMetadata{"# written from recipes/a.toml\n" + b.recipe.text});
+    std::string relaid = "# written from /elsewhere/recipes/a.toml\n" + b.recipe.text;
+    relaid.replace(relaid.find("youngs_modulus = 1e7"), 20, "youngs_modulus = 10000000.0  # the same value");
+    PourRun c;
+    readCheckpoint(path, c.sys, c.pour->state(), relaid);
+    EXPECT_EQ(c.sys.stepCount, half);
+    c.pour->run(nullptr, {}, 0.5, total);
+    EXPECT_EQ(state(c.sys), state(a.sys));
+    std::filesystem::remove(path);
+}
+
 TEST(Determinism, SameResultOnOneAndTwoThreads)
 {
     const int saved = omp_get_max_threads();
@@ -122,10 +145,11 @@ TEST(Checkpoint, CorruptedOrTruncatedFileIsRefused)
         expectRefused(flipped, "bytes flipped");
     }
     expectRefused("not an HDF5 file at all", "garbage");
-    // A checkpoint from another recipe is refused too.
+    // A checkpoint from another recipe (another value) is refused too.
     {
         PourRun c;
-        std::string other = b.recipe.text + "\n# changed\n";
+        std::string other = b.recipe.text;
+        other.replace(other.find("friction = 0.39"), 15, "friction = 0.40");
         EXPECT_THROW(readCheckpoint(path, c.sys, c.pour->state(), other), DemError);
     }
     std::filesystem::remove(path);

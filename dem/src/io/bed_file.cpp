@@ -2,6 +2,7 @@
 
 #include "sinterbed/dem/io/checksum.hpp"
 #include "sinterbed/dem/io/hdf5_file.hpp"
+#include "sinterbed/dem/recipe.hpp"
 
 #include <fmt/core.h>
 
@@ -269,7 +270,9 @@ double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, 
             nl.partner.size() != nl.offset.back() || nl.inter.size() != nl.partner.size() ||
             wa.size() != n * nw || wn.size() != n * nw)
             throw DemError("inconsistent array sizes");
-        if (recipe != recipeText)
+        // Compared as parsed TOML: `sinterbed run` writes the user's recipe path into a comment of the
+        // pack recipe, so the same run started from another working directory must still resume.
+        if (!sameRecipeInputs(recipe, recipeText))
             throw DemError("it was written from a different recipe (restart with the recipe it was made from)");
         if (walls && *walls != wallSignatures(sys))
             throw DemError("it was written with other walls (an STL file of the recipe has changed since)");

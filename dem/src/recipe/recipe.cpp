@@ -404,6 +404,16 @@ Recipe loadRecipe(const std::string& path)
     return parseRecipe(ss.str(), path);
 }
 
+bool sameRecipeInputs(const std::string& a, const std::string& b)
+{
+    if (a == b) return true;
+    try {
+        return toml::parse(a) == toml::parse(b);
+    } catch (const toml::parse_error&) {
+        return false;
+    }
+}
+
 std::shared_ptr<const SizeSampler> Recipe::sampler() const
 {
     if (diameter > 0) return std::make_shared<MonodisperseSampler>(diameter);

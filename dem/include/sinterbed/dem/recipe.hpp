@@ -63,6 +63,11 @@ struct Recipe {
 Recipe parseRecipe(const std::string& tomlText, const std::string& source = "recipe");
 Recipe loadRecipe(const std::string& path);
 
+/// Whether two recipe texts give the same run: equal once parsed, so comments, blank lines,
+/// key order and number spelling (1e5 or 100000.0) do not count. Texts that do not parse
+/// are the same only when byte-equal.
+bool sameRecipeInputs(const std::string& a, const std::string& b);
+
 /// Materials, interactions, walls, domain, skin, time step and limits.
 /// Returns a one-line description of the chosen time step.
 std::string buildSystem(const Recipe& r, DemSystem& sys);
