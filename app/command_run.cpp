@@ -7,11 +7,16 @@
 #include "case_options.hpp"
 #include "commands.hpp"
 #include "run_recipe.hpp"
+#include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/recipe.hpp"
 
 #include <fmt/core.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -29,10 +34,63 @@ double seconds(std::chrono::steady_clock::time_point t0)
 
 std::string quote(const std::string& s) { return "'" + s + "'"; }
 
-void runOrThrow(const std::string& cmd, const std::string& what)
+// The stage being run, and the stop signal this process was sent while it ran.
+volatile std::sig_atomic_t g_childPid = 0;
+volatile std::sig_atomic_t g_stopSignal = 0;
+extern "C" void forwardStopSignal(int sig)
+{
+    g_stopSignal = sig;
+    if (g_childPid > 0) kill(static_cast<pid_t>(g_childPid), sig);
+}
+
+// Runs one stage and waits for it. A SIGTERM or SIGHUP sent to `sinterbed run` alone (kill,
+// a batch scheduler, a closed session) used to end this process and leave its pack running
+// on, unseen, beside the next attempt; std::system also ignored Ctrl-C here. The signal is now
+// passed on, so the pack writes its checkpoint and exits, and then so does this process, with
+// 128 + the signal and how to continue.
+void runOrThrow(const std::string& cmd, const std::string& what, const std::string& out)
 {
     std::fflush(stdout);  // our progress lines before the child's output
-    if (std::system(cmd.c_str()) != 0) throw std::runtime_error(what + " failed: " + cmd);
+    std::fflush(stderr);
+    const pid_t pid = fork();
+    if (pid < 0) throw std::runtime_error(what + ": cannot start a process: " + cmd);
+    if (pid == 0) {
+        // exec: the shell becomes the stage itself, so the signal passed on reaches it
+        const std::string line = "exec " + cmd;
+        execl("/bin/sh", "sh", "-c", line.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    g_childPid = pid;
+    struct sigaction forward {}, previous[3];
+    forward.sa_handler = forwardStopSignal;
+    sigemptyset(&forward.sa_mask);
+    const int stops[3] = {SIGINT, SIGTERM, SIGHUP};
+    for (int k = 0; k < 3; ++k) sigaction(stops[k], &forward, &previous[k]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    g_childPid = 0;
+    for (int k = 0; k < 3; ++k) sigaction(stops[k], &previous[k], nullptr);
+    if (g_stopSignal != 0) {
+        const int sig = g_stopSignal;
+        std::fflush(stdout);
+        fmt::print(stderr, "\nsinterbed run: stopped by signal {} during {}; run the same command again to continue "
+                           "(a pack resumes from its checkpoint in {}/bed)\n",
+                   sig, what, out);
+        std::exit(128 + sig);
+    }
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error(what + " failed: " + cmd);
+}
+
+// The whole pack's wall time, resumed parts included (bed.h5 /report wall_time); what this
+// call measured when the bed file has none.
+double packWallTime(const std::string& bed, double measured)
+{
+    try {
+        return sinterbed::dem::bedPackWallTime(bed);
+    } catch (const std::exception&) {
+        return measured;
+    }
 }
 
 }  // namespace
@@ -110,9 +168,9 @@ void addRunCommand(CLI::App& app)
             std::string c = quote(self) + " pack " + quote(packRecipe) + " -o " + quote((out / "bed").string()) +
                             " --resume";
             if (o->threads > 0) c += " --threads " + std::to_string(o->threads);
-            runOrThrow(c, "packing");
+            runOrThrow(c, "packing", out.string());
             bed = (out / "bed/bed.h5").string();
-            packSeconds = seconds(t0);
+            packSeconds = packWallTime(bed, seconds(t0));
         } else {
             fs::create_directories(out / "bed");
             fs::copy_file(bed, out / "bed/bed.h5", fs::copy_options::overwrite_existing);
@@ -128,7 +186,7 @@ void addRunCommand(CLI::App& app)
         else if (velocity > 0) c += fmt::format(" --velocity {}", velocity);
         if (cellSize > 0) c += fmt::format(" --cell-size-mm {}", cellSize * 1e3);
         if (!o->flowArgs.empty()) c += " " + o->flowArgs;
-        runOrThrow(c, "the flow stage");
+        runOrThrow(c, "the flow stage", out.string());
         const double flowSeconds = seconds(t0);
 
         std::ofstream(out / "run.json") << runJson;
@@ -138,7 +196,7 @@ void addRunCommand(CLI::App& app)
                               granulateSeconds, packSeconds, flowSeconds);
         }
         fmt::print("[3/3] report\n");
-        runOrThrow(quote(self) + " report " + quote(out.string()), "the report");
+        runOrThrow(quote(self) + " report " + quote(out.string()), "the report", out.string());
         fmt::print("stage times: pack {:.1f} s, flow {:.1f} s; outputs in {}\n", packSeconds, flowSeconds, out.string());
     });
 }

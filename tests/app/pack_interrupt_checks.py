@@ -5,11 +5,15 @@ says how to resume; `--resume` in the same folder finishes the pour, and the bed
 to the last bit, the bed of the same recipe packed without a stop, and its wall time counts the
 killed part too. A checkpoint written from another recipe is not resumed: the pack starts
 afresh and says so. Ctrl-C (SIGINT) checkpoints and exits 130 the same way; bed.vtp is VTK XML
-PolyData with one point per bead at its position and radius.
+PolyData with one point per bead at its position and radius. `sinterbed run` sent SIGTERM alone
+(not its process group) during its pack passes the signal on: the pack checkpoints and is gone
+when run exits with 143, and the same command then finishes the bed bit-identically and reports
+the whole pack's wall time, the killed part included.
 
     pack_interrupt_checks.py --sinterbed PATH --recipe-maker make_pour_recipe.py --workdir DIR
 """
 import argparse
+import json
 import os
 import re
 import shutil
@@ -68,6 +72,19 @@ def same_bed(b0, b1):
     return all(b0[k].shape == b1[k].shape and np.array_equal(b0[k], b1[k]) for k in b0)
 
 
+def wait_for_checkpoints(proc, ckpt, min_seconds=0.0):
+    """Until proc has written its second periodic checkpoint (and min_seconds have passed), or ended."""
+    t0, seen = time.time(), []
+    while proc.poll() is None and time.time() - t0 < 300:
+        if os.path.exists(ckpt):
+            m = os.path.getmtime(ckpt)
+            if not seen or seen[-1] != m:
+                seen.append(m)
+            if len(seen) >= 2 and time.time() - t0 > min_seconds:
+                return
+        time.sleep(0.05)
+
+
 recipe = make_recipe("pour.toml", 5)
 ref_dir, cut_dir = os.path.join(a.workdir, "uninterrupted"), os.path.join(a.workdir, "killed")
 for d in (ref_dir, cut_dir, os.path.join(a.workdir, "seed6")):
@@ -79,15 +96,7 @@ check(r.returncode == 0, f"uninterrupted pack finishes (rc {r.returncode}) {r.st
 # pour fills for about 0.3 s, then settles for 0.3 s).
 proc = subprocess.Popen(pack_command(recipe, cut_dir), stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 ckpt = os.path.join(cut_dir, "checkpoint.h5")
-t0, seen = time.time(), []
-while proc.poll() is None and time.time() - t0 < 300:
-    if os.path.exists(ckpt):
-        m = os.path.getmtime(ckpt)
-        if not seen or seen[-1] != m:
-            seen.append(m)
-        if len(seen) >= 2:
-            break
-    time.sleep(0.05)
+wait_for_checkpoints(proc, ckpt)
 still_running = proc.poll() is None
 check(still_running, "the pack is still running when SIGTERM is sent (else the pour is too short for this check)")
 proc.send_signal(signal.SIGTERM)
@@ -120,6 +129,52 @@ if r.returncode == 0 and os.path.exists(os.path.join(ref_dir, "bed.h5")):
     warned = "did not settle within settle.max_time" in r.stderr
     check(settled in (0, 1) and warned == (settled == 0),
           f"bed.h5 says whether the settle met its thresholds (settled = {settled}), and an unsettled bed is warned of")
+
+# `sinterbed run` killed alone mid-pack: its pack must not run on, and the rerun loses nothing.
+run_dir = os.path.join(a.workdir, "run_killed")
+shutil.rmtree(run_dir, ignore_errors=True)
+run_cmd = [a.sinterbed, "run", recipe, "-o", run_dir, "--threads", "1"]
+proc = subprocess.Popen(run_cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+run_ckpt = os.path.join(run_dir, "bed", "checkpoint.h5")
+# a killed part of several seconds, so that the resumed part alone would not pass for the whole
+wait_for_checkpoints(proc, run_ckpt, min_seconds=4)
+check(proc.poll() is None, "sinterbed run is still packing when SIGTERM is sent to it alone")
+proc.send_signal(signal.SIGTERM)  # to run's own pid, not its process group
+out, err = proc.communicate(timeout=120)
+check(proc.returncode == 128 + signal.SIGTERM and "stopped by signal 15 during packing" in err
+      and "run the same command again" in err,
+      f"run: exit status 143 and how to continue (got {proc.returncode}: {err.strip()[-200:]!r})")
+
+
+def packs_on(folder):
+    """Processes whose command line names folder (a pack left running)."""
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            cmdline = open(f"/proc/{pid}/cmdline", "rb").read().decode(errors="replace")
+        except OSError:
+            continue
+        if folder in cmdline and "pack" in cmdline:
+            found.append(pid)
+    return found
+
+
+time.sleep(0.5)
+check(not packs_on(run_dir), f"no pack runs on after run has exited ({packs_on(run_dir)})")
+with h5py.File(run_ckpt, "r") as f:
+    run_killed_wall = float(f.attrs.get("wall_time", 0.0))
+r = subprocess.run(run_cmd, capture_output=True, text=True, timeout=600)
+check(r.returncode == 0 and "restarted from" in r.stdout, f"the same run command continues (rc {r.returncode}): "
+      f"{r.stderr[-300:]!r}")
+if r.returncode == 0 and os.path.exists(os.path.join(ref_dir, "bed.h5")):
+    check(same_bed(bed(ref_dir), bed(os.path.join(run_dir, "bed"))),
+          "the bed of the killed-and-continued run is bit-identical to the uninterrupted pack")
+    pack_seconds = json.load(open(os.path.join(run_dir, "timings.json")))["pack_seconds"]
+    with h5py.File(os.path.join(run_dir, "bed", "bed.h5"), "r") as f:
+        wall_bed = float(f["report"].attrs["wall_time"])
+    check(abs(pack_seconds - wall_bed) < 0.006 and pack_seconds > run_killed_wall > 2,
+          f"run's pack time is the whole pack's, the killed part included: {pack_seconds:.2f} s "
+          f"(bed {wall_bed:.2f} s, killed part {run_killed_wall:.2f} s)")
 
 # The bed as VTK PolyData: one vertex per bead, with the radii and positions of bed.h5.
 vtp = os.path.join(ref_dir, "bed.vtp")

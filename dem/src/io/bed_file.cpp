@@ -200,6 +200,11 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
     if (std::rename(tmp.c_str(), path.c_str()) != 0) throw DemError(fmt::format("cannot rename {} to {}", tmp, path));
 }
 
+double bedPackWallTime(const std::string& path)
+{
+    return H5File::open(path).attrDouble("/report", "wall_time");
+}
+
 double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, const std::string& recipeText)
 {
     try {

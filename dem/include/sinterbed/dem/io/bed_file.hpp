@@ -24,6 +24,10 @@ struct RunMetadata {
 void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport& rep, const ContactStats& cs,
                   const RunMetadata& meta);
 
+/// The whole pack's wall time stored in a bed file (/report wall_time, every resumed
+/// part included). Throws DemError for a file without it.
+double bedPackWallTime(const std::string& path);
+
 /// VTK XML PolyData: one vertex per particle with radius, velocity,
 /// angular velocity, material and id as point data.
 void writeVtp(const std::string& path, const DemSystem& sys);
