@@ -1,8 +1,6 @@
 #!/usr/bin/python3
 """The calibration command run backwards: does `sinterbed calibrate` recover a known Young's
 modulus from the pressure drop computed with it?"""
-import os
-import sys
 
 from base_case_runs import base_case_recipe, run_base_case, run_stats
 from report import check, say
@@ -25,8 +23,6 @@ def recovery(R, a):
     target, target_sd = run_stats(truth)["dp"]
     base = base_case_recipe(R, "recovery_base", seed=1, D=D, H=H, law=law, cut=cut)
     c = R.calibration("recovery", base, ["--target-dp-pa", f"{target:.6g}", "--range", "1e5", "1e6", "--seeds", seeds])
-    if c is None:
-        sys.exit(f"FAIL: sinterbed calibrate gave no answer (log {os.path.join(R.a.out, 'recovery')}.log)")
     if c["status"] == "not bracketed":
         say(f"Column {D * 1e3:g} x {H * 1e3:g} mm, seeds 1-{seeds}. Truth: E = {E_true:.3g} Pa gives dP = {target:.1f} +- "
             f"{target_sd:.1f} Pa. `sinterbed calibrate` refused: {c['message']}.")

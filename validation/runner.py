@@ -165,9 +165,9 @@ class Runner:
 
     def calibration(self, name, base_recipe, args):
         """`sinterbed calibrate BASE_RECIPE ARGS -o OUT/<name>`: the calibration.json it wrote (also
-        when the target is not bracketed), the recorded one from the same inputs (the base recipe and
-        the arguments, not the thread count), or None when calibrate gave no answer (its log is
-        OUT/<name>.log). Its evaluations' runs stay in OUT/<name>/runs, so a call killed half-way
+        when the target is not bracketed), or the recorded one from the same inputs (the base recipe and
+        the arguments, not the thread count); the suite ends, naming the log OUT/<name>.log, when
+        calibrate gave no answer. Its evaluations' runs stay in OUT/<name>/runs, so a call killed half-way
         picks up at its next evaluation."""
         out = os.path.join(self.a.out, name)
         inputs = inputs_key(f"base {inputs_key(open(base_recipe).read())}\ncalibrate " + " ".join(map(str, args)))
@@ -179,7 +179,7 @@ class Runner:
             os.remove(result)  # never report a previous call's answer
         self.run(["calibrate", base_recipe, *args, "-o", out, "--threads", self.a.threads], out + ".log", may_fail=True)
         if not os.path.exists(result):
-            return None
+            sys.exit(f"FAIL: sinterbed calibrate gave no answer (log {out}.log)")
         c = json.load(open(result))
         self.keep_record("calibrations", name, inputs, c, result)
         return c

@@ -147,14 +147,15 @@ check(proc.returncode == 128 + signal.SIGTERM and "stopped by signal 15 during p
 
 
 def packs_on(folder):
-    """Processes whose command line names folder (a pack left running)."""
+    """`sinterbed pack` processes writing into folder (a pack left running). The subcommand is
+    matched as an argument of its own: the work folder's path itself contains "pack"."""
     found = []
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
-            cmdline = open(f"/proc/{pid}/cmdline", "rb").read().decode(errors="replace")
+            args = open(f"/proc/{pid}/cmdline", "rb").read().decode(errors="replace").split("\0")
         except OSError:
             continue
-        if folder in cmdline and "pack" in cmdline:
+        if "pack" in args and any(folder in x for x in args):
             found.append(pid)
     return found
 

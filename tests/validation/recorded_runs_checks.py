@@ -175,7 +175,7 @@ def main():
         n_before = len(calls(log))
         c = Rc.calibration("recovery", base, ["--target-dp-pa", "400", "--range", "1e5", "1e6"])
         check("a full calibration is computed by the binary and recorded",
-              c is not None and c["value"] == 2.5e5 and sum(x.startswith("calibrate ") for x in calls(log)[n_before:]) == 1
+              c["value"] == 2.5e5 and sum(x.startswith("calibrate ") for x in calls(log)[n_before:]) == 1
               and os.path.exists(os.path.join(tmp, "cal", "records", "calibrations", "recovery.json")), c)
         res = subprocess.run([sys.executable, os.path.join(VALIDATION, "record_full_runs.py"), os.path.join(tmp, "cal"),
                               "--into", recorded, "--commit", "abc1234"], capture_output=True, text=True)
