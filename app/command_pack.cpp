@@ -169,7 +169,8 @@ void runPack(const PackOptions& o)
     fmt::print("bed height             {:.2f} mm\n", 1e3 * rep.bedHeight);
     fmt::print("porosity (whole bed)   {:.4f}\n", rep.porosityOverall);
     fmt::print("porosity (core)        {:.4f}\n", rep.porosityCore);
-    fmt::print("radial first minimum   {:.3f} d from the wall\n", d > 0 ? rep.firstMinimumFromWall / d : 0.0);
+    fmt::print("radial first minimum   {:.3f} d32 from the wall\n",
+               rep.sauterDiameter > 0 ? rep.firstMinimumFromWall / rep.sauterDiameter : 0.0);
     fmt::print("coordination number    {:.3f}\n", cs.coordination);
     fmt::print("overlap mean / max     {:.4f} / {:.4f} % of d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
                d > 0 ? 100 * cs.maxOverlap / d : 0.0);

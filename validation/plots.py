@@ -81,12 +81,12 @@ def plot_profiles(results):
     for k, res in enumerate(results):
         bed = res["rows"][0]["bed"]
         rad, axi = np.array(bed["radial_porosity"]), np.array(bed["axial_porosity"])
-        dmean = bed["mean_diameter_m"]
+        d32 = bed["d32_m"]  # the analysis's length unit (the bead size for one size)
         label = res["spec"]["bed"]
-        axs[0].plot(rad[:, 0] / dmean, rad[:, 1], "-", color=f"C{k}", lw=1, label=label)
+        axs[0].plot(rad[:, 0] / d32, rad[:, 1], "-", color=f"C{k}", lw=1, label=label)
         inside = axi[:, 0] <= bed["bed_height_m"]  # the slabs above the bed's surface are empty
         axs[1].plot(axi[inside, 1], axi[inside, 0] * 1e3, "-", color=f"C{k}", lw=1, label=label)
-    axs[0].set_xlabel("distance from the wall / mean diameter")
+    axs[0].set_xlabel("distance from the wall / Sauter mean diameter")
     axs[0].set_ylabel("porosity (annulus)")
     axs[0].set_title("radial profiles: first minimum about d/2 from the wall", fontsize=9)
     axs[1].set_xlabel("porosity (slab)")

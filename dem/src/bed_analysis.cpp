@@ -82,15 +82,23 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     const std::size_t n = p.size();
     rep.particles = n;
     if (n == 0) return rep;
-    double rsum = 0, zmax = z0;
+    double rsum = 0, r2sum = 0, r3sum = 0, zmax = z0;
     std::vector<double> rho(n);
     for (std::size_t i = 0; i < n; ++i) {
-        rsum += p.radius[i];
-        zmax = std::max(zmax, p.x[i].z() + p.radius[i]);
+        const double r = p.radius[i];
+        rsum += r;
+        r2sum += r * r;
+        r3sum += r * r * r;
+        zmax = std::max(zmax, p.x[i].z() + r);
         rho[i] = std::hypot(p.x[i].x() - cx, p.x[i].y() - cy);
     }
-    const double d = 2 * rsum / n;
-    rep.meanDiameter = d;
+    rep.meanDiameter = 2 * rsum / n;
+    rep.sauterDiameter = 2 * r3sum / r2sum;
+    // Every length of the analysis (slab and annulus widths, the core's
+    // margins, the profile's reach) is in units of d32, not of the number
+    // mean: fines of little volume are most of a sinter bed's count and would
+    // shrink the margins below the wall layer of the granules that carry it.
+    const double d = rep.sauterDiameter;
     // Axial profile over the full section (spheres are inside the pot).
     const double dz = d / 10;
     const std::size_t nz = static_cast<std::size_t>(std::ceil((zmax + dz - z0) / dz));
@@ -148,9 +156,10 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     rep.bedHeight = ztop - z0;
     rep.porosityCore = 1 - phiCore;
     rep.porosityOverall = 1 - solidIn(R, z0, ztop) / (M_PI * R * R * (ztop - z0));
-    // Radial profile, annuli of d/10 inwards from the wall, out to 5 d.
+    // Radial profile, annuli of d/10 inwards from the wall, out to 5 d or to
+    // the axis of a narrower pot.
     const double dr = d / 10;
-    const int nb = 50;
+    const int nb = std::max(1, std::min(50, static_cast<int>(std::floor(R / dr * (1 + 1e-12)))));
     std::vector<double> vin(nb + 1);
     for (int k = 0; k <= nb; ++k) vin[k] = z2 > z1 ? solidIn(R - k * dr, z1, z2) : 0;
     for (int k = 0; k < nb; ++k) {

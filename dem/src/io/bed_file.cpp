@@ -80,6 +80,7 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
     f.group("/report");
     f.attr("/report", "bed_height", rep.bedHeight);
     f.attr("/report", "mean_diameter", rep.meanDiameter);
+    f.attr("/report", "sauter_diameter", rep.sauterDiameter);
     f.attr("/report", "porosity_overall", rep.porosityOverall);
     f.attr("/report", "porosity_core", rep.porosityCore);
     f.attr("/report", "radial_first_minimum_from_wall", rep.firstMinimumFromWall);

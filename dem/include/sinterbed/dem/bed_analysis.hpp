@@ -4,10 +4,14 @@
 // * bed top: first height above mid-bed where that profile drops below half
 //   the core solid fraction (iterated with the core to a fixed point);
 // * core: r < R - d and z0 + d < z < z_top - d;
-// * radial profile: annuli of d/10 from the wall inwards to 5 d, core heights.
+// * radial profile: annuli of d/10 from the wall inwards to 5 d (or to the
+//   axis, whichever is nearer), core heights.
 // Sphere volumes inside a cylinder and slab are exact for spheres wholly
 // inside or outside, and Gauss-Legendre integrals of the exact lens area for
-// spheres cut by the cylinder. d is the mean diameter.
+// spheres cut by the cylinder. d is the Sauter mean diameter d32 = sum d^3 /
+// sum d^2: the bead diameter for one size (the peer's definition), and for a
+// size distribution the size of the granules that carry the bed's volume and
+// surface rather than the number mean, which the fines make small.
 #pragma once
 #include "sinterbed/dem/particles.hpp"
 
@@ -22,7 +26,8 @@ struct ProfilePoint {
 
 struct BedReport {
     std::size_t particles = 0;
-    double meanDiameter = 0;
+    double meanDiameter = 0;       ///< number mean, m
+    double sauterDiameter = 0;     ///< d32 = sum d^3 / sum d^2, m: the analysis's length unit
     double bedHeight = 0;          ///< z_top - z0
     double porosityOverall = 0;    ///< r < R, z0 < z < z_top
     double porosityCore = 0;

@@ -1,0 +1,126 @@
+// The bed analysis (porosities, bed top, profiles) on beds built by hand, so
+// that the expected values follow from geometry, not from a pour:
+// * a sphere's volume inside a cylinder and a slab: whole, halved by a plane
+//   through its centre, and halved (to the wall's curvature) by a wide
+//   cylinder through its centre;
+// * a body-centred cubic lattice of spheres has the solid fraction
+//   pi sqrt(3)/8 (porosity 0.3198) in any region made of whole unit cells;
+//   the core of a lattice bed in a cylinder comes within 0.01 of it;
+// * fines of negligible volume dropped into the lattice's voids do not change
+//   the bed's structure, so they must not move its core porosity. They do
+//   halve the number-mean diameter, which is why the core's margins and the
+//   profiles' lengths are taken from the Sauter mean d32 = sum d^3 / sum d^2,
+//   the size that carries the bed's surface and volume;
+// * the radial profile of a narrow pot (D/d = 5) ends at the axis.
+#include "sinterbed/dem/bed_analysis.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sinterbed::dem;
+
+namespace {
+
+void addSphere(ParticleStore& p, double r, const Vec3& x)
+{
+    const double m = 2500.0 * 4.0 / 3.0 * M_PI * r * r * r;
+    p.add(static_cast<std::uint32_t>(p.size()), 0, r, m, 0.4 * m * r * r, x, Vec3::Zero());
+}
+
+// Body-centred cubic lattice of spheres of radius a touching their eight
+// neighbours (cube side L = 4a/sqrt(3), solid fraction pi sqrt(3)/8), the
+// lowest layer on the floor (centres at z = a, a + L/2, a + L, ...), every
+// sphere wholly inside the cylinder of radius R about the z axis. Unlike a
+// simple cubic lattice, whose layers touch at points, its axial profile
+// never drops to zero inside the bed, so the bed top is found as in a real
+// bed. With b > 0, a fine of radius b sits at the centre of each cube face
+// normal to z (an octahedral void: L/2 = 1.15 a from the nearest spheres).
+ParticleStore bccBed(double a, double R, int layers, double b)
+{
+    ParticleStore p;
+    const double L = 4 * a / std::sqrt(3.0);
+    const int m = static_cast<int>(std::ceil(R / L)) + 1;
+    for (int k = 0; k < layers; ++k) {
+        const double shift = (k % 2) * 0.5 * L;
+        for (int i = -m; i <= m; ++i)
+            for (int j = -m; j <= m; ++j) {
+                const Vec3 c(L * i + shift, L * j + shift, a + 0.5 * L * k);
+                if (std::hypot(c.x(), c.y()) + a <= R) addSphere(p, a, c);
+                const Vec3 f = c + Vec3(0.5 * L, 0.0, 0.0);
+                if (b > 0 && k + 2 < layers && std::hypot(f.x(), f.y()) + 2 * a <= R) addSphere(p, b, f);
+            }
+    }
+    return p;
+}
+
+const double kBccPorosity = 1 - M_PI * std::sqrt(3.0) / 8;
+
+} // namespace
+
+TEST(BedAnalysis, SphereVolumeInCylinderSlabIsExactForWholeAndHalvedSpheres)
+{
+    const double r = 1e-3, V = 4.0 / 3.0 * M_PI * r * r * r;
+    EXPECT_NEAR(sphereVolumeInCylinderSlab(0.0, 0.0, r, 0.01, -0.01, 0.01), V, 1e-12 * V);
+    EXPECT_NEAR(sphereVolumeInCylinderSlab(0.002, 0.0, r, 0.01, 0.0, 0.01), 0.5 * V, 1e-12 * V);
+    EXPECT_EQ(sphereVolumeInCylinderSlab(0.0, 0.0, r, 0.01, 0.002, 0.01), 0.0);
+    EXPECT_EQ(sphereVolumeInCylinderSlab(0.0115, 0.0, r, 0.01, -0.01, 0.01), 0.0);
+    // Centre on a cylinder of radius 1 m: the inside part is half the sphere
+    // less a sliver of relative size ~ r / R.
+    EXPECT_NEAR(sphereVolumeInCylinderSlab(1.0, 0.0, r, 1.0, -0.01, 0.01), 0.5 * V, 2e-3 * V);
+}
+
+TEST(BedAnalysis, BodyCentredCubicLatticeHasItsCorePorosity)
+{
+    const double a = 2e-3, R = 0.04, L = 4 * a / std::sqrt(3.0);
+    const int layers = 24;
+    const BedReport rep = analyseBed(bccBed(a, R, layers, 0.0), 0.0, 0.0, R, 0.0);
+    EXPECT_NEAR(rep.porosityCore, kBccPorosity, 0.01);
+    // The top lies inside the last layer, between its centres and its top.
+    const double zLast = a + 0.5 * L * (layers - 1);
+    EXPECT_GT(rep.bedHeight, zLast);
+    EXPECT_LT(rep.bedHeight, zLast + a);
+    EXPECT_NEAR(rep.sauterDiameter, 2 * a, 1e-12 * a);
+    EXPECT_NEAR(rep.meanDiameter, 2 * a, 1e-12 * a);
+}
+
+TEST(BedAnalysis, FinesOfNegligibleVolumeDoNotMoveTheCorePorosity)
+{
+    const double a = 2e-3, R = 0.04, b = 0.05 * a;
+    const ParticleStore plain = bccBed(a, R, 24, 0.0), filled = bccBed(a, R, 24, b);
+    ASSERT_GT(filled.size(), plain.size() + plain.size() / 2); // the fines are most of the count
+    double s2 = 0, s3 = 0, sd = 0;
+    for (double r : filled.radius) {
+        s2 += 4 * r * r;
+        s3 += 8 * r * r * r;
+        sd += 2 * r;
+    }
+    const BedReport p = analyseBed(plain, 0.0, 0.0, R, 0.0), f = analyseBed(filled, 0.0, 0.0, R, 0.0);
+    EXPECT_NEAR(f.meanDiameter, sd / filled.size(), 1e-12);
+    EXPECT_NEAR(f.sauterDiameter, s3 / s2, 1e-12);
+    EXPECT_LT(f.meanDiameter, 0.6 * (2 * a)); // the count is the fines'
+    EXPECT_GT(f.sauterDiameter, 0.99 * (2 * a)); // the surface is the lattice's
+    // The fines add 1.25e-4 of a lattice sphere's volume per sphere, about
+    // 1e-4 of the solid fraction; the margins move by 1 % of d32.
+    EXPECT_NEAR(f.porosityCore, p.porosityCore, 1e-3);
+    EXPECT_NEAR(f.porosityCore, kBccPorosity, 0.01);
+    EXPECT_NEAR(f.porosityOverall, p.porosityOverall, 1e-3);
+    EXPECT_NEAR(f.bedHeight, p.bedHeight, 0.05 * a);
+    // The radial profile spans the same distance from the wall (5 d32).
+    ASSERT_FALSE(f.radial.empty());
+    EXPECT_NEAR(f.radial.back().position, p.radial.back().position, 0.02 * a);
+    EXPECT_NEAR(p.radial.back().position, 4.95 * 2 * a, 1e-9);
+}
+
+TEST(BedAnalysis, RadialProfileOfANarrowPotEndsAtTheAxis)
+{
+    const double a = 3e-3, R = 5 * a; // D/d = 5: 5 d reaches past the axis
+    const BedReport rep = analyseBed(bccBed(a, R, 16, 0.0), 0.0, 0.0, R, 0.0);
+    ASSERT_FALSE(rep.radial.empty());
+    for (const auto& q : rep.radial) {
+        EXPECT_LT(q.position, R);
+        EXPECT_GE(q.porosity, 0.0);
+        EXPECT_LE(q.porosity, 1.0);
+    }
+    EXPECT_GT(rep.radial.back().position, R - 2 * a / 10);
+}
