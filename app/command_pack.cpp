@@ -172,7 +172,7 @@ void runPack(const PackOptions& o)
     fmt::print("radial first minimum   {:.3f} d32 from the wall\n",
                rep.sauterDiameter > 0 ? rep.firstMinimumFromWall / rep.sauterDiameter : 0.0);
     fmt::print("coordination number    {:.3f}\n", cs.coordination);
-    fmt::print("overlap mean / max     {:.4f} / {:.4f} % of d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
+    fmt::print("overlap mean / max     {:.4f} / {:.4f} % of the number-mean d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
                d > 0 ? 100 * cs.maxOverlap / d : 0.0);
     fmt::print("kinetic energy         {:.4g} J\n", sys.kineticEnergy());
     fmt::print("simulated time         {:.6g} s in {} steps of {:.5g} s\n", sys.time, sys.stepCount, sys.dt);
@@ -189,9 +189,9 @@ void runPack(const PackOptions& o)
                sys.phaseTimes.checks);
     fmt::print("memory (engine)        {:.1f} MB ({:.0f} B/particle)\n", sys.memoryBytes() / 1e6,
                sys.memoryBytes() / std::max<double>(1, sys.p.size()));
-    fmt::print("radial porosity profile (distance from wall / d, porosity):\n");
+    fmt::print("radial porosity profile (distance from wall / d32, porosity):\n");
     for (std::size_t k = 0; k < rep.radial.size(); k += 5)
-        fmt::print("  {:.2f} {:.4f}\n", rep.radial[k].position / d, rep.radial[k].porosity);
+        fmt::print("  {:.2f} {:.4f}\n", rep.radial[k].position / rep.sauterDiameter, rep.radial[k].porosity);
 }
 
 } // namespace

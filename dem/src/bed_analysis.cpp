@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace sinterbed::dem {
 namespace {
@@ -93,6 +94,7 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
         rho[i] = std::hypot(p.x[i].x() - cx, p.x[i].y() - cy);
     }
     rep.meanDiameter = 2 * rsum / n;
+    if (!(r2sum > 0)) return rep; // no particle of positive size: nothing to measure
     rep.sauterDiameter = 2 * r3sum / r2sum;
     // Every length of the analysis (slab and annulus widths, the core's
     // margins, the profile's reach) is in units of d32, not of the number
@@ -144,8 +146,10 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     }
     const double zmid = z0 + 0.5 * (zmax - z0);
     double ztop = findTop(0.5 * phiRef, zmid), phiCore = phiRef;
+    // A pot at most 2 d wide has no core; its top is found from the plateau.
     const double Rcore = R - d;
-    for (int it = 0; it < 20; ++it) {
+    const bool hasCore = Rcore > 0;
+    for (int it = 0; it < 20 && hasCore; ++it) {
         const double z1 = z0 + d, z2 = ztop - d;
         phiCore = z2 > z1 ? solidIn(Rcore, z1, z2) / (M_PI * Rcore * Rcore * (z2 - z1)) : phiRef;
         const double zn = findTop(0.5 * phiCore, zmid);
@@ -154,14 +158,16 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     }
     const double z1 = z0 + d, z2 = ztop - d;
     rep.bedHeight = ztop - z0;
-    rep.porosityCore = 1 - phiCore;
+    rep.porosityCore = hasCore ? 1 - phiCore : std::numeric_limits<double>::quiet_NaN();
     rep.porosityOverall = 1 - solidIn(R, z0, ztop) / (M_PI * R * R * (ztop - z0));
-    // Radial profile, annuli of d/10 inwards from the wall, out to 5 d or to
-    // the axis of a narrower pot.
+    // Radial profile over the core heights, annuli of d/10 inwards from the
+    // wall, out to 5 d or to the axis of a narrower pot; none for a bed too
+    // shallow to have core heights.
+    if (!(z2 > z1)) return rep;
     const double dr = d / 10;
-    const int nb = std::max(1, std::min(50, static_cast<int>(std::floor(R / dr * (1 + 1e-12)))));
+    const int nb = static_cast<int>(std::clamp(std::floor(R / dr * (1 + 1e-12)), 1.0, 50.0));
     std::vector<double> vin(nb + 1);
-    for (int k = 0; k <= nb; ++k) vin[k] = z2 > z1 ? solidIn(R - k * dr, z1, z2) : 0;
+    for (int k = 0; k <= nb; ++k) vin[k] = solidIn(R - k * dr, z1, z2);
     for (int k = 0; k < nb; ++k) {
         const double ro = R - k * dr, ri = R - (k + 1) * dr;
         const double area = M_PI * (ro * ro - ri * ri) * (z2 - z1);

@@ -34,8 +34,9 @@ void addSphere(ParticleStore& p, double r, const Vec3& x)
 // sphere wholly inside the cylinder of radius R about the z axis. Unlike a
 // simple cubic lattice, whose layers touch at points, its axial profile
 // never drops to zero inside the bed, so the bed top is found as in a real
-// bed. With b > 0, a fine of radius b sits at the centre of each cube face
-// normal to z (an octahedral void: L/2 = 1.15 a from the nearest spheres).
+// bed. With b > 0, a fine of radius b sits half-way between each sphere
+// and its neighbour along x in the same layer, the centre of an octahedral
+// void (L/2 = 1.15 a from the two nearest spheres, L/sqrt(2) from the four next).
 ParticleStore bccBed(double a, double R, int layers, double b)
 {
     ParticleStore p;
@@ -101,14 +102,14 @@ TEST(BedAnalysis, FinesOfNegligibleVolumeDoNotMoveTheCorePorosity)
     EXPECT_LT(f.meanDiameter, 0.6 * (2 * a)); // the count is the fines'
     EXPECT_GT(f.sauterDiameter, 0.99 * (2 * a)); // the surface is the lattice's
     // The fines add 1.25e-4 of a lattice sphere's volume per sphere, about
-    // 1e-4 of the solid fraction; the margins move by 1 % of d32.
+    // 1e-4 of the solid fraction; d32 moves by 0.2 %, and the margins with it.
     EXPECT_NEAR(f.porosityCore, p.porosityCore, 1e-3);
     EXPECT_NEAR(f.porosityCore, kBccPorosity, 0.01);
     EXPECT_NEAR(f.porosityOverall, p.porosityOverall, 1e-3);
     EXPECT_NEAR(f.bedHeight, p.bedHeight, 0.05 * a);
     // The radial profile spans the same distance from the wall (5 d32).
     ASSERT_FALSE(f.radial.empty());
-    EXPECT_NEAR(f.radial.back().position, p.radial.back().position, 0.02 * a);
+    EXPECT_NEAR(f.radial.back().position, 4.95 * f.sauterDiameter, 1e-9);
     EXPECT_NEAR(p.radial.back().position, 4.95 * 2 * a, 1e-9);
 }
 
@@ -123,4 +124,31 @@ TEST(BedAnalysis, RadialProfileOfANarrowPotEndsAtTheAxis)
         EXPECT_LE(q.porosity, 1.0);
     }
     EXPECT_GT(rep.radial.back().position, R - 2 * a / 10);
+    // The annuli tile the core heights' whole section: their area-weighted
+    // porosity is that of the full cylinder over those heights.
+    double sum = 0, area = 0;
+    const double dr = 2 * a / 10;
+    for (const auto& q : rep.radial) {
+        const double ro = R - (q.position - 0.5 * dr), ri = std::max(0.0, R - (q.position + 0.5 * dr));
+        sum += q.porosity * (ro * ro - ri * ri);
+        area += ro * ro - ri * ri;
+    }
+    EXPECT_NEAR(area, R * R, 1e-9 * R * R);
+    double solid = 0;
+    const ParticleStore bed = bccBed(a, R, 16, 0.0);
+    const double z1 = 2 * a, z2 = rep.bedHeight - 2 * a;
+    for (std::size_t i = 0; i < bed.size(); ++i)
+        solid += sphereVolumeInCylinderSlab(std::hypot(bed.x[i].x(), bed.x[i].y()), bed.x[i].z(), a, R, z1, z2);
+    EXPECT_NEAR(sum / area, 1 - solid / (M_PI * R * R * (z2 - z1)), 1e-9);
+}
+
+TEST(BedAnalysis, PotTooNarrowForACoreReportsNoCorePorosity)
+{
+    const double a = 3e-3, R = 1.9 * a; // one column of spheres; the core margin d exceeds R
+    ParticleStore p;
+    for (int k = 0; k < 10; ++k) addSphere(p, a, Vec3(0, 0, a + 2 * a * k));
+    const BedReport rep = analyseBed(p, 0.0, 0.0, R, 0.0);
+    EXPECT_TRUE(std::isnan(rep.porosityCore));
+    EXPECT_GT(rep.porosityOverall, 0.0);
+    EXPECT_LT(rep.porosityOverall, 1.0);
 }
