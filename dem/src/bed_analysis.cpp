@@ -160,17 +160,18 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     rep.bedHeight = ztop - z0;
     rep.porosityCore = hasCore ? 1 - phiCore : std::numeric_limits<double>::quiet_NaN();
     rep.porosityOverall = 1 - solidIn(R, z0, ztop) / (M_PI * R * R * (ztop - z0));
-    // Radial profile over the core heights, annuli of d/10 inwards from the
-    // wall, out to 5 d or to the axis of a narrower pot; none for a bed too
-    // shallow to have core heights.
-    if (!(z2 > z1)) return rep;
+    // Radial profile over the core heights (the whole bed's where it is too
+    // shallow to have them), annuli of d/10 inwards from the wall, out to 5 d
+    // or to the axis of a narrower pot.
+    const double zr1 = z2 > z1 ? z1 : z0, zr2 = z2 > z1 ? z2 : ztop;
+    if (!(zr2 > zr1)) return rep;
     const double dr = d / 10;
     const int nb = static_cast<int>(std::clamp(std::floor(R / dr * (1 + 1e-12)), 1.0, 50.0));
     std::vector<double> vin(nb + 1);
-    for (int k = 0; k <= nb; ++k) vin[k] = solidIn(R - k * dr, z1, z2);
+    for (int k = 0; k <= nb; ++k) vin[k] = solidIn(R - k * dr, zr1, zr2);
     for (int k = 0; k < nb; ++k) {
         const double ro = R - k * dr, ri = R - (k + 1) * dr;
-        const double area = M_PI * (ro * ro - ri * ri) * (z2 - z1);
+        const double area = M_PI * (ro * ro - ri * ri) * (zr2 - zr1);
         rep.radial.push_back({(k + 0.5) * dr, 1 - (vin[k] - vin[k + 1]) / area});
     }
     for (int k = 1; k + 1 < nb; ++k)

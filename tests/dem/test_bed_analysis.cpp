@@ -152,3 +152,29 @@ TEST(BedAnalysis, PotTooNarrowForACoreReportsNoCorePorosity)
     EXPECT_GT(rep.porosityOverall, 0.0);
     EXPECT_LT(rep.porosityOverall, 1.0);
 }
+
+TEST(BedAnalysis, RadialProfileOfABedTooShallowForACoreSpansTheWholeBed)
+{
+    const double a = 2e-3, R = 0.02;
+    const BedReport rep = analyseBed(bccBed(a, R, 1, 0.0), 0.0, 0.0, R, 0.0); // one layer, 2a deep
+    ASSERT_FALSE(rep.radial.empty());
+    const double dr = 2 * a / 10;
+    double sum = 0, area = 0;
+    for (const auto& q : rep.radial) {
+        EXPECT_GE(q.porosity, 0.0);
+        EXPECT_LE(q.porosity, 1.0);
+        const double ro = R - (q.position - 0.5 * dr), ri = R - (q.position + 0.5 * dr);
+        sum += q.porosity * (ro * ro - ri * ri);
+        area += ro * ro - ri * ri;
+    }
+    // Over the wall's 5 d: the solid of the whole bed's height inside that annulus.
+    const double rIn = R - rep.radial.size() * dr;
+    const ParticleStore bed = bccBed(a, R, 1, 0.0);
+    double solid = 0;
+    for (std::size_t i = 0; i < bed.size(); ++i) {
+        const double rho = std::hypot(bed.x[i].x(), bed.x[i].y());
+        solid += sphereVolumeInCylinderSlab(rho, bed.x[i].z(), a, R, 0.0, rep.bedHeight) -
+                 sphereVolumeInCylinderSlab(rho, bed.x[i].z(), a, rIn, 0.0, rep.bedHeight);
+    }
+    EXPECT_NEAR(sum / area, 1 - solid / (M_PI * (R * R - rIn * rIn) * rep.bedHeight), 1e-9);
+}

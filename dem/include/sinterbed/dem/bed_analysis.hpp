@@ -5,7 +5,9 @@
 //   the core solid fraction (iterated with the core to a fixed point);
 // * core: r < R - d and z0 + d < z < z_top - d;
 // * radial profile: annuli of d/10 from the wall inwards to 5 d (or to the
-//   axis, whichever is nearer), core heights.
+//   axis, whichever is nearer), core heights (the whole bed's in a bed less
+//   than 2 d deep);
+// * a pot at most 2 d wide has no core: porosityCore is NaN.
 // Sphere volumes inside a cylinder and slab are exact for spheres wholly
 // inside or outside, and Gauss-Legendre integrals of the exact lens area for
 // spheres cut by the cylinder. d is the Sauter mean diameter d32 = sum d^3 /
