@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace sinterbed::dem;
@@ -56,6 +57,34 @@ ParticleStore bccBed(double a, double R, int layers, double b)
 }
 
 const double kBccPorosity = 1 - M_PI * std::sqrt(3.0) / 8;
+
+// The profile's annuli (each dr wide, the innermost cut at the axis) weighted
+// by their areas: their mean porosity, and the sum of (ro^2 - ri^2), which is
+// R^2 where they tile the whole section.
+struct AnnuliMean {
+    double porosity, area;
+};
+AnnuliMean annuliMean(const BedReport& rep, double R, double dr)
+{
+    double sum = 0, area = 0;
+    for (const auto& q : rep.radial) {
+        const double ro = R - (q.position - 0.5 * dr), ri = std::max(0.0, R - (q.position + 0.5 * dr));
+        sum += q.porosity * (ro * ro - ri * ri);
+        area += ro * ro - ri * ri;
+    }
+    return {sum / area, area};
+}
+
+// Solid volume of the bed's spheres inside the cylinder of radius Rc about the
+// z axis between the heights z1 and z2.
+double solidInCylinderSlab(const ParticleStore& bed, double Rc, double z1, double z2)
+{
+    double v = 0;
+    for (std::size_t i = 0; i < bed.size(); ++i)
+        v += sphereVolumeInCylinderSlab(std::hypot(bed.x[i].x(), bed.x[i].y()), bed.x[i].z(), bed.radius[i], Rc, z1,
+                                        z2);
+    return v;
+}
 
 } // namespace
 
@@ -116,7 +145,8 @@ TEST(BedAnalysis, FinesOfNegligibleVolumeDoNotMoveTheCorePorosity)
 TEST(BedAnalysis, RadialProfileOfANarrowPotEndsAtTheAxis)
 {
     const double a = 3e-3, R = 5 * a; // D/d = 5: 5 d reaches past the axis
-    const BedReport rep = analyseBed(bccBed(a, R, 16, 0.0), 0.0, 0.0, R, 0.0);
+    const ParticleStore bed = bccBed(a, R, 16, 0.0);
+    const BedReport rep = analyseBed(bed, 0.0, 0.0, R, 0.0);
     ASSERT_FALSE(rep.radial.empty());
     for (const auto& q : rep.radial) {
         EXPECT_LT(q.position, R);
@@ -126,20 +156,10 @@ TEST(BedAnalysis, RadialProfileOfANarrowPotEndsAtTheAxis)
     EXPECT_GT(rep.radial.back().position, R - 2 * a / 10);
     // The annuli tile the core heights' whole section: their area-weighted
     // porosity is that of the full cylinder over those heights.
-    double sum = 0, area = 0;
-    const double dr = 2 * a / 10;
-    for (const auto& q : rep.radial) {
-        const double ro = R - (q.position - 0.5 * dr), ri = std::max(0.0, R - (q.position + 0.5 * dr));
-        sum += q.porosity * (ro * ro - ri * ri);
-        area += ro * ro - ri * ri;
-    }
-    EXPECT_NEAR(area, R * R, 1e-9 * R * R);
-    double solid = 0;
-    const ParticleStore bed = bccBed(a, R, 16, 0.0);
+    const AnnuliMean m = annuliMean(rep, R, 2 * a / 10);
+    EXPECT_NEAR(m.area, R * R, 1e-9 * R * R);
     const double z1 = 2 * a, z2 = rep.bedHeight - 2 * a;
-    for (std::size_t i = 0; i < bed.size(); ++i)
-        solid += sphereVolumeInCylinderSlab(std::hypot(bed.x[i].x(), bed.x[i].y()), bed.x[i].z(), a, R, z1, z2);
-    EXPECT_NEAR(sum / area, 1 - solid / (M_PI * R * R * (z2 - z1)), 1e-9);
+    EXPECT_NEAR(m.porosity, 1 - solidInCylinderSlab(bed, R, z1, z2) / (M_PI * R * R * (z2 - z1)), 1e-9);
 }
 
 TEST(BedAnalysis, PotTooNarrowForACoreReportsNoCorePorosity)
@@ -156,25 +176,15 @@ TEST(BedAnalysis, PotTooNarrowForACoreReportsNoCorePorosity)
 TEST(BedAnalysis, RadialProfileOfABedTooShallowForACoreSpansTheWholeBed)
 {
     const double a = 2e-3, R = 0.02;
-    const BedReport rep = analyseBed(bccBed(a, R, 1, 0.0), 0.0, 0.0, R, 0.0); // one layer, 2a deep
+    const ParticleStore bed = bccBed(a, R, 1, 0.0); // one layer, less than 2 d deep
+    const BedReport rep = analyseBed(bed, 0.0, 0.0, R, 0.0);
     ASSERT_FALSE(rep.radial.empty());
-    const double dr = 2 * a / 10;
-    double sum = 0, area = 0;
     for (const auto& q : rep.radial) {
         EXPECT_GE(q.porosity, 0.0);
         EXPECT_LE(q.porosity, 1.0);
-        const double ro = R - (q.position - 0.5 * dr), ri = R - (q.position + 0.5 * dr);
-        sum += q.porosity * (ro * ro - ri * ri);
-        area += ro * ro - ri * ri;
     }
     // Over the wall's 5 d: the solid of the whole bed's height inside that annulus.
-    const double rIn = R - rep.radial.size() * dr;
-    const ParticleStore bed = bccBed(a, R, 1, 0.0);
-    double solid = 0;
-    for (std::size_t i = 0; i < bed.size(); ++i) {
-        const double rho = std::hypot(bed.x[i].x(), bed.x[i].y());
-        solid += sphereVolumeInCylinderSlab(rho, bed.x[i].z(), a, R, 0.0, rep.bedHeight) -
-                 sphereVolumeInCylinderSlab(rho, bed.x[i].z(), a, rIn, 0.0, rep.bedHeight);
-    }
-    EXPECT_NEAR(sum / area, 1 - solid / (M_PI * (R * R - rIn * rIn) * rep.bedHeight), 1e-9);
+    const double dr = 2 * a / 10, rIn = R - rep.radial.size() * dr, H = rep.bedHeight;
+    const double solid = solidInCylinderSlab(bed, R, 0.0, H) - solidInCylinderSlab(bed, rIn, 0.0, H);
+    EXPECT_NEAR(annuliMean(rep, R, dr).porosity, 1 - solid / (M_PI * (R * R - rIn * rIn) * H), 1e-9);
 }
