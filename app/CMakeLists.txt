@@ -2,7 +2,7 @@
 # command_<name>.cpp and is compiled in when it exists.
 add_executable(sinterbed main.cpp)
 target_link_libraries(sinterbed PRIVATE CLI11::CLI11 fmt::fmt)
-foreach(cmd granulate pack case flow run report validate calibrate)
+foreach(cmd granulate pack analyse case flow run report validate calibrate)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/command_${cmd}.cpp")
     target_sources(sinterbed PRIVATE command_${cmd}.cpp)
     string(TOUPPER ${cmd} CMD)

@@ -4,6 +4,7 @@
 
 void addGranulateCommand(CLI::App& app);
 void addPackCommand(CLI::App& app);
+void addAnalyseCommand(CLI::App& app);
 void addCaseCommand(CLI::App& app);
 void addFlowCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);

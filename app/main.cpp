@@ -18,6 +18,9 @@ int main(int argc, char** argv)
 #ifdef SINTERBED_HAS_PACK_COMMAND
     addPackCommand(app);
 #endif
+#ifdef SINTERBED_HAS_ANALYSE_COMMAND
+    addAnalyseCommand(app);
+#endif
 #ifdef SINTERBED_HAS_CASE_COMMAND
     addCaseCommand(app);
 #endif

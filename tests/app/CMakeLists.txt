@@ -11,3 +11,9 @@ add_test(NAME app.pack_interrupt_resume
           --recipe-maker ${PROJECT_SOURCE_DIR}/benchmarks/dem/make_pour_recipe.py
           --workdir ${CMAKE_CURRENT_BINARY_DIR}/pack_interrupt_checks)
 set_tests_properties(app.pack_interrupt_resume PROPERTIES LABELS "app;dem" TIMEOUT 900)
+
+# `sinterbed analyse` on a hand-built lattice bed: porosities against geometry, --update, bad input.
+add_test(NAME app.analyse_bed
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analyse_checks.py
+          --sinterbed $<TARGET_FILE:sinterbed> --workdir ${CMAKE_CURRENT_BINARY_DIR}/analyse_checks)
+set_tests_properties(app.analyse_bed PROPERTIES LABELS "app;dem" TIMEOUT 300)

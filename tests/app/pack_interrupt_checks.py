@@ -136,8 +136,13 @@ shutil.rmtree(run_dir, ignore_errors=True)
 run_cmd = [a.sinterbed, "run", recipe, "-o", run_dir, "--threads", "1"]
 proc = subprocess.Popen(run_cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 run_ckpt = os.path.join(run_dir, "bed", "checkpoint.h5")
-# a killed part of several seconds, so that the resumed part alone would not pass for the whole
-wait_for_checkpoints(proc, run_ckpt, min_seconds=4)
+# A killed part long enough that the resumed part alone would not pass for the whole (the
+# check below allows 6 ms), and short enough that the pack is still running on a fast host:
+# 40 % of the uninterrupted pack's wall time, at most 4 s (the pack takes about 3 s on a Zen 5
+# core and 10 s on a 2 GHz Zen 1 one).
+with h5py.File(os.path.join(ref_dir, "bed.h5"), "r") as f:
+    ref_wall = float(f["report"].attrs["wall_time"])
+wait_for_checkpoints(proc, run_ckpt, min_seconds=min(4.0, 0.4 * ref_wall))
 check(proc.poll() is None, "sinterbed run is still packing when SIGTERM is sent to it alone")
 proc.send_signal(signal.SIGTERM)  # to run's own pid, not its process group
 out, err = proc.communicate(timeout=120)
@@ -173,7 +178,7 @@ if r.returncode == 0 and os.path.exists(os.path.join(ref_dir, "bed.h5")):
     pack_seconds = json.load(open(os.path.join(run_dir, "timings.json")))["pack_seconds"]
     with h5py.File(os.path.join(run_dir, "bed", "bed.h5"), "r") as f:
         wall_bed = float(f["report"].attrs["wall_time"])
-    check(abs(pack_seconds - wall_bed) < 0.006 and pack_seconds > run_killed_wall > 2,
+    check(abs(pack_seconds - wall_bed) < 0.006 and pack_seconds > run_killed_wall > min(2.0, 0.2 * ref_wall),
           f"run's pack time is the whole pack's, the killed part included: {pack_seconds:.2f} s "
           f"(bed {wall_bed:.2f} s, killed part {run_killed_wall:.2f} s)")
 

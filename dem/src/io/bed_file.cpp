@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 #include <fstream>
 #include <sstream>
@@ -53,6 +54,26 @@ void writeParticles(H5File& f, const ParticleStore& p)
     f.write("/particles/angular_velocity", flat(p.w), 3);
 }
 
+// The attributes of /report that the bed analysis gives (the others are the pack's).
+constexpr const char* kAnalysisAttributes[] = {"bed_height",      "mean_diameter", "sauter_diameter",
+                                               "porosity_overall", "porosity_core",
+                                               "radial_first_minimum_from_wall"};
+
+void writeAnalysis(H5File& f, const BedReport& rep)
+{
+    f.attr("/report", "bed_height", rep.bedHeight);
+    f.attr("/report", "mean_diameter", rep.meanDiameter);
+    f.attr("/report", "sauter_diameter", rep.sauterDiameter);
+    f.attr("/report", "porosity_overall", rep.porosityOverall);
+    f.attr("/report", "porosity_core", rep.porosityCore);
+    f.attr("/report", "radial_first_minimum_from_wall", rep.firstMinimumFromWall);
+    std::vector<double> radial, axial;
+    for (const auto& q : rep.radial) radial.insert(radial.end(), {q.position, q.porosity});
+    for (const auto& q : rep.axial) axial.insert(axial.end(), {q.position, q.porosity});
+    f.write("/report/radial_porosity", radial, 2);
+    f.write("/report/axial_porosity", axial, 2);
+}
+
 std::string materialNames(const DemSystem& sys)
 {
     std::string s;
@@ -78,12 +99,7 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
     f.attr("/", "particle_count", static_cast<std::uint64_t>(sys.p.size()));
     writeParticles(f, sys.p);
     f.group("/report");
-    f.attr("/report", "bed_height", rep.bedHeight);
-    f.attr("/report", "mean_diameter", rep.meanDiameter);
-    f.attr("/report", "sauter_diameter", rep.sauterDiameter);
-    f.attr("/report", "porosity_overall", rep.porosityOverall);
-    f.attr("/report", "porosity_core", rep.porosityCore);
-    f.attr("/report", "radial_first_minimum_from_wall", rep.firstMinimumFromWall);
+    writeAnalysis(f, rep);
     f.attr("/report", "coordination_number", cs.coordination);
     f.attr("/report", "mean_overlap", cs.meanOverlap);
     f.attr("/report", "max_overlap", cs.maxOverlap);
@@ -92,11 +108,70 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
     f.attr("/report", "wall_time", meta.wallSeconds);
     f.attr("/report", "settled", static_cast<std::uint64_t>(meta.settled ? 1 : 0));
     f.attr("/report", "threads", static_cast<std::uint64_t>(meta.threads));
-    std::vector<double> radial, axial;
-    for (const auto& q : rep.radial) radial.insert(radial.end(), {q.position, q.porosity});
-    for (const auto& q : rep.axial) axial.insert(axial.end(), {q.position, q.porosity});
-    f.write("/report/radial_porosity", radial, 2);
-    f.write("/report/axial_porosity", axial, 2);
+}
+
+StoredBed readBedFile(const std::string& path)
+{
+    H5File f = H5File::open(path);
+    const std::string schema = f.hasAttr("/", "schema") ? f.attrString("/", "schema") : std::string("(none)");
+    if (schema != "sinterbed-bed/1")
+        throw DemError(fmt::format("{}: schema {} is not a bed file's (sinterbed-bed/1, written by sinterbed pack as "
+                                   "OUT/bed.h5)",
+                                   path, schema));
+    StoredBed b;
+    b.recipeText = f.attrString("/", "recipe");
+    b.codeVersion = f.hasAttr("/", "code_version") ? f.attrString("/", "code_version") : std::string("unknown");
+    const std::vector<double> r = f.read<double>("/particles/radius");
+    const std::vector<Vec3> x = unflat(f.read<double>("/particles/position", 3));
+    if (x.size() != r.size())
+        throw DemError(fmt::format("{}: {} positions for {} radii", path, x.size(), r.size()));
+    b.particles.reserve(r.size());
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        if (!(r[i] > 0.0) || !x[i].allFinite())
+            throw DemError(fmt::format("{}: particle {} has radius {} and position ({}, {}, {}); a radius must be "
+                                       "positive and a position finite",
+                                       path, i, r[i], x[i].x(), x[i].y(), x[i].z()));
+        b.particles.add(static_cast<std::uint32_t>(i), 0, r[i], 0.0, 0.0, x[i], Vec3::Zero());
+    }
+    BedReport& rep = b.report;
+    rep.particles = r.size();
+    rep.bedHeight = f.attrDouble("/report", "bed_height");
+    rep.meanDiameter = f.attrDouble("/report", "mean_diameter");
+    rep.sauterDiameter = f.hasAttr("/report", "sauter_diameter") ? f.attrDouble("/report", "sauter_diameter") : 0.0;
+    rep.porosityOverall = f.attrDouble("/report", "porosity_overall");
+    rep.porosityCore = f.attrDouble("/report", "porosity_core");
+    rep.firstMinimumFromWall = f.attrDouble("/report", "radial_first_minimum_from_wall");
+    auto profile = [&](const char* name) {
+        std::vector<ProfilePoint> out;
+        const std::vector<double> d = f.read<double>(name, 2);
+        for (std::size_t k = 0; k + 1 < d.size(); k += 2) out.push_back({d[k], d[k + 1]});
+        return out;
+    };
+    rep.radial = profile("/report/radial_porosity");
+    rep.axial = profile("/report/axial_porosity");
+    return b;
+}
+
+void updateBedReport(const std::string& path, const BedReport& rep)
+{
+    readBedFile(path); // refuses what is not a bed file before anything is written
+    const std::string tmp = path + ".tmp";
+    std::error_code ec;
+    std::filesystem::copy_file(path, tmp, std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) throw DemError(fmt::format("cannot copy {} to {}: {}", path, tmp, ec.message()));
+    try {
+        H5File f = H5File::openForUpdate(tmp);
+        for (const char* a : kAnalysisAttributes) f.removeAttr("/report", a);
+        f.remove("/report/radial_porosity");
+        f.remove("/report/axial_porosity");
+        writeAnalysis(f, rep);
+        f.removeAttr("/report", "reanalysed_by");
+        f.attr("/report", "reanalysed_by", std::string(SINTERBED_DEM_VERSION));
+    } catch (...) {
+        std::filesystem::remove(tmp, ec);
+        throw;
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw DemError(fmt::format("cannot rename {} to {}", tmp, path));
 }
 
 void writeVtp(const std::string& path, const DemSystem& sys)

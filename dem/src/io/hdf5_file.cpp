@@ -55,6 +55,16 @@ H5File H5File::open(const std::string& path)
     return H5File(id, path);
 }
 
+H5File H5File::openForUpdate(const std::string& path)
+{
+    silence();
+    if (H5Fis_hdf5(path.c_str()) <= 0)
+        throw DemError(fmt::format("{} is not a readable HDF5 file (missing, truncated or corrupted)", path));
+    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    if (id < 0) throw DemError(fmt::format("cannot open HDF5 file {} for writing", path));
+    return H5File(id, path);
+}
+
 H5File::~H5File()
 {
     if (id_ >= 0) H5Fclose(id_);
@@ -67,6 +77,23 @@ void H5File::group(const std::string& name)
 }
 
 bool H5File::exists(const std::string& name) const { return H5Lexists(id_, name.c_str(), H5P_DEFAULT) > 0; }
+
+bool H5File::hasAttr(const std::string& obj, const std::string& name) const
+{
+    return H5Aexists_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
+void H5File::remove(const std::string& name)
+{
+    if (exists(name) && H5Ldelete(id_, name.c_str(), H5P_DEFAULT) < 0)
+        throw DemError(fmt::format("{}: cannot delete {}", path_, name));
+}
+
+void H5File::removeAttr(const std::string& obj, const std::string& name)
+{
+    if (hasAttr(obj, name) && H5Adelete_by_name(id_, obj.c_str(), name.c_str(), H5P_DEFAULT) < 0)
+        throw DemError(fmt::format("{}: cannot delete attribute {}:{}", path_, obj, name));
+}
 
 template <class T>
 void H5File::write(const std::string& name, const std::vector<T>& data, std::size_t cols)

@@ -24,6 +24,28 @@ struct RunMetadata {
 void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport& rep, const ContactStats& cs,
                   const RunMetadata& meta);
 
+/// What a bed file holds for its analysis: the particles' positions and radii
+/// (their other fields are not read), the recipe and code version that wrote it,
+/// and the report stored with it (sauterDiameter 0 in beds written before it was
+/// stored; profiles as stored).
+struct StoredBed {
+    ParticleStore particles;
+    std::string recipeText;
+    std::string codeVersion;
+    BedReport report;
+};
+
+/// Read a bed file (schema "sinterbed-bed/1"). Throws DemError naming the file and
+/// what is wrong for another file, a truncated one or one without the datasets.
+StoredBed readBedFile(const std::string& path);
+
+/// Replace the bed analysis in a bed file's /report (bed height, diameters,
+/// porosities, first minimum, both profiles) by REP, keeping everything else
+/// (contact statistics, wall time, settled, the particles); marks /report with
+/// reanalysed_by = this code version. Written to a copy that is renamed over
+/// the file, so an error leaves the file as it was.
+void updateBedReport(const std::string& path, const BedReport& rep);
+
 /// The whole pack's wall time stored in a bed file (/report wall_time, every resumed
 /// part included). Throws DemError for a file without it.
 double bedPackWallTime(const std::string& path);

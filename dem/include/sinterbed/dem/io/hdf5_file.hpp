@@ -15,6 +15,8 @@ class H5File {
 public:
     static H5File create(const std::string& path);
     static H5File open(const std::string& path);
+    /// Read and write an existing file.
+    static H5File openForUpdate(const std::string& path);
     H5File(H5File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
     ~H5File();
 
@@ -24,6 +26,10 @@ public:
     template <class T>
     std::vector<T> read(const std::string& name, std::size_t cols = 1) const;
     bool exists(const std::string& name) const;
+    bool hasAttr(const std::string& obj, const std::string& name) const;
+    /// Delete a dataset or group, or an attribute; nothing when it is absent.
+    void remove(const std::string& name);
+    void removeAttr(const std::string& obj, const std::string& name);
 
     void attr(const std::string& obj, const std::string& name, double v);
     void attr(const std::string& obj, const std::string& name, std::uint64_t v);

@@ -1,0 +1,108 @@
+// `sinterbed analyse BED.h5 [--pot-diameter-mm D] [--update]`: the bed analysis
+// (bed top, porosity of the whole bed and of its core, radial and axial profiles)
+// of a bed that `sinterbed pack` wrote, taken again by this version's
+// definitions, beside the report stored in the file. A bed packed before a
+// definition changed (the core's margins went from the number mean to d32 on
+// 2026-12-21) is thus measured again without packing it again; --update writes
+// the new analysis into the file's /report.
+#include "sinterbed/dem/bed_analysis.hpp"
+#include "sinterbed/dem/io/bed_file.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+
+namespace {
+
+using namespace sinterbed::dem;
+
+struct AnalyseOptions {
+    std::string bed;
+    double potDiameterMm = 0.0; // 0: the recipe's
+    bool update = false;
+};
+
+// The pot's diameter from the recipe the bed was packed with (its [pot] table;
+// the floor is the plane z = 0 and the axis the z axis in every recipe).
+double recipePotDiameter(const std::string& recipeText, const std::string& bed)
+{
+    toml::table t;
+    try {
+        t = toml::parse(recipeText);
+    } catch (const toml::parse_error& e) {
+        throw std::runtime_error(fmt::format("{}: its stored recipe does not parse ({}); give the pot's diameter with "
+                                             "--pot-diameter-mm",
+                                             bed, e.description()));
+    }
+    const std::optional<double> d = t["pot"]["diameter"].value<double>();
+    if (!d || !(*d > 0.0))
+        throw std::runtime_error(fmt::format("{}: its stored recipe has no positive pot.diameter; give the pot's "
+                                             "diameter with --pot-diameter-mm",
+                                             bed));
+    return *d;
+}
+
+std::string number(double v, double scale, int decimals)
+{
+    return std::isfinite(v) ? fmt::format("{:.{}f}", v * scale, decimals) : std::string("--");
+}
+
+void runAnalyse(const AnalyseOptions& o)
+{
+    const StoredBed stored = readBedFile(o.bed);
+    const double D = o.potDiameterMm > 0.0 ? 1e-3 * o.potDiameterMm : recipePotDiameter(stored.recipeText, o.bed);
+    const double R = 0.5 * D;
+    std::size_t outside = 0;
+    for (const Vec3& x : stored.particles.x)
+        if (std::hypot(x.x(), x.y()) > R) ++outside;
+    if (outside > 0)
+        throw std::runtime_error(fmt::format("{}: {} of {} particle centres lie outside a pot of diameter {:g} mm "
+                                             "(--pot-diameter-mm must be the pot's inner diameter)",
+                                             o.bed, outside, stored.particles.size(), 1e3 * D));
+    const BedReport now = analyseBed(stored.particles, 0.0, 0.0, R, 0.0);
+    const BedReport& old = stored.report;
+    fmt::print("sinterbed analyse: {} ({} particles, packed by sinterbed {}), pot diameter {:g} mm{}\n", o.bed,
+               now.particles, stored.codeVersion, 1e3 * D, o.potDiameterMm > 0.0 ? "" : " (its recipe's)");
+    fmt::print("{:<40} {:>10} {:>10}\n", "", "stored", "now");
+    auto row = [](const char* what, double a, double b, double scale, int dec) {
+        fmt::print("{:<40} {:>10} {:>10}\n", what, number(a, scale, dec), number(b, scale, dec));
+    };
+    row("bed height (mm)", old.bedHeight, now.bedHeight, 1e3, 2);
+    row("number-mean diameter (mm)", old.meanDiameter, now.meanDiameter, 1e3, 3);
+    row("Sauter mean d32 (mm)", old.sauterDiameter > 0 ? old.sauterDiameter : NAN, now.sauterDiameter, 1e3, 3);
+    row("porosity (whole bed)", old.porosityOverall, now.porosityOverall, 1.0, 4);
+    row("porosity (core)", old.porosityCore, now.porosityCore, 1.0, 4);
+    row("radial first minimum from the wall (mm)", old.firstMinimumFromWall, now.firstMinimumFromWall, 1e3, 2);
+    if (old.sauterDiameter <= 0)
+        fmt::print("(the stored report predates d32: its core margins and profile lengths were number-mean "
+                   "diameters)\n");
+    fmt::print("radial porosity profile now (distance from wall / d32, porosity):\n");
+    for (std::size_t k = 0; k < now.radial.size(); k += 5)
+        fmt::print("  {:.2f} {:.4f}\n", now.radial[k].position / now.sauterDiameter, now.radial[k].porosity);
+    if (o.update) {
+        updateBedReport(o.bed, now);
+        fmt::print("{}: /report now holds this analysis (reanalysed_by = this version)\n", o.bed);
+    } else {
+        fmt::print("{} unchanged (--update writes this analysis into its /report)\n", o.bed);
+    }
+}
+
+} // namespace
+
+void addAnalyseCommand(CLI::App& app)
+{
+    auto o = std::make_shared<AnalyseOptions>();
+    CLI::App* cmd =
+        app.add_subcommand("analyse", "porosities, bed top and profiles of a packed bed (bed.h5), taken again");
+    cmd->alias("analyze");
+    cmd->add_option("BED", o->bed, "bed file written by sinterbed pack (OUT/bed.h5)")->required()->check(CLI::ExistingFile);
+    cmd->add_option("--pot-diameter-mm", o->potDiameterMm,
+                    "the pot's inner diameter (default: the [pot] diameter of the recipe stored in the bed file)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_flag("--update", o->update, "write the new analysis into the bed file's /report");
+    cmd->callback([o] { runAnalyse(*o); });
+}

@@ -1,0 +1,168 @@
+#!/usr/bin/python3
+"""CTest checks of `sinterbed analyse BED.h5`, on a bed file built here by hand, so that the
+expected values follow from geometry and not from a pour:
+* a body-centred cubic lattice of touching spheres (solid fraction pi sqrt(3)/8, porosity
+  0.3198) in an 80 mm pot: the core porosity comes within 0.01 of it;
+* the whole bed's porosity equals the one computed here from the lattice with exact sphere
+  and spherical-cap volumes, below the bed top that the analysis reports (every sphere lies
+  wholly inside the pot);
+* the stored report is an old one (no d32, wrong porosities): `--update` replaces the
+  analysis, keeps the pack's own fields (coordination number, wall time) and the particles,
+  and marks the file; without --update the file is left as it was;
+* bad input is refused with a message naming what is wrong: a file that is not a bed
+  file, a truncated one, a pot too narrow for the particles, a negative diameter, a recipe
+  without the pot's diameter.
+
+    analyse_checks.py --sinterbed PATH --workdir DIR
+"""
+import argparse
+import hashlib
+import math
+import os
+import re
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--sinterbed", required=True)
+ap.add_argument("--workdir", required=True)
+a = ap.parse_args()
+os.makedirs(a.workdir, exist_ok=True)
+failures = []
+
+
+def check(ok, what):
+    print(("PASS " if ok else "FAIL ") + what)
+    if not ok:
+        failures.append(what)
+
+
+R_POT = 0.040  # m
+A = 0.002  # sphere radius, m
+L = 4 * A / math.sqrt(3)  # cube side of the lattice whose spheres touch along the diagonal
+H_FILL = 0.060
+
+
+def bcc_lattice():
+    pts = []
+    n = int(R_POT / L) + 2
+    for k in range(int(H_FILL / L) + 2):
+        for i in range(-n, n + 1):
+            for j in range(-n, n + 1):
+                for off in (0.0, 0.5):
+                    x, y, z = (i + off) * L, (j + off) * L, A + (k + off) * L
+                    if math.hypot(x, y) + A <= R_POT and z + A <= H_FILL:
+                        pts.append((x, y, z))
+    return np.array(pts)
+
+
+def write_bed(path, pts, recipe="[pot]\ndiameter = 0.08\n", schema="sinterbed-bed/1"):
+    with h5py.File(path, "w") as f:
+        f.attrs["schema"] = np.bytes_(schema)
+        f.attrs["code_version"] = np.bytes_("hand-built")
+        f.attrs["recipe"] = np.bytes_(recipe)
+        g = f.create_group("particles")
+        g["radius"] = np.full(len(pts), A)
+        g["position"] = pts
+        r = f.create_group("report")
+        # an old report: no sauter_diameter, and values that the analysis must replace
+        for k, v in {"bed_height": 0.5, "mean_diameter": 2 * A, "porosity_overall": 0.9, "porosity_core": 0.8,
+                     "radial_first_minimum_from_wall": 0.1, "coordination_number": 5.0, "wall_time": 12.0}.items():
+            r.attrs[k] = v
+        r["radial_porosity"] = np.array([[0.0, 0.9]])
+        r["axial_porosity"] = np.array([[0.0, 0.9]])
+
+
+def run(*args):
+    p = subprocess.run([a.sinterbed, "analyse", *args], capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stdout + p.stderr
+
+
+def digest(path):
+    return hashlib.sha256(open(path, "rb").read()).hexdigest()
+
+
+def solid_below(pts, top):
+    """Solid volume of the spheres below the plane z = top (exact: whole spheres and caps)."""
+    v = 0.0
+    for z in pts[:, 2]:
+        h = min(max(top - (z - A), 0.0), 2 * A)  # height of the part below the plane
+        v += math.pi * h * h * (3 * A - h) / 3
+    return v
+
+
+pts = bcc_lattice()
+bed = os.path.join(a.workdir, "bed.h5")
+write_bed(bed, pts)
+before = digest(bed)
+
+rc, out = run(bed)
+print(out)
+check(rc == 0, f"analyse of a hand-built BCC bed exits 0 (rc {rc})")
+m = re.search(r"porosity \(core\)\s+(\S+)\s+(\S+)", out)
+core_now = float(m.group(2)) if m else float("nan")
+bcc = 1 - math.pi * math.sqrt(3) / 8
+check(abs(core_now - bcc) < 0.01, f"core porosity {core_now} within 0.01 of the BCC lattice's {bcc:.4f}")
+check(m is not None and m.group(1) == "0.8000", "the stored (old) core porosity is shown beside it")
+check("predates d32" in out, "a report without d32 is said to predate it")
+check(digest(bed) == before, "without --update the bed file is unchanged")
+
+rc, out = run(bed, "--update")
+check(rc == 0, f"--update exits 0 (rc {rc})")
+with h5py.File(bed, "r") as f:
+    r = f["report"].attrs
+    top = float(r["bed_height"])
+    eps_overall = float(r["porosity_overall"])
+    expect = 1 - solid_below(pts, top) / (math.pi * R_POT ** 2 * top)
+    check(abs(eps_overall - expect) < 2e-4,
+          f"whole-bed porosity {eps_overall:.5f} equals the lattice's below the reported top {1e3 * top:.2f} mm "
+          f"({expect:.5f}, exact cap volumes)")
+    check(H_FILL - L <= top <= H_FILL, f"bed top {1e3 * top:.2f} mm inside the lattice's last layer")
+    check(abs(float(r["porosity_core"]) - core_now) < 5e-5, "the updated core porosity is the printed one")
+    check(abs(float(r["sauter_diameter"]) - 2 * A) < 1e-12, "the updated report has d32 = the spheres' diameter")
+    check(float(r["coordination_number"]) == 5.0 and float(r["wall_time"]) == 12.0,
+          "the pack's own fields (coordination number, wall time) are kept")
+    check("reanalysed_by" in r, "the updated report is marked reanalysed_by")
+    rad = f["report/radial_porosity"][...]
+    check(rad.shape[0] > 10 and rad.shape[1] == 2 and np.all((rad[:, 1] >= 0) & (rad[:, 1] <= 1)),
+          f"a radial profile of {rad.shape[0]} annuli, porosities in [0, 1], replaces the stored one")
+    check(np.array_equal(f["particles/position"][...], pts), "the particles are unchanged")
+rc, out = run(bed, "--update")
+check(rc == 0 and "predates d32" not in out, "a second --update reads the updated file (d32 stored)")
+
+# --- bad input
+other = os.path.join(a.workdir, "checkpoint_like.h5")
+write_bed(other, pts, schema="sinterbed-checkpoint/2")
+b0 = digest(other)
+rc, out = run(other, "--update")
+check(rc != 0 and "sinterbed-bed/1" in out and "sinterbed-checkpoint/2" in out,
+      f"a file of another schema is refused, naming both schemas (rc {rc}): {out.strip()[-160:]}")
+check(digest(other) == b0, "the refused file is left as it was")
+
+trunc = os.path.join(a.workdir, "truncated.h5")
+data = open(bed, "rb").read()
+open(trunc, "wb").write(data[: len(data) // 2])
+rc, out = run(trunc)
+check(rc == 1 and "truncated" in out, f"a truncated bed file is refused with a message (rc {rc}): {out.strip()[-160:]}")
+
+rc, out = run(bed, "--pot-diameter-mm", "50")
+check(rc != 0 and "outside a pot of diameter 50 mm" in out,
+      f"a pot narrower than the bed is refused (rc {rc}): {out.strip()[-160:]}")
+rc, out = run(bed, "--pot-diameter-mm", "-5")
+check(rc != 0 and "--pot-diameter-mm" in out, f"a negative diameter is refused naming the option (rc {rc})")
+
+nopot = os.path.join(a.workdir, "no_pot.h5")
+write_bed(nopot, pts, recipe="[pour]\nmass_rate = 1.0\n")
+rc, out = run(nopot)
+check(rc != 0 and "pot.diameter" in out and "--pot-diameter-mm" in out,
+      f"a recipe without the pot's diameter is refused, saying what to give (rc {rc}): {out.strip()[-160:]}")
+rc, out = run(nopot, "--pot-diameter-mm", "80")
+m2 = re.search(r"porosity \(core\)\s+\S+\s+(\S+)", out)
+check(rc == 0 and m2 is not None and m2.group(1) == f"{core_now:.4f}",
+      "with --pot-diameter-mm the same bed gives the same core porosity")
+
+print(f"{len(failures)} failure(s)")
+sys.exit(1 if failures else 0)
