@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -30,6 +31,10 @@ struct AnalyseOptions {
 // the floor is the plane z = 0 and the axis the z axis in every recipe).
 double recipePotDiameter(const std::string& recipeText, const std::string& bed)
 {
+    if (recipeText.empty())
+        throw std::runtime_error(fmt::format("{}: it stores no recipe (attribute /:recipe) to take the pot's diameter "
+                                             "from; give it with --pot-diameter-mm",
+                                             bed));
     toml::table t;
     try {
         t = toml::parse(recipeText);
@@ -65,6 +70,16 @@ void runAnalyse(const AnalyseOptions& o)
                                              o.bed, outside, stored.particles.size(), 1e3 * D));
     const BedReport now = analyseBed(stored.particles, 0.0, 0.0, R, 0.0);
     const BedReport& old = stored.report;
+    // A diameter far wider than the bed gives a porosity of mostly empty pot, without any error.
+    double reach = 0.0;
+    for (std::size_t i = 0; i < stored.particles.size(); ++i)
+        reach = std::max(reach, std::hypot(stored.particles.x[i].x(), stored.particles.x[i].y()) +
+                                    stored.particles.radius[i]);
+    if (reach < R - now.sauterDiameter)
+        fmt::print(stderr,
+                   "warning: no particle comes within one d32 ({:.3g} mm) of the wall of a {:g} mm pot (the bed "
+                   "reaches {:.4g} mm from the axis): is {:g} mm the pot's inner diameter?\n",
+                   1e3 * now.sauterDiameter, 1e3 * D, 1e3 * reach, 1e3 * D);
     fmt::print("sinterbed analyse: {} ({} particles, packed by sinterbed {}), pot diameter {:g} mm{}\n", o.bed,
                now.particles, stored.codeVersion, 1e3 * D, o.potDiameterMm > 0.0 ? "" : " (its recipe's)");
     fmt::print("{:<40} {:>10} {:>10}\n", "", "stored", "now");
@@ -73,13 +88,20 @@ void runAnalyse(const AnalyseOptions& o)
     };
     row("bed height (mm)", old.bedHeight, now.bedHeight, 1e3, 2);
     row("number-mean diameter (mm)", old.meanDiameter, now.meanDiameter, 1e3, 3);
-    row("Sauter mean d32 (mm)", old.sauterDiameter > 0 ? old.sauterDiameter : NAN, now.sauterDiameter, 1e3, 3);
+    row("Sauter mean d32 (mm)", old.sauterDiameter, now.sauterDiameter, 1e3, 3);
     row("porosity (whole bed)", old.porosityOverall, now.porosityOverall, 1.0, 4);
     row("porosity (core)", old.porosityCore, now.porosityCore, 1.0, 4);
-    row("radial first minimum from the wall (mm)", old.firstMinimumFromWall, now.firstMinimumFromWall, 1e3, 2);
-    if (old.sauterDiameter <= 0)
+    // 0: the profile has no local minimum
+    auto minimum = [](double v) { return v > 0.0 ? v : NAN; };
+    row("radial first minimum from the wall (mm)", minimum(old.firstMinimumFromWall),
+        minimum(now.firstMinimumFromWall), 1e3, 2);
+    if (std::isnan(old.porosityOverall))
+        fmt::print("(the file's stored report is missing or unreadable: --update writes a new one)\n");
+    else if (std::isnan(old.sauterDiameter))
         fmt::print("(the stored report predates d32: its core margins and profile lengths were number-mean "
                    "diameters)\n");
+    if (std::isnan(now.porosityCore))
+        fmt::print("(a pot at most 2 d32 wide has no core: its core porosity is NaN)\n");
     fmt::print("radial porosity profile now (distance from wall / d32, porosity):\n");
     for (std::size_t k = 0; k < now.radial.size(); k += 5)
         fmt::print("  {:.2f} {:.4f}\n", now.radial[k].position / now.sauterDiameter, now.radial[k].porosity);
@@ -102,7 +124,19 @@ void addAnalyseCommand(CLI::App& app)
     cmd->add_option("BED", o->bed, "bed file written by sinterbed pack (OUT/bed.h5)")->required()->check(CLI::ExistingFile);
     cmd->add_option("--pot-diameter-mm", o->potDiameterMm,
                     "the pot's inner diameter (default: the [pot] diameter of the recipe stored in the bed file)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(
+            [](std::string& v) {
+                double d = 0.0;
+                try {
+                    d = std::stod(v);
+                } catch (const std::exception&) {
+                    d = NAN;
+                }
+                return std::isfinite(d) && d > 0.0
+                           ? std::string()
+                           : fmt::format("--pot-diameter-mm = {}: must be a positive, finite diameter in mm", v);
+            },
+            "MM > 0"));
     cmd->add_flag("--update", o->update, "write the new analysis into the bed file's /report");
     cmd->callback([o] { runAnalyse(*o); });
 }

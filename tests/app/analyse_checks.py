@@ -9,9 +9,12 @@ expected values follow from geometry and not from a pour:
 * the stored report is an old one (no d32, wrong porosities): `--update` replaces the
   analysis, keeps the pack's own fields (coordination number, wall time) and the particles,
   and marks the file; without --update the file is left as it was;
+* --update through a symbolic link updates its target; a bed whose stored report is gone
+  gets a new one;
 * bad input is refused with a message naming what is wrong: a file that is not a bed
-  file, a truncated one, a pot too narrow for the particles, a negative diameter, a recipe
-  without the pot's diameter.
+  file, a truncated one, one without particles, a pot too narrow for the particles, a
+  negative or NaN diameter, a recipe without the pot's diameter; a pot far wider than the
+  bed is warned of.
 
     analyse_checks.py --sinterbed PATH --workdir DIR
 """
@@ -130,10 +133,50 @@ with h5py.File(bed, "r") as f:
     check(rad.shape[0] > 10 and rad.shape[1] == 2 and np.all((rad[:, 1] >= 0) & (rad[:, 1] <= 1)),
           f"a radial profile of {rad.shape[0]} annuli, porosities in [0, 1], replaces the stored one")
     check(np.array_equal(f["particles/position"][...], pts), "the particles are unchanged")
+    # the axial profile's slabs of equal thickness average, below the top, to the whole bed's porosity
+    ax = f["report/axial_porosity"][...]
+    below = ax[ax[:, 0] < top]
+    dz = np.diff(ax[:, 0]).mean() if len(ax) > 1 else float("nan")
+    check(len(below) > 10 and abs(below[:, 1].mean() - expect) < 0.5 * dz / top + 2e-3,
+          f"the axial profile below the top averages {below[:, 1].mean():.4f}, the whole bed's {expect:.4f}")
 rc, out = run(bed, "--update")
 check(rc == 0 and "predates d32" not in out, "a second --update reads the updated file (d32 stored)")
 
+# --update through a symbolic link updates the bed it points to and keeps the link
+target = os.path.join(a.workdir, "target.h5")
+link = os.path.join(a.workdir, "link.h5")
+write_bed(target, pts)
+if os.path.lexists(link):
+    os.remove(link)
+os.symlink(target, link)
+rc, out = run(link, "--update")
+with h5py.File(target, "r") as f:
+    updated = "reanalysed_by" in f["report"].attrs
+check(rc == 0 and os.path.islink(link) and updated, "--update through a link updates its target, the link stays")
+
+# a file whose stored report is gone is analysed, and --update writes a new report
+norep = os.path.join(a.workdir, "no_report.h5")
+write_bed(norep, pts)
+with h5py.File(norep, "a") as f:
+    del f["report"]
+rc, out = run(norep, "--update")
+with h5py.File(norep, "r") as f:
+    core = float(f["report"].attrs.get("porosity_core", float("nan")))
+check(rc == 0 and "missing or unreadable" in out and abs(core - core_now) < 5e-5,
+      f"a bed without a stored report gets a new one from --update (rc {rc}, core {core})")
+
 # --- bad input
+empty = os.path.join(a.workdir, "empty.h5")
+write_bed(empty, np.zeros((0, 3)))
+rc, out = run(empty)
+check(rc != 0 and "0 rows" in out and "at least one particle" in out,
+      f"a bed without particles is refused (rc {rc}): {out.strip()[-160:]}")
+rc, out = run(bed, "--pot-diameter-mm", "nan")
+check(rc != 0 and "positive, finite" in out, f"a diameter of nan is refused (rc {rc}): {out.strip()[-160:]}")
+rc, out = run(bed, "--pot-diameter-mm", "500")
+check(rc == 0 and "warning: no particle comes within one d32" in out,
+      "a pot far wider than the bed is warned of")
+
 other = os.path.join(a.workdir, "checkpoint_like.h5")
 write_bed(other, pts, schema="sinterbed-checkpoint/2")
 b0 = digest(other)

@@ -140,8 +140,10 @@ run_ckpt = os.path.join(run_dir, "bed", "checkpoint.h5")
 # check below allows 6 ms), and short enough that the pack is still running on a fast host:
 # 40 % of the uninterrupted pack's wall time, at most 4 s (the pack takes about 3 s on a Zen 5
 # core and 10 s on a 2 GHz Zen 1 one).
-with h5py.File(os.path.join(ref_dir, "bed.h5"), "r") as f:
-    ref_wall = float(f["report"].attrs["wall_time"])
+ref_wall = 10.0  # if the reference pack failed (reported above), as on a slow host
+if os.path.exists(os.path.join(ref_dir, "bed.h5")):
+    with h5py.File(os.path.join(ref_dir, "bed.h5"), "r") as f:
+        ref_wall = float(f["report"].attrs["wall_time"])
 wait_for_checkpoints(proc, run_ckpt, min_seconds=min(4.0, 0.4 * ref_wall))
 check(proc.poll() is None, "sinterbed run is still packing when SIGTERM is sent to it alone")
 proc.send_signal(signal.SIGTERM)  # to run's own pid, not its process group

@@ -6,11 +6,16 @@
 
 #include <fmt/core.h>
 
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <optional>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 #ifndef SINTERBED_DEM_VERSION
 #define SINTERBED_DEM_VERSION "unknown"
@@ -52,6 +57,18 @@ void writeParticles(H5File& f, const ParticleStore& p)
     f.write("/particles/position", flat(p.x), 3);
     f.write("/particles/velocity", flat(p.v), 3);
     f.write("/particles/angular_velocity", flat(p.w), 3);
+}
+
+// Replace path by the finished file tmp (one rename, so a reader sees the old file or
+// the new one); tmp is removed when that fails.
+void renameOver(const std::string& tmp, const std::string& path)
+{
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        throw DemError(fmt::format("cannot rename {} to {}: {}", tmp, path, why));
+    }
 }
 
 // The attributes of /report that the bed analysis gives (the others are the pack's).
@@ -119,12 +136,13 @@ StoredBed readBedFile(const std::string& path)
                                    "OUT/bed.h5)",
                                    path, schema));
     StoredBed b;
-    b.recipeText = f.attrString("/", "recipe");
+    b.recipeText = f.hasAttr("/", "recipe") ? f.attrString("/", "recipe") : std::string();
     b.codeVersion = f.hasAttr("/", "code_version") ? f.attrString("/", "code_version") : std::string("unknown");
     const std::vector<double> r = f.read<double>("/particles/radius");
     const std::vector<Vec3> x = unflat(f.read<double>("/particles/position", 3));
     if (x.size() != r.size())
         throw DemError(fmt::format("{}: {} positions for {} radii", path, x.size(), r.size()));
+    if (r.empty()) throw DemError(fmt::format("{}: /particles/radius has 0 rows; a bed needs at least one particle", path));
     b.particles.reserve(r.size());
     for (std::size_t i = 0; i < r.size(); ++i) {
         if (!(r[i] > 0.0) || !x[i].allFinite())
@@ -133,18 +151,33 @@ StoredBed readBedFile(const std::string& path)
                                        path, i, r[i], x[i].x(), x[i].y(), x[i].z()));
         b.particles.add(static_cast<std::uint32_t>(i), 0, r[i], 0.0, 0.0, x[i], Vec3::Zero());
     }
+    // The stored report is only shown beside the new analysis, so a damaged or missing
+    // one is no reason to refuse the bed: what cannot be read is NaN (or no profile).
     BedReport& rep = b.report;
     rep.particles = r.size();
-    rep.bedHeight = f.attrDouble("/report", "bed_height");
-    rep.meanDiameter = f.attrDouble("/report", "mean_diameter");
-    rep.sauterDiameter = f.hasAttr("/report", "sauter_diameter") ? f.attrDouble("/report", "sauter_diameter") : 0.0;
-    rep.porosityOverall = f.attrDouble("/report", "porosity_overall");
-    rep.porosityCore = f.attrDouble("/report", "porosity_core");
-    rep.firstMinimumFromWall = f.attrDouble("/report", "radial_first_minimum_from_wall");
+    const bool hasReport = f.exists("/report");
+    auto stored = [&](const char* name) {
+        if (!hasReport || !f.hasAttr("/report", name)) return std::nan("");
+        try {
+            return f.attrDouble("/report", name);
+        } catch (const DemError&) {
+            return std::nan("");
+        }
+    };
+    rep.bedHeight = stored("bed_height");
+    rep.meanDiameter = stored("mean_diameter");
+    rep.sauterDiameter = stored("sauter_diameter");
+    rep.porosityOverall = stored("porosity_overall");
+    rep.porosityCore = stored("porosity_core");
+    rep.firstMinimumFromWall = stored("radial_first_minimum_from_wall");
     auto profile = [&](const char* name) {
         std::vector<ProfilePoint> out;
-        const std::vector<double> d = f.read<double>(name, 2);
-        for (std::size_t k = 0; k + 1 < d.size(); k += 2) out.push_back({d[k], d[k + 1]});
+        if (!f.exists(name)) return out;
+        try {
+            const std::vector<double> d = f.read<double>(name, 2);
+            for (std::size_t k = 0; k + 1 < d.size(); k += 2) out.push_back({d[k], d[k + 1]});
+        } catch (const DemError&) {
+        }
         return out;
     };
     rep.radial = profile("/report/radial_porosity");
@@ -155,23 +188,34 @@ StoredBed readBedFile(const std::string& path)
 void updateBedReport(const std::string& path, const BedReport& rep)
 {
     readBedFile(path); // refuses what is not a bed file before anything is written
-    const std::string tmp = path + ".tmp";
+    if (access(path.c_str(), W_OK) != 0)
+        throw DemError(fmt::format("{} cannot be updated: {}", path, std::strerror(errno)));
+    // A link is followed: its target is the bed that gets the new report.
     std::error_code ec;
-    std::filesystem::copy_file(path, tmp, std::filesystem::copy_options::overwrite_existing, ec);
-    if (ec) throw DemError(fmt::format("cannot copy {} to {}: {}", path, tmp, ec.message()));
+    const std::string target = std::filesystem::canonical(path, ec).string();
+    if (ec) throw DemError(fmt::format("{}: {}", path, ec.message()));
+    const std::string tmp = target + ".tmp";
+    std::filesystem::copy_file(target, tmp, std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) {
+        const std::string why = ec.message();
+        std::filesystem::remove(tmp, ec);
+        throw DemError(fmt::format("cannot copy {} to {}: {}", target, tmp, why));
+    }
     try {
         H5File f = H5File::openForUpdate(tmp);
+        if (!f.exists("/report")) f.group("/report"); // a damaged file's report is made anew
         for (const char* a : kAnalysisAttributes) f.removeAttr("/report", a);
         f.remove("/report/radial_porosity");
         f.remove("/report/axial_porosity");
         writeAnalysis(f, rep);
         f.removeAttr("/report", "reanalysed_by");
         f.attr("/report", "reanalysed_by", std::string(SINTERBED_DEM_VERSION));
+        f.close();
     } catch (...) {
         std::filesystem::remove(tmp, ec);
         throw;
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw DemError(fmt::format("cannot rename {} to {}", tmp, path));
+    renameOver(tmp, target);
 }
 
 void writeVtp(const std::string& path, const DemSystem& sys)
@@ -272,8 +316,9 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         f.attr("/", "schema", std::string(kCheckpointSchema));
         f.attr("/", "code_version", std::string(SINTERBED_DEM_VERSION));
         f.attr("/", "checksum", cs.h);
+        f.close(); // a checkpoint that did not reach the disk must not replace the last good one
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw DemError(fmt::format("cannot rename {} to {}", tmp, path));
+    renameOver(tmp, path);
 }
 
 double bedPackWallTime(const std::string& path)

@@ -70,6 +70,16 @@ H5File::~H5File()
     if (id_ >= 0) H5Fclose(id_);
 }
 
+void H5File::close()
+{
+    if (id_ < 0) return;
+    const bool flushed = H5Fflush(id_, H5F_SCOPE_GLOBAL) >= 0;
+    const bool closed = H5Fclose(id_) >= 0;
+    id_ = -1;
+    if (!flushed || !closed)
+        throw DemError(fmt::format("{}: cannot be written to the end (is the disk full?)", path_));
+}
+
 void H5File::group(const std::string& name)
 {
     Handle g{H5Gcreate2(id_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};

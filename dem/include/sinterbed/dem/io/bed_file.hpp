@@ -25,9 +25,10 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
                   const RunMetadata& meta);
 
 /// What a bed file holds for its analysis: the particles' positions and radii
-/// (their other fields are not read), the recipe and code version that wrote it,
-/// and the report stored with it (sauterDiameter 0 in beds written before it was
-/// stored; profiles as stored).
+/// (their other fields are not read), the recipe (empty if absent) and code
+/// version that wrote it, and the report stored with it: a value that is absent
+/// or unreadable is NaN (sauterDiameter in beds written before it was stored), a
+/// profile that is, empty.
 struct StoredBed {
     ParticleStore particles;
     std::string recipeText;
@@ -36,14 +37,16 @@ struct StoredBed {
 };
 
 /// Read a bed file (schema "sinterbed-bed/1"). Throws DemError naming the file and
-/// what is wrong for another file, a truncated one or one without the datasets.
+/// what is wrong for another file, a truncated one, one without particles or with
+/// a non-positive radius or a non-finite position.
 StoredBed readBedFile(const std::string& path);
 
 /// Replace the bed analysis in a bed file's /report (bed height, diameters,
 /// porosities, first minimum, both profiles) by REP, keeping everything else
 /// (contact statistics, wall time, settled, the particles); marks /report with
-/// reanalysed_by = this code version. Written to a copy that is renamed over
-/// the file, so an error leaves the file as it was.
+/// reanalysed_by = this code version. Written to a copy that is flushed, closed and
+/// renamed over the file (a link's target), so an error (a full disk, a read-only
+/// file) leaves the file as it was.
 void updateBedReport(const std::string& path, const BedReport& rep);
 
 /// The whole pack's wall time stored in a bed file (/report wall_time, every resumed

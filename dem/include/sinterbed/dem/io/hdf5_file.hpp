@@ -19,6 +19,10 @@ public:
     static H5File openForUpdate(const std::string& path);
     H5File(H5File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
     ~H5File();
+    /// Flush and close, throwing DemError when either fails (a full disk): a file
+    /// about to be renamed over another must be closed this way, since the
+    /// destructor cannot report a failed close.
+    void close();
 
     void group(const std::string& name);
     template <class T>
