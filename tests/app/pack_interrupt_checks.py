@@ -85,6 +85,20 @@ def wait_for_checkpoints(proc, ckpt, min_seconds=0.0):
         time.sleep(0.05)
 
 
+def wait_for_simulated_time(proc, ckpt, t_min):
+    """Until proc's checkpoint has reached t_min seconds of simulated time, or proc ended."""
+    t0 = time.time()
+    while proc.poll() is None and time.time() - t0 < 300:
+        if os.path.exists(ckpt):
+            try:
+                with h5py.File(ckpt, "r") as f:
+                    if float(f.attrs["time"]) >= t_min:
+                        return
+            except (OSError, KeyError):
+                pass  # replaced while being opened: the next poll reads the new one
+        time.sleep(0.05)
+
+
 recipe = make_recipe("pour.toml", 5)
 ref_dir, cut_dir = os.path.join(a.workdir, "uninterrupted"), os.path.join(a.workdir, "killed")
 for d in (ref_dir, cut_dir, os.path.join(a.workdir, "seed6")):
@@ -137,14 +151,11 @@ run_cmd = [a.sinterbed, "run", recipe, "-o", run_dir, "--threads", "1"]
 proc = subprocess.Popen(run_cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 run_ckpt = os.path.join(run_dir, "bed", "checkpoint.h5")
 # A killed part long enough that the resumed part alone would not pass for the whole (the
-# check below allows 6 ms), and short enough that the pack is still running on a fast host:
-# 40 % of the uninterrupted pack's wall time, at most 4 s (the pack takes about 3 s on a Zen 5
-# core and 10 s on a 2 GHz Zen 1 one).
-ref_wall = 10.0  # if the reference pack failed (reported above), as on a slow host
-if os.path.exists(os.path.join(ref_dir, "bed.h5")):
-    with h5py.File(os.path.join(ref_dir, "bed.h5"), "r") as f:
-        ref_wall = float(f["report"].attrs["wall_time"])
-wait_for_checkpoints(proc, run_ckpt, min_seconds=min(4.0, 0.4 * ref_wall))
+# check below allows 6 ms), and short enough that the pack is still running: the kill comes
+# once the pack's checkpoint has reached 0.3 s of the pour's 0.93 s of simulated time. A
+# wait in wall time did not do both on every host and load (the pack takes 3 s on a Zen 5
+# core, 10 s on a 2 GHz Zen 1 one, longer beside other tests).
+wait_for_simulated_time(proc, run_ckpt, 0.3)
 check(proc.poll() is None, "sinterbed run is still packing when SIGTERM is sent to it alone")
 proc.send_signal(signal.SIGTERM)  # to run's own pid, not its process group
 out, err = proc.communicate(timeout=120)
@@ -180,7 +191,7 @@ if r.returncode == 0 and os.path.exists(os.path.join(ref_dir, "bed.h5")):
     pack_seconds = json.load(open(os.path.join(run_dir, "timings.json")))["pack_seconds"]
     with h5py.File(os.path.join(run_dir, "bed", "bed.h5"), "r") as f:
         wall_bed = float(f["report"].attrs["wall_time"])
-    check(abs(pack_seconds - wall_bed) < 0.006 and pack_seconds > run_killed_wall > min(2.0, 0.2 * ref_wall),
+    check(abs(pack_seconds - wall_bed) < 0.006 and pack_seconds > run_killed_wall > 0.05 * wall_bed,
           f"run's pack time is the whole pack's, the killed part included: {pack_seconds:.2f} s "
           f"(bed {wall_bed:.2f} s, killed part {run_killed_wall:.2f} s)")
 
