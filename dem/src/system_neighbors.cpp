@@ -81,7 +81,10 @@ void DemSystem::rebuildNeighbors()
     const double extra = extra_;
 #pragma omp parallel for num_threads(nt) if (n >= parallelMin)
     for (int t = 0; t < nt; ++t) {
-        auto& out = found[t];
+        // The pairs go into a vector whose header lives on this thread's stack: the
+        // threads' entries of `found` share a cache line, and each push writes its end.
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
+        out.swap(found[t]);
         for (std::size_t i = rangeBegin[t]; i < rangeBegin[t + 1]; ++i) {
             const Vec3 xi = p.x[i];
             const double ri = p.radius[i] + extra;
@@ -91,6 +94,7 @@ void DemSystem::rebuildNeighbors()
                 if ((p.x[j] - xi).squaredNorm() < cut * cut) out.emplace_back(std::min(ii, j), std::max(ii, j));
             });
         }
+        found[t].swap(out);
     }
     assignReusing(nl.offset, n + 1, 0u);
     std::size_t ns = 0;
