@@ -61,9 +61,15 @@ void runAnalyse(const AnalyseOptions& o)
     const StoredBed stored = readBedFile(o.bed);
     const double D = o.potDiameterMm > 0.0 ? 1e-3 * o.potDiameterMm : recipePotDiameter(stored.recipeText, o.bed);
     const double R = 0.5 * D;
+    // Centres outside the pot are refused; the bed's reach from the axis is for the
+    // warning below about a pot far wider than the bed.
     std::size_t outside = 0;
-    for (const Vec3& x : stored.particles.x)
-        if (std::hypot(x.x(), x.y()) > R) ++outside;
+    double reach = 0.0;
+    for (std::size_t i = 0; i < stored.particles.size(); ++i) {
+        const double rho = std::hypot(stored.particles.x[i].x(), stored.particles.x[i].y());
+        outside += rho > R;
+        reach = std::max(reach, rho + stored.particles.radius[i]);
+    }
     if (outside > 0)
         throw std::runtime_error(fmt::format("{}: {} of {} particle centres lie outside a pot of diameter {:g} mm "
                                              "(--pot-diameter-mm must be the pot's inner diameter)",
@@ -71,10 +77,6 @@ void runAnalyse(const AnalyseOptions& o)
     const BedReport now = analyseBed(stored.particles, 0.0, 0.0, R, 0.0);
     const BedReport& old = stored.report;
     // A diameter far wider than the bed gives a porosity of mostly empty pot, without any error.
-    double reach = 0.0;
-    for (std::size_t i = 0; i < stored.particles.size(); ++i)
-        reach = std::max(reach, std::hypot(stored.particles.x[i].x(), stored.particles.x[i].y()) +
-                                    stored.particles.radius[i]);
     if (reach < R - now.sauterDiameter)
         fmt::print(stderr,
                    "warning: no particle comes within one d32 ({:.3g} mm) of the wall of a {:g} mm pot (the bed "

@@ -72,15 +72,15 @@ def same_bed(b0, b1):
     return all(b0[k].shape == b1[k].shape and np.array_equal(b0[k], b1[k]) for k in b0)
 
 
-def wait_for_checkpoints(proc, ckpt, min_seconds=0.0):
-    """Until proc has written its second periodic checkpoint (and min_seconds have passed), or ended."""
+def wait_for_checkpoints(proc, ckpt):
+    """Until proc has written its second periodic checkpoint, or ended."""
     t0, seen = time.time(), []
     while proc.poll() is None and time.time() - t0 < 300:
         if os.path.exists(ckpt):
             m = os.path.getmtime(ckpt)
             if not seen or seen[-1] != m:
                 seen.append(m)
-            if len(seen) >= 2 and time.time() - t0 > min_seconds:
+            if len(seen) >= 2:
                 return
         time.sleep(0.05)
 

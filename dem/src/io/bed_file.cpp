@@ -127,14 +127,21 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
     f.attr("/report", "threads", static_cast<std::uint64_t>(meta.threads));
 }
 
-StoredBed readBedFile(const std::string& path)
+namespace {
+void requireBedSchema(const H5File& f)
 {
-    H5File f = H5File::open(path);
     const std::string schema = f.hasAttr("/", "schema") ? f.attrString("/", "schema") : std::string("(none)");
     if (schema != "sinterbed-bed/1")
         throw DemError(fmt::format("{}: schema {} is not a bed file's (sinterbed-bed/1, written by sinterbed pack as "
                                    "OUT/bed.h5)",
-                                   path, schema));
+                                   f.path(), schema));
+}
+} // namespace
+
+StoredBed readBedFile(const std::string& path)
+{
+    H5File f = H5File::open(path);
+    requireBedSchema(f);
     StoredBed b;
     b.recipeText = f.hasAttr("/", "recipe") ? f.attrString("/", "recipe") : std::string();
     b.codeVersion = f.hasAttr("/", "code_version") ? f.attrString("/", "code_version") : std::string("unknown");
@@ -187,7 +194,7 @@ StoredBed readBedFile(const std::string& path)
 
 void updateBedReport(const std::string& path, const BedReport& rep)
 {
-    readBedFile(path); // refuses what is not a bed file before anything is written
+    requireBedSchema(H5File::open(path)); // refuses what is not a bed file before anything is written
     if (access(path.c_str(), W_OK) != 0)
         throw DemError(fmt::format("{} cannot be updated: {}", path, std::strerror(errno)));
     // A link is followed: its target is the bed that gets the new report.

@@ -45,25 +45,19 @@ H5File H5File::create(const std::string& path)
     return H5File(id, path);
 }
 
-H5File H5File::open(const std::string& path)
+H5File H5File::openExisting(const std::string& path, unsigned flags, const char* why)
 {
     silence();
     if (H5Fis_hdf5(path.c_str()) <= 0)
         throw DemError(fmt::format("{} is not a readable HDF5 file (missing, truncated or corrupted)", path));
-    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (id < 0) throw DemError(fmt::format("cannot open HDF5 file {} (truncated or corrupted)", path));
+    const hid_t id = H5Fopen(path.c_str(), flags, H5P_DEFAULT);
+    if (id < 0) throw DemError(fmt::format("cannot open HDF5 file {} {}", path, why));
     return H5File(id, path);
 }
 
-H5File H5File::openForUpdate(const std::string& path)
-{
-    silence();
-    if (H5Fis_hdf5(path.c_str()) <= 0)
-        throw DemError(fmt::format("{} is not a readable HDF5 file (missing, truncated or corrupted)", path));
-    const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    if (id < 0) throw DemError(fmt::format("cannot open HDF5 file {} for writing", path));
-    return H5File(id, path);
-}
+H5File H5File::open(const std::string& path) { return openExisting(path, H5F_ACC_RDONLY, "(truncated or corrupted)"); }
+
+H5File H5File::openForUpdate(const std::string& path) { return openExisting(path, H5F_ACC_RDWR, "for writing"); }
 
 H5File::~H5File()
 {

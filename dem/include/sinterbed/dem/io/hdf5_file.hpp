@@ -45,6 +45,7 @@ public:
 
 private:
     H5File(hid_t id, std::string path) : id_(id), path_(std::move(path)) {}
+    static H5File openExisting(const std::string& path, unsigned flags, const char* why);
     hid_t id_;
     std::string path_;
 };
