@@ -24,11 +24,18 @@ std::size_t ParticleStore::add(std::uint32_t pid, std::uint16_t mat, double r, d
 }
 
 namespace {
+// Orphaned work-sharing: inside a parallel region the team shares the copy
+// (the single's barrier orders each swap before the next array's reads);
+// called outside one, it runs on the calling thread alone.
 template <class T>
 void permuteOne(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp)
 {
+#pragma omp single
     detail::resizeReusing(tmp, order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) tmp[k] = a[order[k]];
+    const std::size_t n = order.size();
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) tmp[k] = a[order[k]];
+#pragma omp single
     a.swap(tmp);
 }
 } // namespace
@@ -39,13 +46,16 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order)
     permute(order, scratch);
 }
 
-void ParticleStore::permute(const std::vector<std::uint32_t>& order, PermuteScratch& s)
+void ParticleStore::permute(const std::vector<std::uint32_t>& order, PermuteScratch& s, int threads)
 {
-    permuteOne(id, order, s.u32);
-    permuteOne(material, order, s.u16);
-    for (auto* a : {&radius, &mass, &invMass, &invInertia, &liquid}) permuteOne(*a, order, s.f64);
-    for (auto* a : {&x, &v, &w, &f, &t, &xAtBuild}) permuteOne(*a, order, s.vec);
-    if (!fExt.empty()) permuteOne(fExt, order, s.vec);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+        permuteOne(id, order, s.u32);
+        permuteOne(material, order, s.u16);
+        for (auto* a : {&radius, &mass, &invMass, &invInertia, &liquid}) permuteOne(*a, order, s.f64);
+        for (auto* a : {&x, &v, &w, &f, &t, &xAtBuild}) permuteOne(*a, order, s.vec);
+        if (!fExt.empty()) permuteOne(fExt, order, s.vec);
+    }
 }
 
 void ParticleStore::reserve(std::size_t n)

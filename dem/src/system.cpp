@@ -87,18 +87,23 @@ void DemSystem::kickDrift()
     const std::size_t n = p.size();
     const double h = 0.5 * dt, dtl = dt;
     double md2 = 0.0;
+    double lx = 0.0, ly = 0.0, lz = 0.0, hx = 0.0, hy = 0.0, hz = 0.0;
     const int team = n >= parallelMin ? omp_get_max_threads() : 1;
-#pragma omp parallel num_threads(team) reduction(max : md2) if (team > 1)
+#pragma omp parallel num_threads(team) reduction(max : md2, hx, hy, hz) reduction(min : lx, ly, lz) if (team > 1)
     {
         const auto [i0, i1] = ownedParticles(omp_get_thread_num(), omp_get_num_threads());
         for (std::size_t i = i0; i < i1; ++i) {
             p.v[i] += (h * p.invMass[i]) * p.f[i];
             p.w[i] += (h * p.invInertia[i]) * p.t[i];
             p.x[i] += dtl * p.v[i];
-            md2 = std::max(md2, (p.x[i] - p.xAtBuild[i]).squaredNorm());
+            const Vec3 d = p.x[i] - p.xAtBuild[i];
+            md2 = std::max(md2, d.squaredNorm());
+            lx = std::min(lx, d.x()), ly = std::min(ly, d.y()), lz = std::min(lz, d.z());
+            hx = std::max(hx, d.x()), hy = std::max(hy, d.y()), hz = std::max(hz, d.z());
         }
     }
     maxDisp2_ = md2;
+    dispSpread2_ = (hx - lx) * (hx - lx) + (hy - ly) * (hy - ly) + (hz - lz) * (hz - lz);
 }
 
 void DemSystem::kick()
@@ -124,7 +129,7 @@ void DemSystem::step()
     const auto t0 = clock::now();
     kickDrift();
     const auto t1 = clock::now();
-    if (needRebuild_ || maxDisp2_ > 0.25 * skin * skin) rebuildNeighbors();
+    if (needRebuild_ || dispSpread2_ > skin * skin || maxDisp2_ > skin * skin) rebuildNeighbors();
     const auto t2 = clock::now();
     computeForces();
     const auto t3 = clock::now();

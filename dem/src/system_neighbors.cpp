@@ -12,6 +12,9 @@
 #include <cmath>
 
 namespace sinterbed::dem {
+namespace {
+constexpr std::size_t kSearchChunk = 512; ///< rows per unit of the candidate search's schedule
+}
 using detail::assignReusing;
 using detail::kNoInteraction;
 using detail::resizeReusing;
@@ -23,7 +26,9 @@ void DemSystem::permuteWallContacts(const std::vector<std::uint32_t>& order)
     std::vector<std::uint8_t>& wa = wallActiveScratch_;
     resizeReusing(wh, order.size() * blk);
     resizeReusing(wa, order.size() * nw);
-    for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t n = order.size();
+#pragma omp parallel for schedule(static) if (n >= parallelMin)
+    for (std::size_t k = 0; k < n; ++k) {
         std::copy_n(&wallHistory[order[k] * blk], blk, &wh[k * blk]);
         std::copy_n(&wallActive[order[k] * nw], nw, &wa[k * nw]);
     }
@@ -55,12 +60,17 @@ void DemSystem::rebuildNeighbors()
     wallHistory.resize(n * nw * stride_, 0.0);
     wallActive.resize(n * nw, 0);
 
-    grid_.build(p, domainLo, domainHi, extra_);
+    const int team = n >= parallelMin ? omp_get_max_threads() : 1;
+    grid_.build(p, domainLo, domainHi, extra_, team);
     std::vector<std::uint32_t>& order = order_; // new k <- old order[k]
     grid_.spatialOrder(order);
-    p.permute(order, permuteScratch_);
-    permuteWallContacts(order);
-    grid_.build(p, domainLo, domainHi, extra_); // bins in the new order
+    bool identity = true;
+    for (std::size_t k = 0; k < n && identity; ++k) identity = order[k] == k;
+    if (!identity) { // (no particle changed coarse cell: already sorted and binned)
+        p.permute(order, permuteScratch_, team);
+        permuteWallContacts(order);
+        grid_.build(p, domainLo, domainHi, extra_, team); // bins in the new order
+    }
 
     NeighborList old = std::move(nl);
     const std::size_t oldRows = listRows_;
@@ -68,24 +78,24 @@ void DemSystem::rebuildNeighbors()
     nl.stride = stride_;
     nl.blockStart = grid_.layerStarts(&blockLayerNew_);
 
-    // Candidate search in contiguous index ranges per thread; each pair is
-    // stored in the row of its lower index. Rows are filled in the order the
-    // pairs were generated (by generating particle), which does not depend on
-    // the number of ranges, hence not on the thread count.
-    const int nt = omp_get_max_threads();
+    // Candidate search in chunks of rows, handed out to the threads as they
+    // come free (the dense bed's rows cost more than those of the particles
+    // still falling); each pair is stored in the row of its lower index. Rows
+    // are filled in chunk order, i.e. in the order the pairs were generated (by
+    // generating particle), which does not depend on the thread count.
+    const std::size_t nChunks = (n + kSearchChunk - 1) / kSearchChunk;
     std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>>& found = found_;
-    found.resize(nt);
-    for (auto& f : found) f.clear();
-    std::vector<std::size_t> rangeBegin(nt + 1);
-    for (int t = 0; t <= nt; ++t) rangeBegin[t] = n * t / nt;
+    found.resize(nChunks);
     const double extra = extra_;
-#pragma omp parallel for num_threads(nt) if (n >= parallelMin)
-    for (int t = 0; t < nt; ++t) {
+#pragma omp parallel for schedule(dynamic, 1) if (n >= parallelMin)
+    for (std::size_t c = 0; c < nChunks; ++c) {
         // The pairs go into a vector whose header lives on this thread's stack: the
-        // threads' entries of `found` share a cache line, and each push writes its end.
+        // chunks' entries of `found` share cache lines, and each push writes its end.
         std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
-        out.swap(found[t]);
-        for (std::size_t i = rangeBegin[t]; i < rangeBegin[t + 1]; ++i) {
+        out.swap(found[c]);
+        out.clear();
+        const std::size_t e = std::min(n, (c + 1) * kSearchChunk);
+        for (std::size_t i = c * kSearchChunk; i < e; ++i) {
             const Vec3 xi = p.x[i];
             const double ri = p.radius[i] + extra;
             const std::uint32_t ii = static_cast<std::uint32_t>(i);
@@ -94,7 +104,7 @@ void DemSystem::rebuildNeighbors()
                 if ((p.x[j] - xi).squaredNorm() < cut * cut) out.emplace_back(std::min(ii, j), std::max(ii, j));
             });
         }
-        found[t].swap(out);
+        found[c].swap(out);
     }
     assignReusing(nl.offset, n + 1, 0u);
     std::size_t ns = 0;
@@ -146,21 +156,24 @@ void DemSystem::rebuildNeighbors()
         }
     }
     if (missing) throw DemError("a particle-particle interaction is missing for a pair of materials present");
-    for (std::size_t i = 0; i < n; ++i) p.xAtBuild[i] = p.x[i];
-    // Walls a particle can reach before the next rebuild (it moves < skin/2).
-    assignReusing(wallNear_, n * nw, std::uint8_t{0});
+    // Walls a particle can reach before the next rebuild (it moves < skin).
+    resizeReusing(wallNear_, n * nw);
     const double wallReach = interactions.maxReach() + skin;
-    for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel for schedule(static) if (n >= parallelMin)
+    for (std::size_t i = 0; i < n; ++i) {
+        p.xAtBuild[i] = p.x[i];
         for (std::size_t w = 0; w < nw; ++w) {
             Vec3 dir;
             wallNear_[i * nw + w] = walls[w]->distance(p.x[i], dir) - p.radius[i] < wallReach;
         }
+    }
     spareList_ = std::move(old);
     if (stepCount - lastRebuildStep_ >= kKeepWorkspaceSteps) releaseRebuildWorkspace();
     lastRebuildStep_ = stepCount;
     listRows_ = n;
     needRebuild_ = false;
     maxDisp2_ = 0;
+    dispSpread2_ = 0;
     ++rebuilds;
 }
 

@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
+#include <numeric>
 #include <random>
 #include <set>
 #include <utility>
@@ -97,4 +99,98 @@ TEST(NeighborSearch, CandidateWorkPerParticleDoesNotGrowWithN)
     std::printf("candidates per particle: %.1f (N = 16000), %.1f (N = 128000)\n", small, large);
     EXPECT_LT(large / small, 1.3) << small << " vs " << large << " candidates per particle";
     EXPECT_LT(large, 0.001 * 128000); // nowhere near all pairs
+}
+
+TEST(NeighborSearch, ListHoldsEveryContactBetweenRebuilds)
+{
+    // The list is rebuilt only when two particles may have closed the skin
+    // between them (the box around all displacements since the build has a
+    // diagonal beyond the skin) or one may have reached a wall (it moved a
+    // whole skin). Two streams crossing at 2 m/s (the relative motion is the
+    // worst case: the box spans both) plus beads at rest, in a box of walls:
+    // after every step, every touching pair must be in the list and every
+    // particle touching a wall flagged near it, by brute force.
+    sinterbed::dem::testing::PairSetup setup;
+    setup.mu = 0.0;
+    auto sys = sinterbed::dem::testing::makeSystem(setup);
+    const double L = 0.03, d = 2e-3;
+    sys->skin = 0.25 * d;
+    sys->dt = 2e-6;
+    sys->domainLo = Vec3::Constant(-0.005);
+    sys->domainHi = Vec3::Constant(L + 0.005);
+    for (int k = 0; k < 3; ++k) {
+        sys->walls.push_back(std::make_unique<PlaneWall>(0, Vec3::Zero(), Vec3::Unit(k)));
+        sys->walls.push_back(std::make_unique<PlaneWall>(0, Vec3::Constant(L), -Vec3::Unit(k)));
+    }
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    // 600 of the 12^3 sites of a 2.5 mm lattice, jittered, radii 0.6-1 mm: no overlaps at the start.
+    std::vector<int> sites(12 * 12 * 12);
+    std::iota(sites.begin(), sites.end(), 0);
+    std::shuffle(sites.begin(), sites.end(), rng);
+    for (int k = 0; k < 600; ++k) {
+        const double r = 0.5 * d * (0.6 + 0.4 * u(rng));
+        const int c = sites[k];
+        const Vec3 x = (Vec3(c % 12, (c / 12) % 12, c / 144) + Vec3::Constant(0.5)) * 2.5e-3 +
+                       Vec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * 0.4e-3;
+        const double vx = k % 3 == 0 ? 1.0 : (k % 3 == 1 ? -1.0 : 0.0);
+        sys->addParticle(0, r, x, Vec3(vx, 0.1 * (u(rng) - 0.5), 0.1 * (u(rng) - 0.5)));
+    }
+    std::size_t contactsSeen = 0, wallContactsSeen = 0;
+    const int steps = 3000;
+    for (int s = 0; s < steps; ++s) {
+        sys->step();
+        const auto listed = listPairs(*sys);
+        const auto& p = sys->p;
+        std::size_t missing = 0, missingWalls = 0;
+        for (std::uint32_t i = 0; i < p.size(); ++i) {
+            for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+                const double rs = p.radius[i] + p.radius[j];
+                if ((p.x[j] - p.x[i]).squaredNorm() < rs * rs) {
+                    ++contactsSeen;
+                    missing += listed.count({i, j}) == 0;
+                }
+            }
+            for (std::size_t w = 0; w < sys->walls.size(); ++w) {
+                Vec3 n;
+                if (sys->walls[w]->distance(p.x[i], n) < p.radius[i]) {
+                    ++wallContactsSeen;
+                    missingWalls += !sys->nearWall(i, w);
+                }
+            }
+        }
+        ASSERT_EQ(missing, 0u) << "step " << s << ": touching pairs not in the list";
+        ASSERT_EQ(missingWalls, 0u) << "step " << s << ": wall contacts of particles not flagged near the wall";
+    }
+    std::printf("%llu rebuilds in %d steps; %zu pair and %zu wall contact-steps checked\n",
+                static_cast<unsigned long long>(sys->rebuilds), steps, contactsSeen, wallContactsSeen);
+    EXPECT_GT(contactsSeen, 1000u); // the streams really collide,
+    EXPECT_GT(wallContactsSeen, 100u); // and reach the walls,
+    EXPECT_GT(sys->rebuilds, 10u);     // the lists really expire,
+    EXPECT_LT(sys->rebuilds, steps / 5u); // and live several steps each
+}
+
+TEST(NeighborSearch, RigidlyMovingCloudRebuildsOncePerSkinTravelled)
+{
+    // Particles that all move alike never approach each other, so only the
+    // walls' margin (a full skin) expires the list: a cloud translating at v
+    // rebuilds every skin / (v dt) steps, not every half skin as a rule based
+    // on the largest single displacement would.
+    sinterbed::dem::testing::PairSetup setup;
+    auto sys = sinterbed::dem::testing::makeSystem(setup);
+    const double d = 1e-3, v = 1.0;
+    sys->skin = 0.25 * d;
+    sys->dt = 1e-6;
+    sys->domainLo = Vec3::Constant(-0.05);
+    sys->domainHi = Vec3::Constant(0.05);
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j)
+            for (int k = 0; k < 5; ++k) sys->addParticle(0, 0.5 * d, Vec3(i, j, k) * (1.1 * d), Vec3(v, 0.0, 0.0));
+    const int steps = 5000;
+    sys->step(); // the first list build
+    const auto first = sys->rebuilds;
+    for (int s = 1; s < steps; ++s) sys->step();
+    const double perSkin = sys->skin / (v * sys->dt); // 250 steps
+    const double expected = (steps - 1) / perSkin;   // 19.996
+    EXPECT_NEAR(static_cast<double>(sys->rebuilds - first), expected, 1.0);
 }

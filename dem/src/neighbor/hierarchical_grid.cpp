@@ -17,10 +17,11 @@ void HierarchicalGrid::Level::coords(const Vec3& x, long& ix, long& iy, long& iz
     iz = std::clamp(static_cast<long>(std::floor((x.z() - origin.z()) / h)), 0L, nz - 1);
 }
 
-void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double extra)
+void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double extra, int threads)
 {
     const std::size_t n = p.size();
     detail::assignReusing(levelOf_, n, std::uint8_t{0});
+    coarseSorted_ = false;
     if (n == 0) {
         levels_.clear();
         return;
@@ -55,21 +56,18 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
     // Bin: counting sort by cell for dense levels, sort by key for hashed ones.
     std::vector<std::uint64_t>& key = key_;
     detail::resizeReusing(key, n);
+    detail::resizeReusing(coarseKey_, n);
+    const Level& C = levels_.back();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
     for (std::size_t i = 0; i < n; ++i) {
         const Level& L = levels_[levelOf_[i]];
         long ix, iy, iz;
         L.coords(p.x[i], ix, iy, iz);
         key[i] = L.key(ix, iy, iz);
+        if (&L != &C) C.coords(p.x[i], ix, iy, iz);
+        coarseKey_[i] = C.key(ix, iy, iz);
     }
-    detail::resizeReusing(coarseKey_, n);
-    {
-        const Level& C = levels_.back();
-        for (std::size_t i = 0; i < n; ++i) {
-            long ix, iy, iz;
-            C.coords(p.x[i], ix, iy, iz);
-            coarseKey_[i] = C.key(ix, iy, iz);
-        }
-    }
+    coarseSorted_ = std::is_sorted(coarseKey_.begin(), coarseKey_.end());
     for (int l = 0; l < nl; ++l) {
         Level& L = levels_[l];
         L.members.clear();

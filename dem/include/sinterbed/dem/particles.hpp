@@ -46,8 +46,8 @@ struct ParticleStore {
                    vec.capacity() * sizeof(Vec3);
         }
     };
-    void permute(const std::vector<std::uint32_t>& order, PermuteScratch& scratch);
-
+    /// threads > 1: the copies are shared by that many OpenMP threads.
+    void permute(const std::vector<std::uint32_t>& order, PermuteScratch& scratch, int threads = 1);
     void reserve(std::size_t n);
 };
 

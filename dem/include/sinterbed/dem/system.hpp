@@ -107,6 +107,8 @@ public:
     double lastMaxOverlapRatio() const { return lastMaxOverlapRatio_; }
     std::size_t memoryBytes() const;
     int historyStride() const { return stride_; }
+    /// Whether the last list build flagged particle i as able to reach wall w before the next one.
+    bool nearWall(std::size_t i, std::size_t w) const { return wallNear_[i * walls.size() + w] != 0; }
     /// Throws BlowUpError naming the likely cause; run by step() every checkInterval steps.
     void checkBlowUp() const;
 
@@ -180,7 +182,8 @@ private:
     bool prepared_ = false;
     bool needRebuild_ = true;
     bool forcesValid_ = false;
-    double maxDisp2_ = 0;
+    double maxDisp2_ = 0;   ///< largest |x - xAtBuild|^2
+    double dispSpread2_ = 0; ///< squared diagonal of the box around all x - xAtBuild
     double lastMaxOverlapRatio_ = 0;
     std::size_t listRows_ = 0;
 

@@ -18,7 +18,8 @@ public:
     /// Bin all particles; `extra` is added to the sum of radii (skin + reach).
     /// The grid keeps its arrays from one build to the next (a rebuild every few
     /// steps would otherwise fault fresh pages in each time).
-    void build(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double extra);
+    /// threads > 1: the per-particle cell keys are computed by that many OpenMP threads.
+    void build(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double extra, int threads = 1);
 
     /// Particle order by cell of the coarsest level, z slowest (stable): nearby
     /// particles get nearby indices, and each z layer of coarse cells is one
@@ -55,6 +56,9 @@ private:
     std::vector<std::uint64_t> coarseKey_;
     std::vector<std::uint64_t> key_;   // build's cell key of each particle in its level
     std::vector<std::uint32_t> count_; // counting-sort scratch (build and spatialOrder)
+    // Built on particles in spatialOrder(): in the coarsest level a cell with a
+    // lower key holds only lower indices, so a same-level search skips them.
+    bool coarseSorted_ = false;
 };
 
 template <class F>
@@ -67,9 +71,12 @@ void HierarchicalGrid::forEachCandidate(std::uint32_t i, const Vec3& xi, F&& f) 
         long ix, iy, iz;
         L.coords(xi, ix, iy, iz);
         const bool same = (l == li);
-        for (long z = std::max(0L, iz - 1); z <= std::min(L.nz - 1, iz + 1); ++z)
-            for (long y = std::max(0L, iy - 1); y <= std::min(L.ny - 1, iy + 1); ++y) {
-                const long x0 = std::max(0L, ix - 1), x1 = std::min(L.nx - 1, ix + 1);
+        // Half shell: the cells before i's own (in key order) hold only j < i.
+        const bool half = same && coarseSorted_ && l + 1 == static_cast<int>(levels_.size());
+        for (long z = std::max(0L, half ? iz : iz - 1); z <= std::min(L.nz - 1, iz + 1); ++z)
+            for (long y = std::max(0L, half && z == iz ? iy : iy - 1); y <= std::min(L.ny - 1, iy + 1); ++y) {
+                const long x0 = half && z == iz && y == iy ? ix : std::max(0L, ix - 1);
+                const long x1 = std::min(L.nx - 1, ix + 1);
                 if (L.dense) {
                     // the three cells along x are contiguous in memory
                     const std::uint32_t b = L.cellStart[L.key(x0, y, z)], e = L.cellStart[L.key(x1, y, z) + 1];
