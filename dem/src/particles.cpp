@@ -26,12 +26,14 @@ std::size_t ParticleStore::add(std::uint32_t pid, std::uint16_t mat, double r, d
 namespace {
 // Orphaned work-sharing: inside a parallel region the team shares the copy
 // (the single's barrier orders each swap before the next array's reads);
-// called outside one, it runs on the calling thread alone.
+// called outside one, it runs on the calling thread alone. tmp is sized
+// beforehand (nothing may throw inside a parallel region), and after each swap
+// it holds an array of the old size, at least the new one.
 template <class T>
 void permuteOne(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp)
 {
 #pragma omp single
-    detail::resizeReusing(tmp, order.size());
+    tmp.resize(order.size());
     const std::size_t n = order.size();
 #pragma omp for schedule(static)
     for (std::size_t k = 0; k < n; ++k) tmp[k] = a[order[k]];
@@ -48,6 +50,10 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order)
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& order, PermuteScratch& s, int threads)
 {
+    detail::resizeReusing(s.u32, order.size());
+    detail::resizeReusing(s.u16, order.size());
+    detail::resizeReusing(s.f64, order.size());
+    detail::resizeReusing(s.vec, order.size());
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         permuteOne(id, order, s.u32);

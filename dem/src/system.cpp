@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace sinterbed::dem {
 using detail::kNoInteraction;
@@ -87,7 +88,8 @@ void DemSystem::kickDrift()
     const std::size_t n = p.size();
     const double h = 0.5 * dt, dtl = dt;
     double md2 = 0.0;
-    double lx = 0.0, ly = 0.0, lz = 0.0, hx = 0.0, hy = 0.0, hz = 0.0;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    double lx = inf, ly = inf, lz = inf, hx = -inf, hy = -inf, hz = -inf;
     const int team = n >= parallelMin ? omp_get_max_threads() : 1;
 #pragma omp parallel num_threads(team) reduction(max : md2, hx, hy, hz) reduction(min : lx, ly, lz) if (team > 1)
     {
@@ -103,7 +105,7 @@ void DemSystem::kickDrift()
         }
     }
     maxDisp2_ = md2;
-    dispSpread2_ = (hx - lx) * (hx - lx) + (hy - ly) * (hy - ly) + (hz - lz) * (hz - lz);
+    dispSpread2_ = n == 0 ? 0.0 : (hx - lx) * (hx - lx) + (hy - ly) * (hy - ly) + (hz - lz) * (hz - lz);
 }
 
 void DemSystem::kick()

@@ -22,6 +22,7 @@ using detail::resizeReusing;
 void DemSystem::permuteWallContacts(const std::vector<std::uint32_t>& order)
 {
     const std::size_t nw = walls.size(), blk = nw * static_cast<std::size_t>(stride_);
+    if (nw == 0) return;
     std::vector<double>& wh = wallHistoryScratch_;
     std::vector<std::uint8_t>& wa = wallActiveScratch_;
     resizeReusing(wh, order.size() * blk);

@@ -208,3 +208,29 @@ TEST(Embedding, APourWithEmbeddingRestartsOnTheSameTrajectoryAndDoesNotDependOnT
     EXPECT_EQ(one.sys.embeddedCount, two.sys.embeddedCount);
     EXPECT_EQ(soft_state(one.sys), soft_state(two.sys));
 }
+
+TEST(Embedding, ACheckpointWrittenRightAfterAnEmbeddingRestartsOnTheSameTrajectory)
+{
+    // A step that embeds fines leaves the list to be rebuilt at the next step; a
+    // checkpoint taken between the two must carry that, or the restart skips the
+    // rebuild (another trajectory) and finds the wall flags of the old particle count.
+    const std::uint64_t total = 4000;
+    SoftPour a;
+    a.pour->run(nullptr, {}, 0.5, total);
+    SoftPour b;
+    std::uint64_t before = 0;
+    while (b.sys.stepCount < total && b.sys.embeddedCount == before) {
+        before = b.sys.embeddedCount;
+        b.pour->run(nullptr, {}, 0.5, b.sys.stepCount + 1);
+    }
+    ASSERT_LT(b.sys.stepCount, total) << "the case must embed a fine before the end";
+    ASSERT_GT(b.sys.embeddedCount, 0u);
+    const std::string path = (std::filesystem::temp_directory_path() / "sinterbed_dem_embedding_pending.h5").string();
+    writeCheckpoint(path, b.sys, b.pour->state(), RunMetadata{b.recipe.text});
+    SoftPour c;
+    readCheckpoint(path, c.sys, c.pour->state(), c.recipe.text);
+    c.pour->run(nullptr, {}, 0.5, total);
+    EXPECT_EQ(c.sys.rebuilds, a.sys.rebuilds);
+    EXPECT_EQ(soft_state(c.sys), soft_state(a.sys)); // bit-identical
+    std::filesystem::remove(path);
+}

@@ -6,6 +6,7 @@
 #include "sinterbed/dem/neighbor/hierarchical_grid.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <algorithm>
@@ -51,6 +52,31 @@ std::set<std::pair<std::uint32_t, std::uint32_t>> listPairs(const DemSystem& sys
     return s;
 }
 
+// Rebuilds the list and compares it with a brute-force scan of all pairs within
+// radii + skin; `count(i, j)` tallies the pairs of a kind the caller wants present.
+struct BruteForceComparison {
+    std::size_t listed = 0, expected = 0, missing = 0, counted = 0;
+};
+template <class Count>
+BruteForceComparison compareWithBruteForce(DemSystem& sys, Count count)
+{
+    sys.rebuildNeighbors(); // also re-sorts the particles: compare on the sorted state
+    const auto found = listPairs(sys);
+    BruteForceComparison c;
+    c.listed = found.size();
+    const auto& p = sys.p;
+    for (std::uint32_t i = 0; i < p.size(); ++i)
+        for (std::uint32_t j = i + 1; j < p.size(); ++j) {
+            const double cut = p.radius[i] + p.radius[j] + sys.skin;
+            if ((p.x[j] - p.x[i]).squaredNorm() < cut * cut) {
+                ++c.expected;
+                c.missing += found.count({i, j}) == 0;
+                c.counted += count(p.radius[i], p.radius[j]);
+            }
+        }
+    return c;
+}
+
 } // namespace
 
 TEST(NeighborSearch, FortyToOneSizeRatioListEqualsBruteForce)
@@ -59,24 +85,12 @@ TEST(NeighborSearch, FortyToOneSizeRatioListEqualsBruteForce)
     auto sys = sinterbed::dem::testing::makeSystem(setup);
     sys->skin = 0.25 * kDmin;
     fill(*sys, 4000, 7);
-    sys->rebuildNeighbors(); // also re-sorts the particles: compare on the sorted state
-    const auto found = listPairs(*sys);
-    std::size_t expected = 0, missing = 0, disparate = 0;
-    const auto& p = sys->p;
-    for (std::uint32_t i = 0; i < p.size(); ++i)
-        for (std::uint32_t j = i + 1; j < p.size(); ++j) {
-            const double cut = p.radius[i] + p.radius[j] + sys->skin;
-            if ((p.x[j] - p.x[i]).squaredNorm() < cut * cut) {
-                ++expected;
-                missing += found.count({i, j}) == 0;
-                disparate += std::max(p.radius[i], p.radius[j]) > 10 * std::min(p.radius[i], p.radius[j]);
-            }
-        }
-    ASSERT_GT(expected, 2000u); // the set really has neighbours,
-    ASSERT_GT(disparate, 200u); // many of them more than 10:1 in size
-    std::printf("%zu pairs within the cut-off, %zu of them more than 10:1 in size\n", expected, disparate);
-    EXPECT_EQ(missing, 0u);
-    EXPECT_EQ(found.size(), expected); // and nothing beyond the cut-off
+    const auto c = compareWithBruteForce(*sys, [](double a, double b) { return std::max(a, b) > 10 * std::min(a, b); });
+    ASSERT_GT(c.expected, 2000u); // the set really has neighbours,
+    ASSERT_GT(c.counted, 200u);   // many of them more than 10:1 in size
+    std::printf("%zu pairs within the cut-off, %zu of them more than 10:1 in size\n", c.expected, c.counted);
+    EXPECT_EQ(c.missing, 0u);
+    EXPECT_EQ(c.listed, c.expected); // and nothing beyond the cut-off
 }
 
 TEST(NeighborSearch, CandidateWorkPerParticleDoesNotGrowWithN)
@@ -101,21 +115,25 @@ TEST(NeighborSearch, CandidateWorkPerParticleDoesNotGrowWithN)
     EXPECT_LT(large, 0.001 * 128000); // nowhere near all pairs
 }
 
-TEST(NeighborSearch, ListHoldsEveryContactBetweenRebuilds)
+namespace {
+
+struct StreamsResult {
+    std::uint64_t rebuilds = 0;
+    std::size_t contactsSeen = 0, wallContactsSeen = 0;
+};
+
+// Two streams crossing at 2 m/s (the relative motion is the worst case: the
+// displacement box spans both) plus beads at rest, in a box of walls, on two
+// threads with the threaded rebuild: after every step, every pair within the
+// interaction's reach must be in the list and every particle touching a wall
+// flagged near it, by brute force.
+StreamsResult crossingStreams(const sinterbed::dem::testing::PairSetup& setup, double reach)
 {
-    // The list is rebuilt only when two particles may have closed the skin
-    // between them (the box around all displacements since the build has a
-    // diagonal beyond the skin) or one may have reached a wall (it moved a
-    // whole skin). Two streams crossing at 2 m/s (the relative motion is the
-    // worst case: the box spans both) plus beads at rest, in a box of walls:
-    // after every step, every touching pair must be in the list and every
-    // particle touching a wall flagged near it, by brute force.
-    sinterbed::dem::testing::PairSetup setup;
-    setup.mu = 0.0;
     auto sys = sinterbed::dem::testing::makeSystem(setup);
     const double L = 0.03, d = 2e-3;
     sys->skin = 0.25 * d;
     sys->dt = 2e-6;
+    sys->parallelMin = 0;
     sys->domainLo = Vec3::Constant(-0.005);
     sys->domainHi = Vec3::Constant(L + 0.005);
     for (int k = 0; k < 3; ++k) {
@@ -136,46 +154,94 @@ TEST(NeighborSearch, ListHoldsEveryContactBetweenRebuilds)
         const double vx = k % 3 == 0 ? 1.0 : (k % 3 == 1 ? -1.0 : 0.0);
         sys->addParticle(0, r, x, Vec3(vx, 0.1 * (u(rng) - 0.5), 0.1 * (u(rng) - 0.5)));
     }
-    std::size_t contactsSeen = 0, wallContactsSeen = 0;
-    const int steps = 3000;
-    for (int s = 0; s < steps; ++s) {
+    StreamsResult res;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(2);
+    for (int s = 0; s < 3000; ++s) {
         sys->step();
         const auto listed = listPairs(*sys);
         const auto& p = sys->p;
         std::size_t missing = 0, missingWalls = 0;
         for (std::uint32_t i = 0; i < p.size(); ++i) {
             for (std::uint32_t j = i + 1; j < p.size(); ++j) {
-                const double rs = p.radius[i] + p.radius[j];
+                const double rs = p.radius[i] + p.radius[j] + reach;
                 if ((p.x[j] - p.x[i]).squaredNorm() < rs * rs) {
-                    ++contactsSeen;
+                    ++res.contactsSeen;
                     missing += listed.count({i, j}) == 0;
                 }
             }
             for (std::size_t w = 0; w < sys->walls.size(); ++w) {
                 Vec3 n;
-                if (sys->walls[w]->distance(p.x[i], n) < p.radius[i]) {
-                    ++wallContactsSeen;
+                if (sys->walls[w]->distance(p.x[i], n) < p.radius[i] + reach) {
+                    ++res.wallContactsSeen;
                     missingWalls += !sys->nearWall(i, w);
                 }
             }
         }
-        ASSERT_EQ(missing, 0u) << "step " << s << ": touching pairs not in the list";
-        ASSERT_EQ(missingWalls, 0u) << "step " << s << ": wall contacts of particles not flagged near the wall";
+        if (missing + missingWalls > 0) {
+            ADD_FAILURE() << "step " << s << ": " << missing << " pairs within reach not in the list, " << missingWalls
+                          << " wall contacts of particles not flagged near the wall";
+            break;
+        }
     }
-    std::printf("%llu rebuilds in %d steps; %zu pair and %zu wall contact-steps checked\n",
-                static_cast<unsigned long long>(sys->rebuilds), steps, contactsSeen, wallContactsSeen);
-    EXPECT_GT(contactsSeen, 1000u); // the streams really collide,
-    EXPECT_GT(wallContactsSeen, 100u); // and reach the walls,
-    EXPECT_GT(sys->rebuilds, 10u);     // the lists really expire,
-    EXPECT_LT(sys->rebuilds, steps / 5u); // and live several steps each
+    omp_set_num_threads(saved);
+    res.rebuilds = sys->rebuilds;
+    return res;
+}
+
+} // namespace
+
+TEST(NeighborSearch, ListHoldsEveryContactBetweenRebuilds)
+{
+    // The list is rebuilt only when two particles may have closed the skin
+    // between them (the box around all displacements since the build has a
+    // diagonal beyond the skin) or one may have reached a wall (it moved a
+    // whole skin). Checked with a law without reach and with one that attracts
+    // up to 0.2 mm beyond contact (the list's cut-off is radii + reach + skin).
+    sinterbed::dem::testing::PairSetup plain;
+    plain.mu = 0.0;
+    sinterbed::dem::testing::PairSetup cohesive = plain;
+    cohesive.adhesion = "linear-cohesion";
+    cohesive.adhesionParams.set("pull_off_force", 1e-4);
+    cohesive.adhesionParams.set("pull_off_distance", 0.2e-3);
+    for (const auto& [setup, reach] : {std::pair{plain, 0.0}, std::pair{cohesive, 0.2e-3}}) {
+        const StreamsResult r = crossingStreams(setup, reach);
+        std::printf("reach %.1f mm: %llu rebuilds in 3000 steps; %zu pair and %zu wall contact-steps checked\n",
+                    reach * 1e3, static_cast<unsigned long long>(r.rebuilds), r.contactsSeen, r.wallContactsSeen);
+        EXPECT_GT(r.contactsSeen, 1000u);   // the streams really collide,
+        EXPECT_GT(r.wallContactsSeen, 100u); // and reach the walls,
+        EXPECT_GT(r.rebuilds, 10u);          // the lists really expire,
+        EXPECT_LT(r.rebuilds, 600u);         // and live several steps each
+    }
+}
+
+TEST(NeighborSearch, HashedCoarseLevelListEqualsBruteForce)
+{
+    // A few hundred coarse particles in a cluster inside a large domain: the
+    // coarsest level's dense cell array would be mostly empty, so it is hashed,
+    // and its same-level search skips the cells before a particle's own (the
+    // half shell) in the hashed branch too. Fines among them fill the finer levels.
+    sinterbed::dem::testing::PairSetup setup;
+    auto sys = sinterbed::dem::testing::makeSystem(setup);
+    sys->skin = 0.25e-3;
+    sys->domainLo = Vec3::Constant(-0.5);
+    sys->domainHi = Vec3::Constant(0.5);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int k = 0; k < 400; ++k) sys->addParticle(0, 5e-3, Vec3(u(rng), u(rng), u(rng)) * 0.1);
+    for (int k = 0; k < 3000; ++k) sys->addParticle(0, 0.25e-3, Vec3(u(rng), u(rng), u(rng)) * 0.1);
+    const auto c = compareWithBruteForce(*sys, [](double a, double b) { return a > 1e-3 && b > 1e-3; });
+    ASSERT_GT(c.counted, 200u); // coarse-coarse pairs: the half-shell search's own
+    EXPECT_EQ(c.missing, 0u);
+    EXPECT_EQ(c.listed, c.expected);
 }
 
 TEST(NeighborSearch, RigidlyMovingCloudRebuildsOncePerSkinTravelled)
 {
     // Particles that all move alike never approach each other, so only the
-    // walls' margin (a full skin) expires the list: a cloud translating at v
-    // rebuilds every skin / (v dt) steps, not every half skin as a rule based
-    // on the largest single displacement would.
+    // rule kept for the walls' sake (one particle moved a whole skin) expires
+    // the list: a cloud translating at v rebuilds every skin / (v dt) steps, not
+    // every half skin as a rule based on the largest displacement alone would.
     sinterbed::dem::testing::PairSetup setup;
     auto sys = sinterbed::dem::testing::makeSystem(setup);
     const double d = 1e-3, v = 1.0;
@@ -190,7 +256,9 @@ TEST(NeighborSearch, RigidlyMovingCloudRebuildsOncePerSkinTravelled)
     sys->step(); // the first list build
     const auto first = sys->rebuilds;
     for (int s = 1; s < steps; ++s) sys->step();
-    const double perSkin = sys->skin / (v * sys->dt); // 250 steps
-    const double expected = (steps - 1) / perSkin;   // 19.996
-    EXPECT_NEAR(static_cast<double>(sys->rebuilds - first), expected, 1.0);
+    // every 250 steps (the drift's rounding puts the trigger at step 250 or 251): 19 in 4,999 steps
+    const double perSkin = sys->skin / (v * sys->dt);
+    const auto rebuilds = static_cast<double>(sys->rebuilds - first);
+    EXPECT_GE(rebuilds, std::floor((steps - 1) / (perSkin + 1)));
+    EXPECT_LE(rebuilds, std::ceil((steps - 1) / perSkin));
 }

@@ -320,6 +320,11 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         cs.add(meta.recipeText);
         cs.add(walls);
         cs.add(meta.wallSeconds);
+        // A step that embedded fines leaves the list to be rebuilt at the next one (the
+        // wall flags still have the old particle count): the restart must rebuild there too.
+        const std::uint64_t needRebuild = sys.needRebuild_ ? 1 : 0;
+        f.attr("/", "need_rebuild", needRebuild);
+        cs.add(needRebuild);
         f.attr("/", "schema", std::string(kCheckpointSchema));
         f.attr("/", "code_version", std::string(SINTERBED_DEM_VERSION));
         f.attr("/", "checksum", cs.h);
@@ -396,13 +401,22 @@ double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, 
         } catch (const DemError&) {
         }
         if (wallTime) cs.add(*wallTime);
+        // ... and none before a pending rebuild was: none was pending then, or the restart was refused.
+        std::optional<std::uint64_t> needRebuild;
+        try {
+            needRebuild = f.attrUint("/", "need_rebuild");
+        } catch (const DemError&) {
+        }
+        if (needRebuild) cs.add(*needRebuild);
+        const bool rebuildPending = needRebuild.value_or(0) != 0;
         if (cs.h != f.attrUint("/", "checksum")) throw DemError("checksum mismatch: the file is corrupted");
         const std::size_t n = p.id.size();
         const std::size_t nw = sys.walls.size();
         if (p.material.size() != n || p.radius.size() != n || x.size() != 3 * n || nl.offset.size() != n + 1 ||
             nl.partner.size() != nl.offset.back() || nl.inter.size() != nl.partner.size() ||
-            wa.size() != n * nw || wn.size() != n * nw)
+            wa.size() != n * nw || (wn.size() != n * nw && !rebuildPending))
             throw DemError("inconsistent array sizes");
+        if (rebuildPending) wn.assign(n * nw, 0); // rebuilt before any use
         // Compared as parsed TOML: `sinterbed run` writes the user's recipe path into a comment of the
         // pack recipe, so the same run started from another working directory must still resume.
         if (!sameRecipeInputs(recipe, recipeText))
@@ -439,7 +453,7 @@ double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, 
         std::istringstream rs(rng);
         rs >> pour.rng;
         if (!rs) throw DemError("random generator state is unreadable");
-        sys.needRebuild_ = false;
+        sys.needRebuild_ = rebuildPending;
         sys.forcesValid_ = true;
         return wallTime.value_or(0.0);
     } catch (const DemError& e) {

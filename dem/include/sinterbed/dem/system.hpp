@@ -1,7 +1,9 @@
 // The DEM engine: particles, walls, contact models, neighbour search and a
 // velocity-Verlet integrator. One step is
-//   half kick, drift  ->  (re)build neighbour list if any particle moved more
-//   than half the skin  ->  forces  ->  half kick.
+//   half kick, drift  ->  (re)build neighbour list if two particles may have
+//   closed the skin between them (the box around all displacements since the
+//   build has a diagonal beyond the skin) or one a wall's (it moved a whole
+//   skin)  ->  forces  ->  half kick.
 // Forces are summed per particle in a fixed order (blocks of even parity,
 // then odd; rows in index order), so a run is bit-identical for any thread count.
 #pragma once
@@ -107,8 +109,9 @@ public:
     double lastMaxOverlapRatio() const { return lastMaxOverlapRatio_; }
     std::size_t memoryBytes() const;
     int historyStride() const { return stride_; }
-    /// Whether the last list build flagged particle i as able to reach wall w before the next one.
-    bool nearWall(std::size_t i, std::size_t w) const { return wallNear_[i * walls.size() + w] != 0; }
+    /// Whether the last list build flagged particle i as able to reach wall w before the next
+    /// one (meaningful while no rebuild is pending: particles added or embedded since are not in it).
+    bool nearWall(std::size_t i, std::size_t w) const { return wallNear_.at(i * walls.size() + w) != 0; }
     /// Throws BlowUpError naming the likely cause; run by step() every checkInterval steps.
     void checkBlowUp() const;
 
@@ -160,7 +163,7 @@ private:
     /// "Rebuild workspace"). The spare list is the one before last, whose memory the
     /// next list reuses (the old list is needed while the new one takes its history).
     NeighborList spareList_;
-    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found_; ///< pairs per thread
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found_; ///< pairs per chunk of rows of the candidate search
     std::vector<std::uint32_t> order_, rowFill_;
     ParticleStore::PermuteScratch permuteScratch_;
     std::vector<double> wallHistoryScratch_;
