@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace sinterbed::dem {
 namespace {
@@ -64,10 +65,11 @@ void DemSystem::rebuildNeighbors()
     const int team = n >= parallelMin ? omp_get_max_threads() : 1;
     grid_.build(p, domainLo, domainHi, extra_, team);
     std::vector<std::uint32_t>& order = order_; // new k <- old order[k]
-    grid_.spatialOrder(order);
-    bool identity = true;
-    for (std::size_t k = 0; k < n && identity; ++k) identity = order[k] == k;
-    if (!identity) { // (no particle changed coarse cell: already sorted and binned)
+    if (grid_.coarseSorted()) { // no particle changed coarse cell: already sorted and binned
+        resizeReusing(order, n);
+        std::iota(order.begin(), order.end(), 0u);
+    } else {
+        grid_.spatialOrder(order);
         p.permute(order, permuteScratch_, team);
         permuteWallContacts(order);
         grid_.build(p, domainLo, domainHi, extra_, team); // bins in the new order

@@ -115,6 +115,37 @@ TEST(NeighborSearch, CandidateWorkPerParticleDoesNotGrowWithN)
     EXPECT_LT(large, 0.001 * 128000); // nowhere near all pairs
 }
 
+// The rebuild skips the sort when the grid reports the particles already in
+// spatial order. That report must be exact: false on shuffled particles, true
+// once they are sorted, and then spatialOrder() must be the identity (it is a
+// stable sort, so the skipped permutation would have changed nothing).
+TEST(NeighborSearch, GridReportsSortedParticlesExactlyWhenItsOrderIsTheIdentity)
+{
+    sinterbed::dem::testing::PairSetup setup;
+    auto sys = sinterbed::dem::testing::makeSystem(setup);
+    fill(*sys, 5000, 23);
+    const double extra = 0.25 * kDmin;
+    HierarchicalGrid g;
+    g.build(sys->p, sys->domainLo, sys->domainHi, extra);
+    EXPECT_FALSE(g.coarseSorted()); // random placement: far from sorted
+    std::vector<std::uint32_t> order;
+    g.spatialOrder(order);
+    std::vector<std::uint32_t> iota(order.size());
+    std::iota(iota.begin(), iota.end(), 0u);
+    ASSERT_NE(order, iota);
+    sys->p.permute(order);
+    g.build(sys->p, sys->domainLo, sys->domainHi, extra);
+    EXPECT_TRUE(g.coarseSorted());
+    g.spatialOrder(order);
+    EXPECT_EQ(order, iota);
+    // One particle moved to another coarse cell: unsorted again, and its order is not the identity.
+    std::swap(sys->p.x[0], sys->p.x[sys->p.size() - 1]);
+    g.build(sys->p, sys->domainLo, sys->domainHi, extra);
+    EXPECT_FALSE(g.coarseSorted());
+    g.spatialOrder(order);
+    EXPECT_NE(order, iota);
+}
+
 namespace {
 
 struct StreamsResult {

@@ -30,6 +30,10 @@ public:
     /// the same or adjacent layers, since the coarse cell holds the largest cut-off.
     /// layerIds, if given, receives the coarse z index of each layer returned.
     std::vector<std::uint32_t> layerStarts(std::vector<std::uint32_t>* layerIds = nullptr) const;
+    /// Whether the last build() found the particles already in spatialOrder()
+    /// (no particle changed coarse cell since they were sorted): then that
+    /// order is the identity, since the sort is stable.
+    bool coarseSorted() const { return coarseSorted_; }
 
     /// Calls f(j) for every candidate partner j of particle i (each pair once overall).
     template <class F>
