@@ -2,12 +2,15 @@
 """The base-case sinter mixture's one-at-a-time studies: Young's modulus (two normal laws),
 adhesion force fraction, full versus truncated size distribution; each point beside the
 published prediction."""
+import math
+
 from base_case_runs import run_base_case, run_stats
 from correlations import air, ergun
 from plots import plot_sweep
 from published import PUB
 from report import check, named, say, wanted
 from runner import mean_sd, with_sd
+from trend_stats import falls_with
 
 
 # The two normal laws of the E study. The elastic one is the default of `sinterbed run`; the
@@ -21,9 +24,13 @@ from runner import mean_sd, with_sd
 # the elastic law, shown beside it for contrast, runs in the full suite only (in the reduced
 # column its four runs, two seeds at each end, took 1,387 s of the 2 GHz Zen 1 host).
 YOUNG_LAWS = (
-    dict(law="linear-size", label="elastic (linear-size)", tag="", cut=0.5, reduced=False),
-    dict(law="linear-hysteretic", label="hysteretic (Walton-Braun)", tag="hyst_", cut=1.0, reduced=True),
+    dict(law="linear-size", label="elastic (linear-size)", tag="", cut=0.5, reduced=False, part="young-elastic"),
+    dict(law="linear-hysteretic", label="hysteretic (Walton-Braun)", tag="hyst_", cut=1.0, reduced=True,
+         part="young-hysteretic"),
 )
+# `--only young` runs both laws; `--only young-elastic` or `young-hysteretic` one of them (so that more
+# seeds of one law do not force those of the other: two seeds of the elastic law's six points are
+# about 8 h of the 2-core host).
 
 
 def young_sweeps(R, full, seeds, D, H):
@@ -41,7 +48,7 @@ def young_sweeps(R, full, seeds, D, H):
     say("|---|---|---|---|---|---|---|---|---|---|---|")
     E_all = [p["E_Pa"] for p in bc["young_modulus_sweep"]]
     out, series = {}, []
-    laws = [spec for spec in YOUNG_LAWS if full or spec["reduced"]]
+    laws = [spec for spec in YOUNG_LAWS if (full or spec["reduced"]) and (wanted("young") or named(spec["part"]))]
     for spec in laws:
         cut = spec["cut"]
         # Reduced: the ends of the published range only; the hysteretic law's fall between them
@@ -61,10 +68,12 @@ def young_sweeps(R, full, seeds, D, H):
             say(f"| {spec['label']} | {cut:g} | {E:.3g} | {with_sd(*n, k, ',.0f')} | {with_sd(*eps, k, '.4f')} "
                 f"| {ov:.2f} | {with_sd(*dp, k, ',.0f')} | {' / '.join(f'{x:.0f}' for x in per_seed)} | {pack:.0f} "
                 f"| {pub['granules'] if pub else ''} | {pub['model_Pa'] if pub else ''} |")
-            rows.append(dict(E=E, n=n[0], n_sd=n[1], eps=eps[0], dp=dp[0], dp_sd=dp[1], per_seed=per_seed))
+            rows.append(dict(E=E, n=n[0], n_sd=n[1], eps=eps[0], dp=dp[0], dp_sd=dp[1], per_seed=per_seed,
+                             n_per_seed=[r["bed"]["particles"] for r in runs]))
         out[spec["law"]] = rows
+        fit = falls_with([r["E"] for r in rows], [r["n_per_seed"] for r in rows])[1] if seeds > 1 else None
         series.append((spec["label"] + f", cut {cut:g} mm",
-                       [(r["E"], r["dp"], r["dp_sd"], r["n"]) for r in rows]))
+                       [(r["E"], r["dp"], r["dp_sd"], r["n"], r["n_sd"]) for r in rows], fit))
     say()
     plot_sweep("calibration_young.png", "Young's modulus (Pa)", True, series,
                [(p["E_Pa"], p["model_Pa"], p["granules"]) for p in bc["young_modulus_sweep"]], 1.0e5, D, H)
@@ -80,15 +89,36 @@ def young_sweeps(R, full, seeds, D, H):
             f"(published model: dP {pub_fall:+.0%}, granules {pub[-1]['granules'] / pub[0]['granules'] - 1:+.1%})")
     # The assertions are on the law that carries the published mechanism; the elastic law is
     # shown beside it (its fall is a few %, below one seed's scatter between neighbouring points).
+    if "linear-hysteretic" not in out:
+        return out
     rows = out["linear-hysteretic"]
     falls = all(b["dp"] < a_["dp"] for a_, b in zip(rows, rows[1:])) and all(
         all(y < x for x, y in zip(a_["per_seed"], b["per_seed"])) for a_, b in zip(rows, rows[1:]))
     check("hysteretic law: pressure drop falls monotonically with Young's modulus, in the mean and for every seed",
           falls, ", ".join(f"{r['E']:.3g} Pa: {r['dp']:,.0f} Pa" for r in rows))
-    check("hysteretic law: granule count falls with Young's modulus (published trend)",
-          all(b["n"] <= a_["n"] for a_, b in zip(rows, rows[1:])),
-          ", ".join(with_sd(r["n"], r["n_sd"], len(r["per_seed"]), ",.0f") for r in rows))
+    count_trend_check(rows, pub)
     return out
+
+
+def count_trend_check(rows, pub):
+    """The granule count against the published trend (a fall with E), told apart from the seed
+    scatter: validation/trend_stats.py says why the steps' signs alone cannot carry it."""
+    E = [r["E"] for r in rows]
+    counts = [r["n_per_seed"] for r in rows]
+    ok, fit, steps = falls_with(E, counts)
+    detail = ", ".join(with_sd(r["n"], r["n_sd"], len(r["n_per_seed"]), ",.0f") for r in rows)
+    if fit is not None and len(counts[0]) > 1:
+        level = fit["intercept"] + fit["slope"] * math.log(E[0])  # the fit at the first point, as published
+        decade = fit["slope"] * math.log(10)
+        pub_decade = pub[-1]["granules"] / pub[0]["granules"] - 1
+        detail += (f"; slope {fit['slope']:,.0f} granules per e-fold of E, 95 % interval "
+                   f"[{fit['lower']:,.0f}, {fit['upper']:,.0f}] ({fit['dof']} dof), {decade / level:+.1%} per decade of the fit at {E[0]:.3g} Pa "
+                   f"(published {pub_decade:+.1%} from {pub[0]['E_Pa']:.3g} to {pub[-1]['E_Pa']:.3g} Pa); steps "
+                   + ", ".join(f"{s['rise']:+,.0f} (rise allowed {s['limit']:,.0f})" for s in steps))
+    else:
+        detail += "; one seed: no step may rise"
+    check("hysteretic law: granule count falls with Young's modulus (published trend): slope below zero and "
+          "no step rising beyond the seed scatter", ok, detail)
 
 
 def calibration(R, a):
@@ -108,7 +138,7 @@ def calibration(R, a):
     sweeps = {}
     say("Pressure drops are scaled to the fill height (gradient x fill height), as the pot is filled to its rim: "
         "a poured bed of 10 mm granules ends a few mm off it, seed by seed.")
-    if wanted("young"):
+    if wanted("young") or named("young-elastic") or named("young-hysteretic"):
         sweeps["E"] = young_sweeps(R, full, seeds, D, H)
     if full and wanted("force-fraction"):
         say()

@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """The report's figures (PNG, matplotlib's Agg backend): pressure drop against velocity and
 parity for the bead beds, porosity profiles, and the calibration sweeps."""
+import math
+
 from correlations import eisfeld_schnitzlein, ergun
 from published import SET_POINT
 from report import out_path, say
@@ -140,12 +142,24 @@ def plot_sweep(png, xlabel, logx, series, published, x_ref, D, H):
         ref = at_ref(rows)
         return [(r[0], r[col] / ref[col]) for r in rows if ref and r[col] is not None]
     fig, axs = pyplot().subplots(1, 2, figsize=(10, 4.5))
-    for label, ours in series:
+    for entry in series:
+        # (label, rows) or (label, rows, count fit): rows (x, dP, dP sd, count[, count sd]); the fit,
+        # dict(intercept, slope) of count on ln x (trend_stats.log_slope), is drawn dotted
+        label, ours = entry[0], entry[1]
+        fit = entry[2] if len(entry) > 2 else None
         o_ref = at_ref(ours) or ours[0]
         ours_dp = [(r[0], r[1] / o_ref[1], r[2] / o_ref[1]) for r in ours]
         axs[0].errorbar([r[0] for r in ours_dp], [r[1] for r in ours_dp], yerr=[r[2] for r in ours_dp], fmt="o-",
                         label=f"sinterbed {label} ({D * 1e3:g} x {H * 1e3:g} mm; {o_ref[1]:,.0f} Pa at {o_ref[0]:.3g})")
-        axs[1].plot([r[0] for r in ours], [r[3] / o_ref[3] for r in ours], "o-", label=f"sinterbed {label}")
+        n_sd = [(r[4] if len(r) > 4 else 0.0) / o_ref[3] for r in ours]
+        line = axs[1].errorbar([r[0] for r in ours], [r[3] / o_ref[3] for r in ours], yerr=n_sd, fmt="o-",
+                               label=f"sinterbed {label} (bars: seed sd)")
+        if fit:
+            xs = sorted(r[0] for r in ours)
+            axs[1].plot(xs, [(fit["intercept"] + fit["slope"] * math.log(x)) / o_ref[3] for x in xs], ":",
+                        color=line[0].get_color(), label=f"least squares on ln E over every seed "
+                        f"({fit['slope'] * math.log(10) / (fit['intercept'] + fit['slope'] * math.log(o_ref[0])):+.1%} "
+                        f"per decade of the fit at {o_ref[0]:.3g})")
     pub_dp = rel(published, 1)
     axs[0].plot([r[0] for r in pub_dp], [r[1] for r in pub_dp], "s--",
                 label=f"published model (70 x 200 mm; {at_ref(published)[1]:,} Pa)")

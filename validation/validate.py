@@ -25,7 +25,8 @@ studies too slow for CI: the elastic law's E points, full versus truncated size 
 --only runs a part of a suite (to spread the full suite over several calls; runs already
 in DIR are reused, and with --full so are the results recorded in validation/recorded/full
 by record_full_runs.py, unless --no-recorded): bed names 3mm, 6mm, 75/25, 50/50, 25/75, flask and pour for glass-beads;
-young, force-fraction, psd, recovery for calibration. Checks across beds need all five beds.
+young (both laws; young-elastic or young-hysteretic for one), force-fraction, psd, recovery for
+calibration. Checks across beds need all five beds.
 --pour gentle pours the pot's bead beds at a quarter of the peer protocol's intensity (the one
 at which the flask beds reach their measured densities) instead of at the peer's.
 Writes DIR/results.json, DIR/report.md, DIR/report.html and PNG plots; exits non-zero when

@@ -17,6 +17,12 @@ add_test(NAME validation.calibrate_search
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_search_checks.py)
 set_tests_properties(validation.calibrate_search PROPERTIES LABELS "app" TIMEOUT 120)
 
+# The statistics behind the E sweep's granule-count check (validation/trend_stats.py) against
+# numpy's least squares, the t density and series built with a known fall and scatter (seconds).
+add_test(NAME validation.trend_stats
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trend_stats_checks.py)
+set_tests_properties(validation.trend_stats PROPERTIES LABELS "app" TIMEOUT 120)
+
 # The full suite's recorded results: reused by a later --full call, never by the reduced suite
 # (validation/runner.py, record_full_runs.py; a stand-in simulator; seconds).
 add_test(NAME validation.recorded_runs
