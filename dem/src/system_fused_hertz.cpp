@@ -9,6 +9,11 @@
 #include <vector>
 
 namespace sinterbed::dem {
+namespace {
+// Rows whose touching pairs share one pass of square roots and divisions
+// (about 80 pairs: ten AVX-512 vectors), small enough for the scratch to stay in L1.
+constexpr std::uint32_t kFusedGroupRows = 32;
+} // namespace
 
 inline double DemSystem::wallDistance(std::size_t w, const Vec3& x, Vec3& n) const
 {
@@ -62,54 +67,63 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
     const double h = dt;
     const Vec3 zero = Vec3::Zero();
     double mr = maxRatio;
-    // Per-row scratch of the touching pairs (slot, |d|^2, rj, then 1/|d|,
-    // overlap, sqrt(R* overlap)): a few kB that stay in L1.
-    static thread_local std::vector<std::uint32_t> touching;
+    // Scratch of a group's touching pairs (slot, |d|^2, rj, ri, then 1/|d|,
+    // overlap, sqrt(R* overlap)) and where each row's pairs start: a few kB that
+    // stay in L1.
+    static thread_local std::vector<std::uint32_t> touching, rowFirst;
     static thread_local std::vector<double> scratch;
-    for (std::uint32_t i = i0; i < i1; ++i) {
-        const Vec3 xi = x[i], vi = v[i], wi = w[i];
-        const double ri = rad[i], mi = mass[i];
-        Vec3 fi = f[i], ti = tq[i];
-        // Pass 1, branch-free: which slots of the row touch (the test is
-        // unpredictable, so it selects instead of branching); retire the
-        // contacts that ended (rare, hence a predictable branch).
-        const std::uint32_t s0 = offset[i], s1 = offset[i + 1];
-        const std::size_t rowLen = s1 - s0;
-        if (touching.size() < rowLen) {
-            touching.resize(rowLen);
-            scratch.resize(5 * rowLen);
+    for (std::uint32_t g0 = i0; g0 < i1; g0 += kFusedGroupRows) {
+        const std::uint32_t g1 = std::min<std::uint32_t>(i1, g0 + kFusedGroupRows);
+        // Pass 1 over the group's rows, branch-free: which slots touch (the test is
+        // unpredictable, so it selects instead of branching); retire the contacts
+        // that ended (rare, hence a predictable branch).
+        const std::size_t groupSlots = offset[g1] - offset[g0];
+        if (touching.size() < groupSlots) {
+            touching.resize(groupSlots);
+            scratch.resize(7 * groupSlots);
         }
+        if (rowFirst.size() < kFusedGroupRows + 1) rowFirst.resize(kFusedGroupRows + 1);
         std::uint32_t* tch = touching.data();
+        std::uint32_t* first = rowFirst.data();
         const std::size_t cap = touching.size();
         double* sd2 = scratch.data();
         double* srj = sd2 + cap;
-        double* sInv = srj + cap;
+        double* sri = srj + cap;
+        double* sInv = sri + cap;
         double* sDelta = sInv + cap;
         double* sSqrtRd = sDelta + cap;
         std::uint32_t nt = 0;
-        for (std::uint32_t s = s0; s < s1; ++s) {
-            const std::uint32_t j = partner[s];
-            const Vec3 d = x[j] - xi;
-            const double rj = rad[j];
-            const double rsum = rj + ri; // reach is 0 for these laws
-            const double d2 = d.squaredNorm();
-            const bool touch = d2 < rsum * rsum;
-            tch[nt] = s;
-            sd2[nt] = d2;
-            srj[nt] = rj;
-            nt += touch;
-            if (!touch & (active[s] != 0)) {
-                active[s] = 0;
-                std::fill_n(hist + s * stride, stride, 0.0);
+        for (std::uint32_t i = g0; i < g1; ++i) {
+            first[i - g0] = nt;
+            const Vec3 xi = x[i];
+            const double ri = rad[i];
+            for (std::uint32_t s = offset[i], s1 = offset[i + 1]; s < s1; ++s) {
+                const std::uint32_t j = partner[s];
+                const Vec3 d = x[j] - xi;
+                const double rj = rad[j];
+                const double rsum = rj + ri; // reach is 0 for these laws
+                const double d2 = d.squaredNorm();
+                const bool touch = d2 < rsum * rsum;
+                tch[nt] = s;
+                sd2[nt] = d2;
+                srj[nt] = rj;
+                sri[nt] = ri;
+                nt += touch;
+                if (!touch & (active[s] != 0)) {
+                    active[s] = 0;
+                    std::fill_n(hist + s * stride, stride, 0.0);
+                }
             }
         }
-        // The touching pairs' square roots and divisions, all at once: independent
-        // of each other, so they overlap (and vectorise) instead of each one
-        // stalling its contact. The same operations as the laws', in their order.
+        first[g1 - g0] = nt;
+        // The touching pairs' square roots and divisions, for the whole group at
+        // once: independent of each other, so they fill the vector lanes (a row
+        // alone has about 2.6, fewer than a vector's) instead of each one stalling
+        // its contact. The same operations as the laws', in their order.
 #pragma omp simd
         for (std::uint32_t k = 0; k < nt; ++k) {
             const double dist = std::sqrt(sd2[k]);
-            const double rj = srj[k];
+            const double rj = srj[k], ri = sri[k];
             const double delta = (rj + ri) - dist;
             const double rEff = ri * rj / (ri + rj);
             // delta >= 0: |d|^2 < rsum^2 and the square root is correctly rounded
@@ -118,61 +132,67 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
             sDelta[k] = delta;
             sSqrtRd[k] = sqrtRd;
         }
-        // Pass 2: the touching pairs, in slot order.
-        for (std::uint32_t k = 0; k < nt; ++k) {
-            const std::uint32_t s = tch[k];
-            const std::uint32_t j = partner[s];
-            const Vec3 d = x[j] - xi;
-            const double rj = srj[k];
-            const Vec3 n = d * sInv[k];
-            const double delta = sDelta[k];
-            // Contact point at ai n from i and -aj n from j: the two spins' contributions
-            // share one cross product, and so do the two torques below.
-            const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
-            const Vec3 vrel = vi - v[j] + (ai * wi + aj * w[j]).cross(n);
-            const double vn = vrel.dot(n);
-            const Vec3 vt = vrel - vn * n;
-            // overlap ratio for the blow-up check; the division only when it may be a new maximum
-            const double rmin = std::min(ri, rj);
-            if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
-            const double mj = mass[j];
-            const double mEff = mi * mj / (mi + mj);
-            const HertzHistoryCoefficients& c = co[inter[s]];
-            const Vec3 F = hertzHistoryForceAt(c, delta, sSqrtRd[k], hertzDampingRoot(c, sSqrtRd[k], mEff), vn, vt, n,
-                                               hist + s * stride, h);
-            const Vec3 nxF = n.cross(F);
-            fi += F;
-            ti += ai * nxF;
-            f[j] -= F;
-            tq[j] += aj * nxF;
-            active[s] = 1;
-        }
-        for (std::size_t k = 0; k < nw; ++k) {
-            const std::size_t ws = static_cast<std::size_t>(i) * nw + k;
-            if (!wNear[ws]) continue;
-            Vec3 n;
-            const double dist = wallDistance(k, xi, n);
-            const double delta = ri - dist;
-            double* hs = wHist + ws * stride;
-            if (delta <= 0.0) { // reach is 0 for these laws
-                if (wActive[ws]) {
-                    wActive[ws] = 0;
-                    std::fill_n(hs, stride, 0.0);
-                }
-                continue;
+        // Pass 2, row by row: the touching pairs in slot order, then the walls.
+        for (std::uint32_t i = g0; i < g1; ++i) {
+            const Vec3 xi = x[i], vi = v[i], wi = w[i];
+            const double ri = rad[i], mi = mass[i];
+            Vec3 fi = f[i], ti = tq[i];
+            for (std::uint32_t k = first[i - g0], ke = first[i - g0 + 1]; k < ke; ++k) {
+                const std::uint32_t s = tch[k];
+                const std::uint32_t j = partner[s];
+                const Vec3 d = x[j] - xi;
+                const double rj = srj[k];
+                const Vec3 n = d * sInv[k];
+                const double delta = sDelta[k];
+                // Contact point at ai n from i and -aj n from j: the two spins' contributions
+                // share one cross product, and so do the two torques below.
+                const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
+                const Vec3 vrel = vi - v[j] + (ai * wi + aj * w[j]).cross(n);
+                const double vn = vrel.dot(n);
+                const Vec3 vt = vrel - vn * n;
+                // overlap ratio for the blow-up check; the division only when it may be a new maximum
+                const double rmin = std::min(ri, rj);
+                if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
+                const double mj = mass[j];
+                const double mEff = mi * mj / (mi + mj);
+                const HertzHistoryCoefficients& c = co[inter[s]];
+                const double sqrtRd = sSqrtRd[k];
+                const Vec3 F = hertzHistoryForceAt(c, delta, sqrtRd, hertzDampingRoot(c, sqrtRd, mEff), vn, vt, n,
+                                                   hist + s * stride, h);
+                const Vec3 nxF = n.cross(F);
+                fi += F;
+                ti += ai * nxF;
+                f[j] -= F;
+                tq[j] += aj * nxF;
+                active[s] = 1;
             }
-            const Vec3 ci = (ri - 0.5 * delta) * n;
-            const Vec3 vrel = vi + wi.cross(ci);
-            const double vn = vrel.dot(n);
-            const Vec3 vt = vrel - vn * n;
-            if (delta > mr * ri) mr = std::max(mr, delta / ri);
-            const Vec3 F = hertzHistoryForce(co[wallInteraction_[k][mat[i]]], delta, ri, mi, vn, vt, n, hs, h);
-            fi += F;
-            ti += ci.cross(F) + zero;
-            wActive[ws] = 1;
+            for (std::size_t k = 0; k < nw; ++k) {
+                const std::size_t ws = static_cast<std::size_t>(i) * nw + k;
+                if (!wNear[ws]) continue;
+                Vec3 n;
+                const double dist = wallDistance(k, xi, n);
+                const double delta = ri - dist;
+                double* hs = wHist + ws * stride;
+                if (delta <= 0.0) { // reach is 0 for these laws
+                    if (wActive[ws]) {
+                        wActive[ws] = 0;
+                        std::fill_n(hs, stride, 0.0);
+                    }
+                    continue;
+                }
+                const Vec3 ci = (ri - 0.5 * delta) * n;
+                const Vec3 vrel = vi + wi.cross(ci);
+                const double vn = vrel.dot(n);
+                const Vec3 vt = vrel - vn * n;
+                if (delta > mr * ri) mr = std::max(mr, delta / ri);
+                const Vec3 F = hertzHistoryForce(co[wallInteraction_[k][mat[i]]], delta, ri, mi, vn, vt, n, hs, h);
+                fi += F;
+                ti += ci.cross(F) + zero;
+                wActive[ws] = 1;
+            }
+            f[i] = fi;
+            tq[i] = ti;
         }
-        f[i] = fi;
-        tq[i] = ti;
     }
     maxRatio = mr;
 }
