@@ -59,17 +59,34 @@ void DemSystem::computeForces()
         // Each thread its own contiguous run of blocks (owner-computes).
         const std::size_t b0 = planned ? std::min(ownerBlock_[tid], nBlocks) : 0;
         const std::size_t b1 = planned ? std::min(ownerBlock_[tid + 1], nBlocks) : (tid == 0 ? nBlocks : 0);
-        for (std::size_t parity = 0; parity < 2; ++parity) {
-            for (std::size_t blk = b0 + ((b0 & 1) != parity); blk < b1; blk += 2) {
-                const double tb = timed ? omp_get_wtime() : 0.0;
-                if (fused)
-                    forceChunkHertzHistory(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
-                else
-                    for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
-                        forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);
-                if (timed) blockSeconds_[blk] += omp_get_wtime() - tb;
+        auto forceBlock = [&](std::size_t blk) {
+            const double tb = timed ? omp_get_wtime() : 0.0;
+            if (fused)
+                forceChunkHertzHistory(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
+            else
+                for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
+                    forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);
+            if (timed) blockSeconds_[blk] += omp_get_wtime() - tb;
+        };
+        if (omp_get_num_threads() == 1) {
+            // One thread: blocks 0, 2, 1, 4, 3, ... instead of all even blocks, then all odd
+            // ones. A particle of block B takes contributions only from rows of B - 1 and B, and
+            // the parity order gives an even B its own block's before B - 1's and an odd B
+            // B - 1's before its own; this order keeps both, so every particle sums the same
+            // terms in the same order (bit-identical to any thread count), while each block is
+            // reached while the previous one's partners are still in cache.
+            if (nBlocks > 0) forceBlock(0);
+            std::size_t k = 2;
+            for (; k < nBlocks; k += 2) {
+                forceBlock(k);
+                forceBlock(k - 1);
             }
+            if (k - 1 < nBlocks) forceBlock(k - 1); // the last block, odd, after its even predecessor
+        } else {
+            for (std::size_t parity = 0; parity < 2; ++parity) {
+                for (std::size_t blk = b0 + ((b0 & 1) != parity); blk < b1; blk += 2) forceBlock(blk);
 #pragma omp barrier
+            }
         }
         maxRatio = std::max(maxRatio, b.maxOverlapRatio);
     }
