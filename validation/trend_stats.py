@@ -3,9 +3,10 @@ apart from the seed scatter.
 
 Used by the Young's-modulus sweep's granule-count check: the published counts fall by 22 % over
 the decade of E, but the neighbouring points 1e5, 1.05e5 and 1.1e5 Pa are 5 % apart, where the
-published fall is 2-4 % and one seed's count scatters by about +-1,000 granules of 35,000 (fill
-to the rim: one 10 mm granule more or less at the top is 700 fines). A step's sign there is a
-coin toss, so requiring every mean step to fall asserts nothing about the physics. What the
+published fall is 2-4 % and one seed's count scatters by about +-1,000 granules of 35,000 (the
+pot is filled to its rim, and one 10 mm granule takes the volume of 300-1,000 granules of 1-1.5 mm,
+so the count follows how many coarse granules a seed draws). A step's sign there is a coin toss,
+so requiring every mean step to fall asserts nothing about the physics. What the
 published trend does say is tested instead:
 - over the range, the count falls with log E: the least-squares slope over every seed's count
   has its 95 % interval below zero;
