@@ -45,6 +45,16 @@ inline double DemSystem::wallDistance(std::size_t w, const Vec3& x, Vec3& n) con
 // registers during its row (no later row of the block touches them).
 void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
 {
+    if (uniform_ && uniformFastPath) forceChunkHertzHistoryOf<true>(i0, i1, maxRatio);
+    else forceChunkHertzHistoryOf<false>(i0, i1, maxRatio);
+}
+
+template <bool Uniform>
+void DemSystem::forceChunkHertzHistoryOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
+{
+    // A uniform bed's R* and m* are those of any pair, by the same arithmetic.
+    const double uR = uniformRadius_, uM = uniformMass_;
+    const double uREff = uR * uR / (uR + uR), uMEff = uM * uM / (uM + uM);
     const Vec3* x = p.x.data();
     const Vec3* v = p.v.data();
     const Vec3* w = p.w.data();
@@ -96,18 +106,20 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
         for (std::uint32_t i = g0; i < g1; ++i) {
             first[i - g0] = nt;
             const Vec3 xi = x[i];
-            const double ri = rad[i];
+            const double ri = Uniform ? uR : rad[i];
             for (std::uint32_t s = offset[i], s1 = offset[i + 1]; s < s1; ++s) {
                 const std::uint32_t j = partner[s];
                 const Vec3 d = x[j] - xi;
-                const double rj = rad[j];
+                const double rj = Uniform ? uR : rad[j];
                 const double rsum = rj + ri; // reach is 0 for these laws
                 const double d2 = d.squaredNorm();
                 const bool touch = d2 < rsum * rsum;
                 tch[nt] = s;
                 sd2[nt] = d2;
-                srj[nt] = rj;
-                sri[nt] = ri;
+                if constexpr (!Uniform) {
+                    srj[nt] = rj;
+                    sri[nt] = ri;
+                }
                 nt += touch;
                 if (!touch & (active[s] != 0)) {
                     active[s] = 0;
@@ -123,9 +135,9 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
 #pragma omp simd
         for (std::uint32_t k = 0; k < nt; ++k) {
             const double dist = std::sqrt(sd2[k]);
-            const double rj = srj[k], ri = sri[k];
+            const double rj = Uniform ? uR : srj[k], ri = Uniform ? uR : sri[k];
             const double delta = (rj + ri) - dist;
-            const double rEff = ri * rj / (ri + rj);
+            const double rEff = Uniform ? uREff : ri * rj / (ri + rj);
             // delta >= 0: |d|^2 < rsum^2 and the square root is correctly rounded
             const double sqrtRd = std::sqrt(rEff * delta);
             sInv[k] = 1.0 / dist;
@@ -135,13 +147,13 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
         // Pass 2, row by row: the touching pairs in slot order, then the walls.
         for (std::uint32_t i = g0; i < g1; ++i) {
             const Vec3 xi = x[i], vi = v[i], wi = w[i];
-            const double ri = rad[i], mi = mass[i];
+            const double ri = Uniform ? uR : rad[i], mi = Uniform ? uM : mass[i];
             Vec3 fi = f[i], ti = tq[i];
             for (std::uint32_t k = first[i - g0], ke = first[i - g0 + 1]; k < ke; ++k) {
                 const std::uint32_t s = tch[k];
                 const std::uint32_t j = partner[s];
                 const Vec3 d = x[j] - xi;
-                const double rj = srj[k];
+                const double rj = Uniform ? uR : srj[k];
                 const Vec3 n = d * sInv[k];
                 const double delta = sDelta[k];
                 // Contact point at ai n from i and -aj n from j: the two spins' contributions
@@ -153,9 +165,8 @@ void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, doubl
                 // overlap ratio for the blow-up check; the division only when it may be a new maximum
                 const double rmin = std::min(ri, rj);
                 if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
-                const double mj = mass[j];
-                const double mEff = mi * mj / (mi + mj);
-                const HertzHistoryCoefficients& c = co[inter[s]];
+                const double mEff = Uniform ? uMEff : mi * mass[j] / (mi + mass[j]);
+                const HertzHistoryCoefficients& c = co[Uniform ? uniformInteraction_ : inter[s]];
                 const double sqrtRd = sSqrtRd[k];
                 const Vec3 F = hertzHistoryForceAt(c, delta, sqrtRd, hertzDampingRoot(c, sqrtRd, mEff), vn, vt, n,
                                                    hist + s * stride, h);

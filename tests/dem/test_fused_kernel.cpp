@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <string>
+
 using namespace sinterbed::dem;
 
 namespace {
@@ -103,6 +105,39 @@ TEST(FusedKernel, SameForcesAsTheGenericLawPathToRounding)
     EXPECT_LT(relativeGap(generic.sys.wallHistory, fused.sys.wallHistory), 1e-12);
     EXPECT_EQ(generic.sys.wallActive, fused.sys.wallActive);
     EXPECT_DOUBLE_EQ(fused.sys.lastMaxOverlapRatio(), generic.sys.lastMaxOverlapRatio());
+}
+
+// A monodisperse bed (one radius, mass and material) runs the fused loop with R*,
+// m* and the coefficients as constants: from the same state it must give the
+// per-pair path's forces, torques and spring histories (to rounding: the two
+// instantiations may contract products into FMAs differently), and a
+// polydisperse bed must not be taken for a uniform one.
+TEST(FusedKernel, UniformBedGivesThePerPairPathsForces)
+{
+    std::string text = kRecipe;
+    const std::size_t a = text.find("sieve = ["), b = text.find("[pour]");
+    text.replace(a, b - a, "diameter = 0.003\n");
+    sinterbed::dem::testing::RecipePour uniform(text.c_str()), perPair(text.c_str());
+    uniform.pour->run(nullptr, {}, 0.5, 3000);
+    perPair.pour->run(nullptr, {}, 0.5, 3000);
+    ASSERT_EQ(state(uniform.sys), state(perPair.sys)); // both ran the uniform path
+    ASSERT_TRUE(uniform.sys.uniformBed());
+    const ContactStats c = uniform.sys.contactStats();
+    ASSERT_GT(c.pairContacts, 50u);
+    ASSERT_GT(c.wallContacts, 10u);
+    perPair.sys.uniformFastPath = false;
+    uniform.sys.computeForces();
+    perPair.sys.computeForces();
+    EXPECT_LT(relativeGap(perPair.sys.p.f, uniform.sys.p.f), 1e-12);
+    EXPECT_LT(relativeGap(perPair.sys.p.t, uniform.sys.p.t), 1e-12);
+    EXPECT_LT(relativeGap(perPair.sys.nl.history, uniform.sys.nl.history), 1e-12);
+    EXPECT_EQ(perPair.sys.nl.active, uniform.sys.nl.active);
+    EXPECT_DOUBLE_EQ(uniform.sys.lastMaxOverlapRatio(), perPair.sys.lastMaxOverlapRatio());
+
+    PourRun poly(true, 2000);
+    poly.pour->run(nullptr, {}, 0.1, 3000);
+    EXPECT_GT(poly.sys.p.size(), 10u);
+    EXPECT_FALSE(poly.sys.uniformBed());
 }
 
 // A whole pour on the fused path ends in the same bed as on the generic one:

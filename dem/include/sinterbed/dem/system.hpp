@@ -55,6 +55,11 @@ public:
     /// fused force loop (the generic path's forces to rounding, same order of contributions;
     /// 1.3x faster on the quiet 2-core EPYC test machine, see dem/README.md).
     bool fusedKernel = true;
+    /// In the fused loop, a bed of one radius, mass and material (checked exactly at each
+    /// list build) takes R*, m* and the coefficients as constants instead of per pair.
+    bool uniformFastPath = true;
+    /// Whether the last list build found such a bed.
+    bool uniformBed() const { return uniform_; }
 
     /// Fines engulfed by a much larger granule become part of it (dem/README.md,
     /// "Embedded fines"): when a particle at least minSizeRatio times larger
@@ -127,6 +132,13 @@ private:
     void processBridgeEvents();
     void forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, const LawContext& ctx);
     void forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
+    template <bool Uniform>
+    void forceChunkHertzHistoryOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
+    /// At the last list build: every particle of one radius, mass and material (a
+    /// monodisperse bead bed), so the fused loop takes R*, m* and the coefficients as constants.
+    bool uniform_ = false;
+    double uniformRadius_ = 0, uniformMass_ = 0;
+    std::uint16_t uniformInteraction_ = 0;
     /// Distance and direction to wall w, without virtual dispatch for planes and cylinders.
     inline double wallDistance(std::size_t w, const Vec3& x, Vec3& n) const;
 
