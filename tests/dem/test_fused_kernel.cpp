@@ -83,6 +83,19 @@ double relativeGap(const std::vector<double>& a, const std::vector<double>& b)
     return gap / scale;
 }
 
+// One force pass from the same state by two paths: forces, torques and spring
+// histories (pairs and walls) the same to rounding, contact flags exactly.
+void expectSameForcePass(const DemSystem& a, const DemSystem& b)
+{
+    EXPECT_LT(relativeGap(a.p.f, b.p.f), 1e-12);
+    EXPECT_LT(relativeGap(a.p.t, b.p.t), 1e-12);
+    EXPECT_LT(relativeGap(a.nl.history, b.nl.history), 1e-12);
+    EXPECT_EQ(a.nl.active, b.nl.active);
+    EXPECT_LT(relativeGap(a.wallHistory, b.wallHistory), 1e-12);
+    EXPECT_EQ(a.wallActive, b.wallActive);
+    EXPECT_DOUBLE_EQ(b.lastMaxOverlapRatio(), a.lastMaxOverlapRatio());
+}
+
 TEST(FusedKernel, SameForcesAsTheGenericLawPathToRounding)
 {
     // Two identical generic pours (the generic path is deterministic), then one
@@ -98,13 +111,7 @@ TEST(FusedKernel, SameForcesAsTheGenericLawPathToRounding)
     fused.sys.fusedKernel = true;
     generic.sys.computeForces();
     fused.sys.computeForces();
-    EXPECT_LT(relativeGap(generic.sys.p.f, fused.sys.p.f), 1e-12);
-    EXPECT_LT(relativeGap(generic.sys.p.t, fused.sys.p.t), 1e-12);
-    EXPECT_LT(relativeGap(generic.sys.nl.history, fused.sys.nl.history), 1e-12);
-    EXPECT_EQ(generic.sys.nl.active, fused.sys.nl.active);
-    EXPECT_LT(relativeGap(generic.sys.wallHistory, fused.sys.wallHistory), 1e-12);
-    EXPECT_EQ(generic.sys.wallActive, fused.sys.wallActive);
-    EXPECT_DOUBLE_EQ(fused.sys.lastMaxOverlapRatio(), generic.sys.lastMaxOverlapRatio());
+    expectSameForcePass(generic.sys, fused.sys);
 }
 
 // A monodisperse bed (one radius, mass and material) runs the fused loop with R*,
@@ -128,11 +135,7 @@ TEST(FusedKernel, UniformBedGivesThePerPairPathsForces)
     perPair.sys.uniformFastPath = false;
     uniform.sys.computeForces();
     perPair.sys.computeForces();
-    EXPECT_LT(relativeGap(perPair.sys.p.f, uniform.sys.p.f), 1e-12);
-    EXPECT_LT(relativeGap(perPair.sys.p.t, uniform.sys.p.t), 1e-12);
-    EXPECT_LT(relativeGap(perPair.sys.nl.history, uniform.sys.nl.history), 1e-12);
-    EXPECT_EQ(perPair.sys.nl.active, uniform.sys.nl.active);
-    EXPECT_DOUBLE_EQ(uniform.sys.lastMaxOverlapRatio(), perPair.sys.lastMaxOverlapRatio());
+    expectSameForcePass(perPair.sys, uniform.sys);
 
     PourRun poly(true, 2000);
     poly.pour->run(nullptr, {}, 0.1, 3000);
