@@ -90,7 +90,7 @@ void DemSystem::forceChunkHertzHistoryOf(std::uint32_t i0, std::uint32_t i1, dou
         const std::size_t groupSlots = offset[g1] - offset[g0];
         if (touching.size() < groupSlots) {
             touching.resize(groupSlots);
-            scratch.resize(7 * groupSlots);
+            scratch.resize(6 * groupSlots); // six arrays of cap each, below
         }
         if (rowFirst.size() < kFusedGroupRows + 1) rowFirst.resize(kFusedGroupRows + 1);
         std::uint32_t* tch = touching.data();
