@@ -42,12 +42,20 @@ void DemSystem::computeForces()
         const bool planned = omp_get_num_threads() == team;
         const auto [i0, i1] = planned ? ownedParticles(tid, team)
                                       : std::pair<std::size_t, std::size_t>(0, tid == 0 ? n : 0);
-        for (std::size_t i = i0; i < i1; ++i) {
-            p.f[i] = p.mass[i] * g;
-            p.t[i].setZero();
+        {
+            // unaliased pointers: through the vectors each store would reload their data pointers
+            Vec3* __restrict f = p.f.data();
+            Vec3* __restrict t = p.t.data();
+            const double* __restrict m = p.mass.data();
+            for (std::size_t i = i0; i < i1; ++i) {
+                f[i] = m[i] * g;
+                t[i].setZero();
+            }
+            if (p.fExt.size() == n) {
+                const Vec3* __restrict fe = p.fExt.data();
+                for (std::size_t i = i0; i < i1; ++i) f[i] += fe[i];
+            }
         }
-        if (p.fExt.size() == n)
-            for (std::size_t i = i0; i < i1; ++i) p.f[i] += p.fExt[i];
 #pragma omp barrier
         ContactBatch& b = batches_[tid];
         events_[tid].clear();

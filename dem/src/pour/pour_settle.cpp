@@ -159,6 +159,25 @@ bool PourSettle::settleCriteriaMet() const
     return sys_.kineticEnergy() / n < settle_.kineticEnergyPerParticle && sys_.maxSpeed() < settle_.maxSpeed;
 }
 
+std::uint64_t PourSettle::stepsToNextEvent(std::uint64_t untilStep, std::uint64_t minSteps,
+                                           std::uint64_t checkSteps) const
+{
+    // The steps after which run()'s loop acts (a batch, the end of draining, a settle
+    // check, a progress report or a look at the stop flag, untilStep); the steps in
+    // between would pass through it doing nothing, so they run in one sys_.run call.
+    const std::uint64_t s = sys_.stepCount;
+    std::uint64_t k = 64 - (s & 63); // progress reports and the stop flag
+    k = std::min(k, untilStep - s);  // untilStep > s here
+    if (state_.phase == PourPhase::Pouring || state_.phase == PourPhase::Draining)
+        k = std::min<std::uint64_t>(k, state_.nextBatchStep > s ? state_.nextBatchStep - s : 1);
+    if (state_.phase == PourPhase::Settling) {
+        const std::uint64_t e = s - state_.phaseStartStep;
+        const std::uint64_t toCheck = e < minSteps ? minSteps - e : checkSteps - e % checkSteps;
+        k = std::min(k, toCheck);
+    }
+    return std::max<std::uint64_t>(1, k);
+}
+
 bool PourSettle::run(const std::atomic<bool>* stop, const std::function<void(const Progress&)>& progress,
                      double progressEverySeconds, std::uint64_t untilStep)
 {
@@ -173,7 +192,7 @@ bool PourSettle::run(const std::atomic<bool>* stop, const std::function<void(con
             insertBatch();
             if (targetReached()) state_.phase = PourPhase::Draining;
         }
-        sys_.step();
+        sys_.run(stepsToNextEvent(untilStep, minSteps, checkSteps));
         if (state_.phase == PourPhase::Draining && sys_.stepCount >= state_.nextBatchStep) {
             state_.phase = PourPhase::Settling;
             state_.phaseStartStep = sys_.stepCount;

@@ -84,6 +84,7 @@ public:
 
     // ---- running
     void step();
+    /// steps calls of step(), to the bit, in fewer sweeps of the particle arrays.
     void run(std::uint64_t steps);
     void computeForces();               ///< also called once before the first step
     void rebuildNeighbors();
@@ -127,8 +128,11 @@ private:
     void compactRemoved(const std::vector<std::uint8_t>& removed);
     /// Wall-contact history and flags follow the particles: new k takes old order[k].
     void permuteWallContacts(const std::vector<std::uint32_t>& order);
-    void kickDrift();
+    /// closingKickPending: the last step's closing half kick was deferred to this pass.
+    void kickDrift(bool closingKickPending);
     void kick();
+    /// One step; returns whether its closing half kick was deferred (only if mayDeferKick).
+    bool advance(bool closingKickPending, bool mayDeferKick);
     void processBridgeEvents();
     void forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, const LawContext& ctx);
     void forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio);

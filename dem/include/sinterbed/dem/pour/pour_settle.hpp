@@ -85,6 +85,8 @@ private:
     void insertBatch();
     bool targetReached() const;
     bool settled() const;
+    /// How many steps run() may take in one go before its loop has something to do.
+    std::uint64_t stepsToNextEvent(std::uint64_t untilStep, std::uint64_t minSteps, std::uint64_t checkSteps) const;
 
     DemSystem& sys_;
     PourSpec pour_;
