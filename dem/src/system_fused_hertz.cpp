@@ -1,8 +1,8 @@
 // DemSystem's fused force loop for the common hertz + history interaction
-// (see dem/README.md "Fused force loop"), with the devirtualised plane and
-// cylinder wall distance it uses.
+// (see dem/README.md "Fused force loop").
 #include "sinterbed/dem/system.hpp"
 #include "sinterbed/dem/contact/hertz_history.hpp"
+#include "system_wall_distance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,25 +14,6 @@ namespace {
 // (about 80 pairs: ten AVX-512 vectors), small enough for the scratch to stay in L1.
 constexpr std::uint32_t kFusedGroupRows = 32;
 } // namespace
-
-inline double DemSystem::wallDistance(std::size_t w, const Vec3& x, Vec3& n) const
-{
-    // The same arithmetic as PlaneWall::distance and CylinderWall::distance.
-    const WallGeom& g = wallGeom_[w];
-    if (g.kind == 0) {
-        n = g.towards;
-        return (x - g.point).dot(g.inward);
-    }
-    if (g.kind == 1) {
-        const double dx = x.x() - g.cx, dy = x.y() - g.cy;
-        const double rho = std::sqrt(dx * dx + dy * dy);
-        const double inv = 1.0 / rho;
-        if (rho > 0.0) n = Vec3(dx * inv, dy * inv, 0.0);
-        else n = Vec3(1.0, 0.0, 0.0);
-        return g.radius - rho;
-    }
-    return walls[w]->distance(x, n);
-}
 
 // Fused force loop for hertz + history: per row i, its pair contacts then its
 // wall contacts, each one detected, evaluated and applied to both partners at

@@ -3,6 +3,7 @@
 // and the particle-wall proximity flags.
 #include "sinterbed/dem/system.hpp"
 #include "system_constants.hpp"
+#include "system_wall_distance.hpp"
 #include "vector_reuse.hpp"
 
 #include <fmt/core.h>
@@ -109,13 +110,16 @@ void DemSystem::rebuildNeighbors()
         out.swap(found[c]);
         out.clear();
         const std::size_t e = std::min(n, (c + 1) * kSearchChunk);
+        // (raw pointers: through the vectors each push would reload their data pointers)
+        const Vec3* x = p.x.data();
+        const double* rad = p.radius.data();
         for (std::size_t i = c * kSearchChunk; i < e; ++i) {
-            const Vec3 xi = p.x[i];
-            const double ri = p.radius[i] + extra;
+            const Vec3 xi = x[i];
+            const double ri = rad[i] + extra;
             const std::uint32_t ii = static_cast<std::uint32_t>(i);
             grid_.forEachCandidate(ii, xi, [&](std::uint32_t j) {
-                const double cut = ri + p.radius[j];
-                if ((p.x[j] - xi).squaredNorm() < cut * cut) out.emplace_back(std::min(ii, j), std::max(ii, j));
+                const double cut = ri + rad[j];
+                if ((x[j] - xi).squaredNorm() < cut * cut) out.emplace_back(std::min(ii, j), std::max(ii, j));
             });
         }
         found[c].swap(out);
@@ -178,7 +182,7 @@ void DemSystem::rebuildNeighbors()
         p.xAtBuild[i] = p.x[i];
         for (std::size_t w = 0; w < nw; ++w) {
             Vec3 dir;
-            wallNear_[i * nw + w] = walls[w]->distance(p.x[i], dir) - p.radius[i] < wallReach;
+            wallNear_[i * nw + w] = wallDistance(w, p.x[i], dir) - p.radius[i] < wallReach;
         }
     }
     spareList_ = std::move(old);
