@@ -108,20 +108,28 @@ void DemSystem::rebuildNeighbors()
         // chunks' entries of `found` share cache lines, and each push writes its end.
         std::vector<std::pair<std::uint32_t, std::uint32_t>> out;
         out.swap(found[c]);
-        out.clear();
         const std::size_t e = std::min(n, (c + 1) * kSearchChunk);
         // (raw pointers: through the vectors each push would reload their data pointers)
         const Vec3* x = p.x.data();
         const double* rad = p.radius.data();
+        // Every candidate is written and the count advances only if it is within reach:
+        // about one in five is, at random, so a branch on it would mispredict often.
+        // The size grows (rarely) before a write could pass the end; it starts at the
+        // capacity the last list's pairs left.
+        std::size_t m = 0;
+        out.resize(std::max<std::size_t>(64, out.capacity()));
         for (std::size_t i = c * kSearchChunk; i < e; ++i) {
             const Vec3 xi = x[i];
             const double ri = rad[i] + extra;
             const std::uint32_t ii = static_cast<std::uint32_t>(i);
             grid_.forEachCandidate(ii, xi, [&](std::uint32_t j) {
+                if (m == out.size()) out.resize(2 * m);
                 const double cut = ri + rad[j];
-                if ((x[j] - xi).squaredNorm() < cut * cut) out.emplace_back(std::min(ii, j), std::max(ii, j));
+                out[m] = {std::min(ii, j), std::max(ii, j)};
+                m += (x[j] - xi).squaredNorm() < cut * cut;
             });
         }
+        out.resize(m);
         found[c].swap(out);
     }
     assignReusing(nl.offset, n + 1, 0u);
