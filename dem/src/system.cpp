@@ -264,7 +264,8 @@ std::size_t DemSystem::memoryBytes() const
     // the rebuild's workspace, kept between rebuilds
     b += spareList_.memoryBytes() + grid_.memoryBytes() + (order_.capacity() + rowFill_.capacity()) * 4;
     for (const auto& f : found_) b += f.capacity() * sizeof(f[0]);
-    b += permuteScratch_.memoryBytes() + wallHistoryScratch_.capacity() * 8 + wallActiveScratch_.capacity();
+    b += permuteScratch_.memoryBytes() + wallMovedTo_.capacity() * sizeof(std::size_t) +
+         wallMovedHistory_.capacity() * 8 + wallMovedActive_.capacity();
     b += p.id.capacity() * 4 + p.material.capacity() * 2;
     b += (p.radius.capacity() + p.mass.capacity() + p.invMass.capacity() + p.invInertia.capacity() +
           p.liquid.capacity()) * 8;

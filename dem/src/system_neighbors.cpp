@@ -23,20 +23,34 @@ using detail::resizeReusing;
 
 void DemSystem::permuteWallContacts(const std::vector<std::uint32_t>& order)
 {
-    const std::size_t nw = walls.size(), blk = nw * static_cast<std::size_t>(stride_);
+    // Few particles touch a wall, and only their entries hold anything (a contact that
+    // ends is zeroed): those are lifted out, the arrays cleared and resized to the new
+    // particle count, and the entries set back at their particles' new places. No second
+    // array of the full size (with five walls it would be 120 B per particle).
+    const std::size_t nw = walls.size(), st = static_cast<std::size_t>(stride_);
     if (nw == 0) return;
-    std::vector<double>& wh = wallHistoryScratch_;
-    std::vector<std::uint8_t>& wa = wallActiveScratch_;
-    resizeReusing(wh, order.size() * blk);
-    resizeReusing(wa, order.size() * nw);
     const std::size_t n = order.size();
-#pragma omp parallel for schedule(static) if (n >= parallelMin)
-    for (std::size_t k = 0; k < n; ++k) {
-        std::copy_n(&wallHistory[order[k] * blk], blk, &wh[k * blk]);
-        std::copy_n(&wallActive[order[k] * nw], nw, &wa[k * nw]);
+    std::vector<std::size_t>& to = wallMovedTo_;
+    std::vector<double>& hist = wallMovedHistory_;
+    std::vector<std::uint8_t>& act = wallMovedActive_;
+    to.clear();
+    hist.clear();
+    act.clear();
+    for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t w = 0; w < nw; ++w) {
+            const std::size_t from = static_cast<std::size_t>(order[k]) * nw + w;
+            const double* h = &wallHistory[from * st];
+            if (!wallActive[from] && std::all_of(h, h + st, [](double x) { return x == 0.0; })) continue;
+            to.push_back(k * nw + w);
+            hist.insert(hist.end(), h, h + st);
+            act.push_back(wallActive[from]);
+        }
+    wallHistory.assign(n * nw * st, 0.0); // in the memory the arrays have
+    wallActive.assign(n * nw, 0);
+    for (std::size_t m = 0; m < to.size(); ++m) {
+        std::copy_n(&hist[m * st], st, &wallHistory[to[m] * st]);
+        wallActive[to[m]] = act[m];
     }
-    wallHistory.swap(wh);
-    wallActive.swap(wa);
 }
 
 void DemSystem::releaseRebuildWorkspace()
@@ -44,8 +58,9 @@ void DemSystem::releaseRebuildWorkspace()
     spareList_ = NeighborList{};
     found_ = {};
     permuteScratch_ = ParticleStore::PermuteScratch{};
-    wallHistoryScratch_ = {};
-    wallActiveScratch_ = {};
+    wallMovedTo_ = {};
+    wallMovedHistory_ = {};
+    wallMovedActive_ = {};
 }
 
 void DemSystem::rebuildNeighbors()

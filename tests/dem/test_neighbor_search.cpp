@@ -293,3 +293,54 @@ TEST(NeighborSearch, RigidlyMovingCloudRebuildsOncePerSkinTravelled)
     EXPECT_GE(rebuilds, std::floor((steps - 1) / (perSkin + 1)));
     EXPECT_LE(rebuilds, std::ceil((steps - 1) / perSkin));
 }
+
+// A re-sort moves the particles to new indices; each one's wall contacts (spring
+// history and active flag, per wall) must move with it, and nothing may be left
+// behind at its old index. Every (particle, wall) entry gets values that name
+// the particle's id and the wall, so where each one landed can be checked.
+TEST(NeighborSearch, WallContactsFollowTheirParticleThroughAResort)
+{
+    sinterbed::dem::testing::PairSetup s;
+    auto sys = sinterbed::dem::testing::makeSystem(s);
+    sys->walls.push_back(std::make_unique<PlaneWall>(0, Vec3(0, 0, 0), Vec3(0, 0, 1)));
+    sys->walls.push_back(std::make_unique<PlaneWall>(0, Vec3(0, 0, 0), Vec3(0, 1, 0)));
+    sys->domainLo = Vec3(-0.1, -0.1, -0.1);
+    sys->domainHi = Vec3(0.5, 0.1, 0.1);
+    const double r = 1e-3;
+    const std::size_t n = 300;
+    std::vector<Vec3> x0;
+    for (std::size_t k = 0; k < n; ++k) {
+        x0.emplace_back(0.002 + 3 * r * double(k), r, r); // a row touching both planes
+        sys->addParticle(0, r, x0.back());
+    }
+    sys->rebuildNeighbors();
+    const std::size_t nw = sys->walls.size(), st = static_cast<std::size_t>(sys->historyStride());
+    ASSERT_EQ(sys->wallHistory.size(), n * nw * st);
+    // active contacts carry a history, ended ones none; every third entry is active
+    auto expectedActive = [](std::uint32_t id, std::size_t w) { return (id + w) % 3 == 0; };
+    auto expectedHistory = [&](std::uint32_t id, std::size_t w, std::size_t q) {
+        return expectedActive(id, w) ? 1e-6 * (1 + id) + 1e-9 * double(w * st + q) : 0.0;
+    };
+    for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t w = 0; w < nw; ++w) {
+            sys->wallActive[i * nw + w] = expectedActive(sys->p.id[i], w);
+            for (std::size_t q = 0; q < st; ++q)
+                sys->wallHistory[(i * nw + w) * st + q] = expectedHistory(sys->p.id[i], w, q);
+        }
+    // the row reversed: the spatial order, and so every particle's index, changes
+    for (std::size_t i = 0; i < n; ++i) sys->p.x[i] = x0[n - 1 - sys->p.id[i]];
+    sys->requestRebuild();
+    sys->rebuildNeighbors();
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint32_t id = sys->p.id[i];
+        moved += id != i;
+        for (std::size_t w = 0; w < nw; ++w) {
+            EXPECT_EQ(sys->wallActive[i * nw + w], expectedActive(id, w) ? 1 : 0) << "particle " << id << " wall " << w;
+            for (std::size_t q = 0; q < st; ++q)
+                EXPECT_EQ(sys->wallHistory[(i * nw + w) * st + q], expectedHistory(id, w, q))
+                    << "particle " << id << " wall " << w << " component " << q;
+        }
+    }
+    EXPECT_GT(moved, n / 2); // the re-sort did move them
+}

@@ -182,8 +182,10 @@ private:
     std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>> found_; ///< pairs per chunk of rows of the candidate search
     std::vector<std::uint32_t> order_, rowFill_;
     ParticleStore::PermuteScratch permuteScratch_;
-    std::vector<double> wallHistoryScratch_;
-    std::vector<std::uint8_t> wallActiveScratch_;
+    /// The wall contacts that hold something, while permuteWallContacts moves them.
+    std::vector<std::size_t> wallMovedTo_;
+    std::vector<double> wallMovedHistory_;
+    std::vector<std::uint8_t> wallMovedActive_;
     /// A list that lived this many steps or more was rebuilt rarely (a settled bed): the
     /// workspace is then given back instead of kept, as its memory would buy little time.
     static constexpr std::uint64_t kKeepWorkspaceSteps = 200;
