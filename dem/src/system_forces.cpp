@@ -211,24 +211,44 @@ void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, 
     const std::size_t nPairs = b.count;
     shape->detectWalls(p, tables, i0, i1, b);
     const std::size_t nc = b.count;
-    // Kinematics at the contact point.
-    for (std::size_t c = 0; c < nc; ++c) {
-        const std::uint32_t i = b.i[c];
-        Vec3 vrel = p.v[i] + p.w[i].cross(b.ci[c]);
-        Vec3 wr = p.w[i];
-        double rmin = b.ri[c];
-        if (c < nPairs) {
-            const std::uint32_t j = static_cast<std::uint32_t>(b.j[c]);
-            vrel -= p.v[j] + p.w[j].cross(b.cj[c]);
-            wr -= p.w[j];
-            rmin = std::min(rmin, b.rj[c]);
+    // Kinematics at the contact point (through raw pointers and a local maximum: through
+    // the vectors and the batch, each store would oblige a reload of every address and of
+    // the maximum).
+    {
+        const Vec3* v = p.v.data();
+        const Vec3* w = p.w.data();
+        const std::uint32_t* bi = b.i.data();
+        const std::int64_t* bj = b.j.data();
+        const Vec3* ci = b.ci.data();
+        const Vec3* cj = b.cj.data();
+        const Vec3* bn = b.n.data();
+        const double* ri = b.ri.data();
+        const double* rj = b.rj.data();
+        const double* delta = b.delta.data();
+        double* __restrict vnOut = b.vn.data();
+        Vec3* __restrict vtOut = b.vt.data();
+        Vec3* __restrict wrOut = b.wr.data();
+        double* __restrict fadhOut = b.fadh.data();
+        double maxRatio = b.maxOverlapRatio;
+        for (std::size_t c = 0; c < nc; ++c) {
+            const std::uint32_t i = bi[c];
+            Vec3 vrel = v[i] + w[i].cross(ci[c]);
+            Vec3 wr = w[i];
+            double rmin = ri[c];
+            if (c < nPairs) {
+                const std::uint32_t j = static_cast<std::uint32_t>(bj[c]);
+                vrel -= v[j] + w[j].cross(cj[c]);
+                wr -= w[j];
+                rmin = std::min(rmin, rj[c]);
+            }
+            const double vn = vrel.dot(bn[c]);
+            vnOut[c] = vn;
+            vtOut[c] = vrel - vn * bn[c];
+            wrOut[c] = wr;
+            fadhOut[c] = 0.0;
+            maxRatio = std::max(maxRatio, delta[c] / rmin);
         }
-        const double vn = vrel.dot(b.n[c]);
-        b.vn[c] = vn;
-        b.vt[c] = vrel - vn * b.n[c];
-        b.wr[c] = wr;
-        b.fadh[c] = 0.0;
-        b.maxOverlapRatio = std::max(b.maxOverlapRatio, b.delta[c] / rmin);
+        b.maxOverlapRatio = maxRatio;
     }
     // Laws, one run of equal interaction at a time.
     for (std::size_t s = 0; s < nc;) {
@@ -237,19 +257,35 @@ void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, 
         interactions[b.inter[s]].apply(b, s, e, ctx);
         s = e;
     }
-    // Newton's third law: both partners at once.
-    for (std::size_t c = 0; c < nc; ++c) {
-        const std::uint32_t i = b.i[c];
-        const Vec3 F = (b.fadh[c] - b.fn[c]) * b.n[c] + b.ft[c];
-        p.f[i] += F;
-        p.t[i] += b.ci[c].cross(F) + b.mr[c];
-        if (c < nPairs) {
-            const std::uint32_t j = static_cast<std::uint32_t>(b.j[c]);
-            p.f[j] -= F;
-            p.t[j] -= b.cj[c].cross(F) + b.mr[c];
-            nl.active[b.slot[c]] = 1;
-        } else {
-            wallActive[b.slot[c]] = 1;
+    // Newton's third law: both partners at once (raw pointers, as above).
+    {
+        Vec3* f = p.f.data();
+        Vec3* tq = p.t.data();
+        std::uint8_t* pairActive = nl.active.data();
+        std::uint8_t* wActive = wallActive.data();
+        const std::uint32_t* bi = b.i.data();
+        const std::int64_t* bj = b.j.data();
+        const std::uint64_t* slot = b.slot.data();
+        const Vec3* ci = b.ci.data();
+        const Vec3* cj = b.cj.data();
+        const Vec3* bn = b.n.data();
+        const Vec3* ft = b.ft.data();
+        const Vec3* mr = b.mr.data();
+        const double* fn = b.fn.data();
+        const double* fadh = b.fadh.data();
+        for (std::size_t c = 0; c < nc; ++c) {
+            const std::uint32_t i = bi[c];
+            const Vec3 F = (fadh[c] - fn[c]) * bn[c] + ft[c];
+            f[i] += F;
+            tq[i] += ci[c].cross(F) + mr[c];
+            if (c < nPairs) {
+                const std::uint32_t j = static_cast<std::uint32_t>(bj[c]);
+                f[j] -= F;
+                tq[j] -= cj[c].cross(F) + mr[c];
+                pairActive[slot[c]] = 1;
+            } else {
+                wActive[slot[c]] = 1;
+            }
         }
     }
 }

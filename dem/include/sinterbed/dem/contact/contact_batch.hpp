@@ -51,39 +51,85 @@ struct ContactBatch {
 
     void reserve(std::size_t cap);
     void clear() { count = 0; }
-    /// Append one contact's identity and geometry; kinematics and outputs are filled later.
+    class Appender;
+    /// Append one contact's identity and geometry; kinematics and outputs are filled later
+    /// (the arrays must hold it: reserve). Returns its index.
     inline std::size_t push(std::uint32_t pi, std::int64_t pj, std::uint64_t s, std::uint16_t it, double* h,
                             const Vec3& normal, const Vec3& branchI, const Vec3& branchJ, double overlap,
                             double radI, double radJ, double massI, double massJ);
 };
 
-// Inline: called once per contact from the shape layer's detection loop.
+/// push() for a detection loop: the arrays' addresses held in locals. Through the
+/// vectors, every store of a contact (a double* among them) obliges the compiler to
+/// reload each array's address before the next. Reserve the batch first; done()
+/// hands the count back.
+class ContactBatch::Appender {
+public:
+    explicit Appender(ContactBatch& b)
+        : b_(b), c_(b.count), i_(b.i.data()), j_(b.j.data()), slot_(b.slot.data()), inter_(b.inter.data()),
+          hist_(b.hist.data()), n_(b.n.data()), ci_(b.ci.data()), cj_(b.cj.data()), delta_(b.delta.data()),
+          ri_(b.ri.data()), rj_(b.rj.data()), mi_(b.mi.data()), mj_(b.mj.data()), rEff_(b.rEff.data()),
+          mEff_(b.mEff.data())
+    {
+    }
+    /// The arithmetic of ContactBatch::push.
+    inline void push(std::uint32_t pi, std::int64_t pj, std::uint64_t s, std::uint16_t it, double* h,
+                     const Vec3& normal, const Vec3& branchI, const Vec3& branchJ, double overlap, double radI,
+                     double radJ, double massI, double massJ)
+    {
+        const std::size_t c = c_++;
+        i_[c] = pi;
+        j_[c] = pj;
+        slot_[c] = s;
+        inter_[c] = it;
+        hist_[c] = h;
+        n_[c] = normal;
+        ci_[c] = branchI;
+        cj_[c] = branchJ;
+        delta_[c] = overlap;
+        ri_[c] = radI;
+        rj_[c] = radJ;
+        mi_[c] = massI;
+        mj_[c] = massJ;
+        if (radJ > 0.0) {
+            rEff_[c] = radI * radJ / (radI + radJ);
+            mEff_[c] = massI * massJ / (massI + massJ);
+        } else {
+            rEff_[c] = radI;
+            mEff_[c] = massI;
+        }
+    }
+    void done() { b_.count = c_; }
+
+private:
+    ContactBatch& b_;
+    std::size_t c_;
+    std::uint32_t* __restrict i_;
+    std::int64_t* __restrict j_;
+    std::uint64_t* __restrict slot_;
+    std::uint16_t* __restrict inter_;
+    double** __restrict hist_;
+    Vec3* __restrict n_;
+    Vec3* __restrict ci_;
+    Vec3* __restrict cj_;
+    double* __restrict delta_;
+    double* __restrict ri_;
+    double* __restrict rj_;
+    double* __restrict mi_;
+    double* __restrict mj_;
+    double* __restrict rEff_;
+    double* __restrict mEff_;
+};
+
+// One contact; a detection loop uses an Appender (same arithmetic, one body).
 inline std::size_t ContactBatch::push(std::uint32_t pi, std::int64_t pj, std::uint64_t s, std::uint16_t it,
                                       double* h, const Vec3& normal, const Vec3& branchI, const Vec3& branchJ,
                                       double overlap, double radI, double radJ, double massI, double massJ)
 {
-    const std::size_t c = count++;
-    i[c] = pi;
-    j[c] = pj;
-    slot[c] = s;
-    inter[c] = it;
-    hist[c] = h;
-    n[c] = normal;
-    ci[c] = branchI;
-    cj[c] = branchJ;
-    delta[c] = overlap;
-    ri[c] = radI;
-    rj[c] = radJ;
-    mi[c] = massI;
-    mj[c] = massJ;
-    if (radJ > 0.0) {
-        rEff[c] = radI * radJ / (radI + radJ);
-        mEff[c] = massI * massJ / (massI + massJ);
-    } else {
-        rEff[c] = radI;
-        mEff[c] = massI;
-    }
-    return c;
+    Appender a(*this);
+    a.push(pi, pj, s, it, h, normal, branchI, branchJ, overlap, radI, radJ, massI, massJ);
+    a.done();
+    return count - 1;
 }
 
 } // namespace sinterbed::dem
