@@ -7,6 +7,7 @@
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/pour/pour_settle.hpp"
+#include "sinterbed/dem/pour/progress_estimate.hpp"
 #include "sinterbed/dem/recipe.hpp"
 
 #include <CLI/CLI.hpp>
@@ -56,12 +57,12 @@ std::string duration(double s)
     return t >= 3600 ? fmt::format("{}h{:02d}m", t / 3600, (t / 60) % 60) : fmt::format("{}m{:02d}s", t / 60, t % 60);
 }
 
-void printProgress(const Progress& pr, double wallElapsed)
+void printProgress(const Progress& pr, double wallElapsed, EtaEstimate& clock)
 {
     const int width = 24;
     const int filled = static_cast<int>(pr.fractionDone * width);
     const char* phase[] = {"pouring", "draining", "settling", "done"};
-    const double eta = pr.fractionDone > 1e-3 ? wallElapsed * (1 - pr.fractionDone) / pr.fractionDone : -1;
+    const double eta = clock.secondsLeft(pr.fractionDone, wallElapsed);
     std::fprintf(stderr, "\r[%s%s] %3.0f%% %-8s | %zu placed | bed %.1f mm | KE %.3e J | t %.4f s | ETA %s   ",
                  std::string(filled, '#').c_str(), std::string(width - filled, '-').c_str(), 100 * pr.fractionDone,
                  phase[static_cast<int>(pr.state.phase)], pr.sys.p.size(), 1e3 * pr.bedHeight, pr.kineticEnergy,
@@ -116,12 +117,13 @@ void runPack(const PackOptions& o)
     const std::uint64_t ckptSteps =
         recipe.checkpointInterval > 0 ? std::max<std::uint64_t>(1, std::llround(recipe.checkpointInterval / sys.dt)) : 0;
     const std::uint64_t steps0 = sys.particleSteps;
+    EtaEstimate eta;
     bool done = false;
     while (!done) {
         const std::uint64_t until = ckptSteps ? (sys.stepCount / ckptSteps + 1) * ckptSteps : ~0ull;
         done = pour.run(&g_interrupted,
                         o.quiet ? std::function<void(const Progress&)>{}
-                                : [&](const Progress& pr) { printProgress(pr, elapsed()); },
+                                : [&](const Progress& pr) { printProgress(pr, elapsed(), eta); },
                         0.5, until);
         if (g_interrupted.load()) {
             meta.wallSeconds = elapsedTotal();

@@ -1,4 +1,5 @@
 #include "sinterbed/dem/pour/pour_settle.hpp"
+#include "sinterbed/dem/pour/progress_estimate.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -206,19 +207,16 @@ bool PourSettle::run(const std::atomic<bool>* stop, const std::function<void(con
             const auto now = clock::now();
             if (std::chrono::duration<double>(now - lastReport).count() >= progressEverySeconds) {
                 lastReport = now;
-                double frac = 0;
+                double poured = 0, settled = 0;
                 if (state_.phase == PourPhase::Pouring) {
-                    if (pour_.targetCount) frac = double(sys_.p.size()) / pour_.targetCount;
-                    else if (pour_.targetMass > 0) frac = state_.massInserted / pour_.targetMass;
-                    else if (pour_.targetHeight > 0) frac = bedHeight() / pour_.targetHeight;
-                    frac *= 0.5;
+                    if (pour_.targetCount) poured = double(sys_.p.size()) / pour_.targetCount;
+                    else if (pour_.targetMass > 0) poured = state_.massInserted / pour_.targetMass;
+                    else if (pour_.targetHeight > 0) poured = bedHeight() / pour_.targetHeight;
                 } else if (state_.phase == PourPhase::Settling) {
-                    frac = 0.5 + 0.5 * std::min(1.0, (sys_.stepCount - state_.phaseStartStep) * sys_.dt /
-                                                         std::max(settle_.minTime, 1e-9));
-                } else {
-                    frac = 0.5;
+                    settled = (sys_.stepCount - state_.phaseStartStep) * sys_.dt / std::max(settle_.minTime, 1e-9);
                 }
-                progress(Progress{sys_, state_, bedHeight(), sys_.kineticEnergy(), std::min(frac, 1.0)});
+                progress(Progress{sys_, state_, bedHeight(), sys_.kineticEnergy(),
+                                  pourProgress(state_.phase, poured, settled)});
             }
         }
     }
