@@ -2,8 +2,8 @@
 // Each step costs in proportion to the particles in the pot, and during the
 // pour they grow in proportion to the time poured, so by the time a share q of
 // the pour is in, q^2 of the pour's work is done: a progress bar linear in q
-// runs ahead and its ETA falls short (on the full-distribution 70 x 200 mm
-// column it showed under an hour with about 15 h left).
+// runs ahead and its ETA falls short (at half the pour, under half of the
+// time left: test_progress_estimate.cpp).
 #pragma once
 #include "sinterbed/dem/pour/pour_settle.hpp"
 
