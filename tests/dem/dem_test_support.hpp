@@ -66,12 +66,48 @@ inline std::vector<double> trajectoryState(const DemSystem& s)
     return out;
 }
 
+/// Polydisperse glass beads (2-4 mm, 60/40 by mass) raining into a 30 mm cylinder, 400 of
+/// them, then 0.05 s of settling: within 3000 steps there are pair, bottom and side-wall
+/// contacts, sliding and sticking, list rebuilds and re-sorts. `interactionExtra` holds
+/// further lines of the glass-glass interaction (a rolling law, say).
+inline std::string smallGlassPour(int seed, const std::string& interactionExtra = "")
+{
+    return "seed = " + std::to_string(seed) + R"(
+[[materials]]
+name = "glass"
+density = 2500
+youngs_modulus = 1e7
+poisson_ratio = 0.25
+[[interactions]]
+materials = ["glass", "glass"]
+restitution = 0.77
+friction = 0.39
+)" + interactionExtra + R"(
+[pot]
+diameter = 0.03
+height = 0.06
+[particles]
+material = "glass"
+sieve = [ { lower = 0.002, upper = 0.003, mass_fraction = 0.6 },
+          { lower = 0.003, upper = 0.004, mass_fraction = 0.4 } ]
+[pour]
+zone_bottom = 0.03
+mass_rate = 0.5
+batch_interval = 0.01
+target_count = 400
+[settle]
+min_time = 0.05
+max_time = 0.05
+)";
+}
+
 /// A pour built from recipe text, as `sinterbed pack` builds it.
 struct RecipePour {
     Recipe recipe;
     DemSystem sys;
     std::unique_ptr<PourSettle> pour;
-    explicit RecipePour(const char* text, std::size_t parallelMin = 2000, bool fused = true) : recipe(parseRecipe(text))
+    explicit RecipePour(const std::string& text, std::size_t parallelMin = 2000, bool fused = true)
+        : recipe(parseRecipe(text))
     {
         buildSystem(recipe, sys);
         sys.parallelMin = parallelMin;

@@ -17,35 +17,7 @@ using namespace sinterbed::dem;
 
 namespace {
 
-// Polydisperse beads (2-4 mm) raining into a 30 mm cylinder: pair, bottom
-// and side-wall contacts, sliding and sticking, list rebuilds and re-sorts.
-const char* kRecipe = R"(
-seed = 11
-[[materials]]
-name = "glass"
-density = 2500
-youngs_modulus = 1e7
-poisson_ratio = 0.25
-[[interactions]]
-materials = ["glass", "glass"]
-restitution = 0.77
-friction = 0.39
-[pot]
-diameter = 0.03
-height = 0.06
-[particles]
-material = "glass"
-sieve = [ { lower = 0.002, upper = 0.003, mass_fraction = 0.6 },
-          { lower = 0.003, upper = 0.004, mass_fraction = 0.4 } ]
-[pour]
-zone_bottom = 0.03
-mass_rate = 0.5
-batch_interval = 0.01
-target_count = 400
-[settle]
-min_time = 0.05
-max_time = 0.05
-)";
+const std::string kRecipe = sinterbed::dem::testing::smallGlassPour(11);
 
 struct PourRun : sinterbed::dem::testing::RecipePour {
     PourRun(bool fused, std::size_t parallelMin) : RecipePour(kRecipe, parallelMin, fused) {}
@@ -124,7 +96,7 @@ TEST(FusedKernel, UniformBedGivesThePerPairPathsForces)
     std::string text = kRecipe;
     const std::size_t a = text.find("sieve = ["), b = text.find("[pour]");
     text.replace(a, b - a, "diameter = 0.003\n");
-    sinterbed::dem::testing::RecipePour uniform(text.c_str()), perPair(text.c_str());
+    sinterbed::dem::testing::RecipePour uniform(text), perPair(text);
     uniform.pour->run(nullptr, {}, 0.5, 3000);
     perPair.pour->run(nullptr, {}, 0.5, 3000);
     ASSERT_EQ(state(uniform.sys), state(perPair.sys)); // both ran the uniform path

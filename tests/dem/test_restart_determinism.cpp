@@ -15,35 +15,9 @@ using namespace sinterbed::dem;
 
 namespace {
 
-const char* kRecipe = R"(
-seed = 7
-[[materials]]
-name = "glass"
-density = 2500
-youngs_modulus = 1e7
-poisson_ratio = 0.25
-[[interactions]]
-materials = ["glass", "glass"]
-restitution = 0.77
-friction = 0.39
-rolling = "elastic-plastic"
-rolling_friction = 0.1
-[pot]
-diameter = 0.03
-height = 0.06
-[particles]
-material = "glass"
-sieve = [ { lower = 0.002, upper = 0.003, mass_fraction = 0.6 },
-          { lower = 0.003, upper = 0.004, mass_fraction = 0.4 } ]
-[pour]
-zone_bottom = 0.03
-mass_rate = 0.5
-batch_interval = 0.01
-target_count = 400
-[settle]
-min_time = 0.05
-max_time = 0.05
-)";
+// the small glass pour with a rolling law, whose state the checkpoint must carry too
+const std::string kRecipe =
+    sinterbed::dem::testing::smallGlassPour(7, "rolling = \"elastic-plastic\"\nrolling_friction = 0.1\n");
 
 struct PourRun : sinterbed::dem::testing::RecipePour {
     explicit PourRun(std::size_t parallelMin = 2000) : RecipePour(kRecipe, parallelMin) {}
