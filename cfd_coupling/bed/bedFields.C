@@ -1,5 +1,6 @@
 #include "bedFields.H"
 #include "zeroGradientFvPatchFields.H"
+#include "uniformDimensionedFields.H"
 #include "wallFaceIndex.H"
 
 #include <algorithm>
@@ -11,6 +12,7 @@ const Foam::word Foam::sinterbed::bedFields::dpName("dp");
 const Foam::word Foam::sinterbed::bedFields::sphericityName("sphericity");
 const Foam::word Foam::sinterbed::bedFields::UpName("U.particles");
 const Foam::word Foam::sinterbed::bedFields::bedFractionName("bedFraction");
+const Foam::word Foam::sinterbed::bedFields::bedMappedName("bedMapped");
 
 namespace
 {
@@ -290,6 +292,15 @@ void Foam::sinterbed::bedFields::createForRegistry()
         dimensionedScalar("one", dimless, 1), zeroGradientFvPatchScalarField::typeName));
     UpPtr_.reset(new volVectorField(fieldIO(mesh_, UpName, false), mesh_,
         dimensionedVector("zero", dimVelocity, Zero), zeroGradientFvPatchVectorField::typeName));
+    // Set to 1 by the coupling once it has mapped a bed. OpenFOAM turns an error
+    // raised while a function object loads into a warning and runs on without
+    // it, which here would be a silent gas-only "bed": validate() stops instead.
+    auto* mapped = new uniformDimensionedScalarField
+    (
+        IOobject(bedMappedName, mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE),
+        dimensionedScalar(bedMappedName, dimless, 0)
+    );
+    mapped->store();
 }
 
 void Foam::sinterbed::bedFields::readFromCase()
@@ -346,6 +357,19 @@ const Foam::volVectorField& Foam::sinterbed::bedFields::Up() const
 const Foam::volScalarField* Foam::sinterbed::bedFields::bedFraction() const
 {
     return mesh_.findObject<volScalarField>(bedFractionName);
+}
+
+void Foam::sinterbed::bedFields::requireMapped() const
+{
+    if (source_ == source::registry
+     && mesh_.lookupObject<uniformDimensionedScalarField>(bedMappedName).value() <= 0)
+    {
+        FatalErrorInFunction
+            << "bedProperties has source registry, but no coupling function object has "
+            << "mapped a bed into " << alphaName << ": sinterbedCoupling is missing from "
+            << "controlDict's functions, or it failed to load (see the warning above)"
+            << exit(FatalError);
+    }
 }
 
 void Foam::sinterbed::bedFields::validate() const

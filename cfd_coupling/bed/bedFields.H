@@ -98,6 +98,8 @@ public:
     static const word sphericityName;
     static const word UpName;
     static const word bedFractionName;
+    //- Registered with source registry: 0 until a coupling has mapped a bed (then 1)
+    static const word bedMappedName;
 
     explicit bedFields(const fvMesh& mesh);
 
@@ -116,6 +118,9 @@ public:
 
     //- Check the registered fields' values; FatalError naming field, cell and range.
     void validate() const;
+    //- With source registry: stop unless a coupling function object has mapped
+    //  a bed (call once the function objects are loaded, in the time loop)
+    void requireMapped() const;
 
     //- Exchange coefficient over gas density, Kd = beta_B/rho [1/s], for the
     //  momentum form used by packedBedFoam (-grad p, drag beta/alpha), from

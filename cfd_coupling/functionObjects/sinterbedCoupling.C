@@ -8,6 +8,7 @@
 #include "OFstream.H"
 #include "gasProperties.H"
 #include "uniformDimensionedFields.H"
+#include "bedFields.H"
 
 #include <cmath>
 
@@ -186,8 +187,12 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
 {
     const label n = label(bed_.radius.size());
 
-    // The polygonal wall's inscribed radius and the mesh's height range.
-    scalar rIn = GREAT;
+    // The polygonal wall's inscribed radius (samples are pulled inside it) and
+    // its corners' radius (the case generator puts them just outside the pot's
+    // circle, so that the polygon has the pot's area). The facets' centres lie
+    // inside the circle: a fine resting on the pot wall can have its centre
+    // outside the polygon, and it is still in the pot.
+    scalar rIn = GREAT, rPot = 0;
     for (const polyPatch& pp : mesh_.boundaryMesh())
     {
         if (!isA<wallPolyPatch>(pp)) continue;
@@ -197,9 +202,15 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
             if (mag(nf.z()) > 0.5) continue;
             const point& c = pp.faceCentres()[i];
             rIn = min(rIn, Foam::sqrt(sqr(c.x()) + sqr(c.y())));
+            for (const label pi : pp[i])
+            {
+                const point& q = mesh_.points()[pi];
+                rPot = max(rPot, Foam::sqrt(sqr(q.x()) + sqr(q.y())));
+            }
         }
     }
     reduce(rIn, minOp<scalar>());
+    reduce(rPot, maxOp<scalar>());
     rIn *= 1 - 1e-9;
     const boundBox bb(mesh_.points(), true);
     const scalar zLo = bb.min().z() + 1e-9*bb.mag(), zHi = bb.max().z() - 1e-9*bb.mag();
@@ -220,11 +231,11 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
     {
         const auto& x = bed_.position[i];
         const scalar r = bed_.radius[i];
-        if (Foam::sqrt(sqr(x[0]) + sqr(x[1])) > rIn/(1 - 1e-9) + r || x[2] < zLo - r || x[2] > zHi + r)
+        if (Foam::sqrt(sqr(x[0]) + sqr(x[1])) > rPot*(1 + 1e-9) + r || x[2] < zLo - r || x[2] > zHi + r)
         {
             FatalErrorInFunction
                 << "Particle " << i << " of " << bedFile_ << " at (" << x[0] << " " << x[1] << " "
-                << x[2] << ") lies outside the mesh (radius " << rIn << " m, z from " << zLo
+                << x[2] << ") lies outside the mesh (wall corners at radius " << rPot << " m, z from " << zLo
                 << " to " << zHi << " m): the bed does not fit this pot" << exit(FatalError);
         }
         volume += 4.0/3.0*M_PI*r*r*r;
@@ -364,6 +375,11 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
     for (volScalarField* f : {&alpha, &dp, &phi}) f->correctBoundaryConditions();
     Up.correctBoundaryConditions();
     reduce(floored, sumOp<label>());
+    // Tell the solver's bedFields (source registry) that the fields hold a bed.
+    if (mesh_.foundObject<uniformDimensionedScalarField>(Foam::sinterbed::bedFields::bedMappedName))
+    {
+        mesh_.lookupObjectRef<uniformDimensionedScalarField>(Foam::sinterbed::bedFields::bedMappedName).value() = 1;
+    }
 
     if (exchanges_ > 0) return;  // a remap of the moving bed: exchange() reports it
     Info<< type() << " " << name() << ": " << n << " particles from " << bedFile_ << nl

@@ -67,6 +67,7 @@ int main(int argc, char *argv[])
         ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
+        bed.requireMapped();
         bed.validate();
         alphaf = fvc::interpolate(alpha);
         pResidual = -1;

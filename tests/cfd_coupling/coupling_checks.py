@@ -200,8 +200,61 @@ def bad_input(env):
           and "--bed-height-mm 50" in res.stdout, res.stdout.strip()[-200:])
 
 
+def wall_fines(env):
+    """Fines resting on the pot wall are in the pot. The mesh's wall is a polygon whose facets
+    cut inside the circle (by 0.10 mm in the 70 mm pot at 6 mm cells: 24 facets, corners on the
+    radius of the polygon of the pot's area), so the centre of a fine of a full size distribution
+    (radii down to 0.065 mm) can lie outside the polygon. Such a bed maps, every particle's
+    volume deposited; and a case whose coupling did not load stops instead of reporting a
+    gas-only "bed" (OpenFOAM demotes a function object's load error to a warning)."""
+    import h5py
+    import numpy as np
+    src = env.bed(0.006)
+    bed = os.path.join(env.a.workdir, "wall_fines.h5")
+    r_fine, r_pot, k = 30e-6, 0.035, 64
+    with h5py.File(src, "r") as f_in, h5py.File(bed, "w") as f:
+        for key, val in f_in.attrs.items():
+            f.attrs[key] = val
+        for name in f_in:
+            if name != "particles":
+                f_in.copy(name, f)
+        g = f.create_group("particles")
+        n = len(f_in["particles/radius"])
+        z0 = float(np.median(f_in["particles/position"][:, 2]))
+        phi = 2 * np.pi * (np.arange(k) + 0.5) / k   # every facet angle, mid-facet ones among them
+        fines_x = np.stack([(r_pot - r_fine) * np.cos(phi), (r_pot - r_fine) * np.sin(phi), np.full(k, z0)], axis=1)
+        for name, ds in f_in["particles"].items():
+            a = ds[()]
+            extra = np.repeat(a[:1], k, axis=0)   # the other columns of one real particle
+            if name == "radius":
+                extra = np.full(k, r_fine)
+            elif name == "position":
+                extra = fines_x
+            elif name in ("velocity", "angular_velocity"):
+                extra = np.zeros_like(extra)
+            g.create_dataset(name, data=np.concatenate([a, extra]))
+    s, c = env.flow("wall_fines", bed, "--velocity", 1.0, "--cell-size-mm", 6, "--max-iterations", 5)
+    rel = c["solid_volume_deposited_m3"] / c["solid_volume_particles_m3"] - 1
+    check(f"{k} fines of {r_fine * 1e6:.0f} um on the wall: the bed maps, every particle's volume deposited",
+          abs(rel) < 1e-6 and c["particles"] == n + k, f"relative error {rel:.2e}")
+    # The same case with its coupling entry taken out of controlDict: the solver must stop.
+    case = os.path.join(env.a.workdir, "wall_fines")
+    cd_path = os.path.join(case, "system", "controlDict")
+    text = open(cd_path).read()
+    start = text.index("    coupling\n")
+    end = text.index("    potGrate\n")
+    with open(cd_path, "w") as f:
+        f.write(text[:start] + text[end:])
+    subprocess.run(["bash", os.path.join(case, "Allclean")], check=True)
+    res = subprocess.run(["bash", os.path.join(case, "Allrun")], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                         text=True)
+    check("a case without its coupling stops with a clear error",
+          res.returncode != 0 and "no coupling function object has mapped a bed" in res.stdout,
+          res.stdout.strip()[-300:])
+
+
 CHECKS = {f.__name__: f for f in (ergun_velocities, conservation, force_balance, mesh_cells, parallel,
-                                  two_way, bad_input)}
+                                  two_way, bad_input, wall_fines)}
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
