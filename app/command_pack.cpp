@@ -6,6 +6,7 @@
 // from OUTDIR's checkpoint when it was written from the same recipe.
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
+#include "sinterbed/dem/moving_particles.hpp"
 #include "sinterbed/dem/pour/pour_settle.hpp"
 #include "sinterbed/dem/pour/progress_estimate.hpp"
 #include "sinterbed/dem/recipe.hpp"
@@ -68,6 +69,21 @@ void printProgress(const Progress& pr, double wallElapsed, EtaEstimate& clock)
                  phase[static_cast<int>(pr.state.phase)], pr.sys.p.size(), 1e3 * pr.bedHeight, pr.kineticEnergy,
                  pr.sys.time, duration(eta).c_str());
     std::fflush(stderr);
+}
+
+// After a settle cut off by max_time: what is still faster than max_speed. Falling fines
+// that carry next to none of the bed's mass are percolating through a skeleton at rest.
+void printFastParticles(const DemSystem& sys, double maxSpeed)
+{
+    const MovingParticles m = movingParticles(sys.p, maxSpeed);
+    if (m.count == 0) return;
+    fmt::print(stderr, "  {} particle(s) at or above settle.max_speed: radii {:.3g}-{:.3g} mm, {:.2g} % of the bed's mass, "
+                       "{} of them falling (within 60 degrees of straight down)\n",
+               m.count, 1e3 * m.minRadius, 1e3 * m.maxRadius, 100 * m.massFraction, m.falling);
+    if (m.massFraction < 1e-3 && 2 * m.falling > m.count)
+        fmt::print(stderr, "  these are free fines falling through the bed's pores, which a full size distribution keeps "
+                           "doing after its skeleton has come to rest (dem/README.md, \"Fines still falling when the bed "
+                           "has come to rest\"): the porosity and the pressure drop do not depend on them\n");
 }
 
 void runPack(const PackOptions& o)
@@ -146,13 +162,15 @@ void runPack(const PackOptions& o)
     meta.wallSeconds = wallBefore + wall;
     // A settle cut off by max_time leaves a bed still moving: said, and marked in bed.h5.
     meta.settled = pour.settleCriteriaMet();
-    if (!meta.settled)
+    if (!meta.settled) {
         fmt::print(stderr,
                    "warning: the bed did not settle within settle.max_time = {:g} s: kinetic energy per particle "
                    "{:.3g} J (settle.kinetic_energy_per_particle {:.3g}), largest speed {:.3g} m/s (settle.max_speed "
                    "{:.3g}); bed.h5 marks it unsettled (/report settled = 0). Raise settle.max_time.\n",
                    recipe.settle.maxTime, sys.kineticEnergy() / std::max<std::size_t>(1, sys.p.size()),
                    recipe.settle.kineticEnergyPerParticle, sys.maxSpeed(), recipe.settle.maxSpeed);
+        printFastParticles(sys, recipe.settle.maxSpeed);
+    }
     writeCheckpoint(ckpt, sys, pour.state(), meta);
     const BedReport rep = analyseBed(sys.p, 0.0, 0.0, 0.5 * recipe.potDiameter, 0.0);
     const ContactStats cs = sys.contactStats();

@@ -28,6 +28,7 @@ add_library(sinterbed_dem
   src/neighbor/neighbor_list.cpp
   src/neighbor/hierarchical_grid.cpp
   src/bed_analysis.cpp
+  src/moving_particles.cpp
   src/io/hdf5_file.cpp
   src/io/bed_file.cpp
   src/recipe/recipe.cpp

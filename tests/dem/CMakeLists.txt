@@ -11,6 +11,7 @@ add_executable(sinterbed_dem_tests
   test_history_rotation.cpp
   test_packing.cpp
   test_bed_analysis.cpp
+  test_moving_particles.cpp
   test_size_sampler.cpp
   test_neighbor_search.cpp
   test_embedding.cpp

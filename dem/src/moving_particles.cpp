@@ -1,0 +1,25 @@
+#include "sinterbed/dem/moving_particles.hpp"
+
+#include <algorithm>
+
+namespace sinterbed::dem {
+
+MovingParticles movingParticles(const ParticleStore& p, double speed)
+{
+    MovingParticles m;
+    double movingMass = 0, totalMass = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        totalMass += p.mass[i];
+        const double s = p.v[i].norm();
+        if (!(s >= speed)) continue;
+        m.minRadius = m.count == 0 ? p.radius[i] : std::min(m.minRadius, p.radius[i]);
+        m.maxRadius = std::max(m.maxRadius, p.radius[i]);
+        ++m.count;
+        movingMass += p.mass[i];
+        if (p.v[i].z() < -0.5 * s) ++m.falling;
+    }
+    m.massFraction = totalMass > 0 ? movingMass / totalMass : 0;
+    return m;
+}
+
+} // namespace sinterbed::dem

@@ -1,0 +1,43 @@
+// What a settle cut off by max_time reports as still moving.
+#include "sinterbed/dem/moving_particles.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sinterbed::dem;
+
+namespace {
+void addGranule(ParticleStore& p, double r, const Vec3& v)
+{
+    const double m = 2000.0 * 4.0 / 3.0 * M_PI * r * r * r;
+    p.add(static_cast<std::uint32_t>(p.size()), 0, r, m, 0.4 * m * r * r, Vec3(0, 0, 0.01 * p.size()), v);
+}
+} // namespace
+
+TEST(MovingParticles, CountsTheParticlesAtOrAboveTheSpeedWithTheirSizesMassAndDirection)
+{
+    ParticleStore p;
+    addGranule(p, 5e-3, Vec3(0, 0, -0.01));          // a still granule
+    addGranule(p, 1e-4, Vec3(0.1, 0, -0.6));         // a fine falling at 0.608 m/s, 9.5 deg off vertical
+    addGranule(p, 2e-4, Vec3(0.5, 0, 0.0));          // a fine moving sideways at exactly 0.5 m/s
+    addGranule(p, 5e-3, Vec3(0, 0, 0.49));           // below the speed
+    const MovingParticles m = movingParticles(p, 0.5);
+    EXPECT_EQ(m.count, 2u);
+    EXPECT_EQ(m.falling, 1u);
+    EXPECT_DOUBLE_EQ(m.minRadius, 1e-4);
+    EXPECT_DOUBLE_EQ(m.maxRadius, 2e-4);
+    // mass ~ r^3: (0.1^3 + 0.2^3) / (5^3 + 0.1^3 + 0.2^3 + 5^3) of the bed
+    EXPECT_NEAR(m.massFraction, (1e-3 + 8e-3) / (250 + 9e-3), 1e-15);
+}
+
+TEST(MovingParticles, NothingAboveTheSpeedGivesZeros)
+{
+    ParticleStore p;
+    addGranule(p, 1e-3, Vec3(0, 0, -0.1));
+    const MovingParticles m = movingParticles(p, 0.5);
+    EXPECT_EQ(m.count, 0u);
+    EXPECT_EQ(m.falling, 0u);
+    EXPECT_EQ(m.massFraction, 0.0);
+    EXPECT_EQ(m.maxRadius, 0.0);
+}
