@@ -154,6 +154,8 @@ RunRecipe parseRunRecipe(const std::string& tomlText, const std::string& source)
     if (auto v = d.number("pour_rate_kg_s", 1e-6, 1e3, "kg/s")) r.pourRate = *v;
     if (auto v = d.number("drop_height_mm", 1.0, 5000.0, "mm")) r.dropHeight = *v * kMm;
     if (auto v = d.number("settle_time_s", 0.0, 100.0, "s")) r.settleTime = *v;
+    if (auto v = d.number("settle_fast_mass_fraction", 0.0, 0.01, "(share of the bed's mass)"))
+        r.settleFastMassFraction = *v;
     if (auto v = d.boolean("embed_fines")) r.embedFines = *v;
     d.finish();
 
@@ -349,7 +351,7 @@ min_time = {tsettle}
 max_time = {tmax}
 kinetic_energy_per_particle = 1e-10
 max_speed = 0.5
-
+{fastMass}
 [time_step]
 # 0.15 of the Rayleigh time (the LIGGGHTS guideline, and the glass-bead protocol) and of
 # the linear contact's duration: 6.7 steps per contact.
@@ -385,6 +387,11 @@ checkpoint_interval = 0.05
         fmt::arg("H", potHeight), fmt::arg("sieve", sieve), fmt::arg("zr", R - 0.6 * dmax),
         fmt::arg("zb", potHeight - r.dropHeight), fmt::arg("zt", potHeight - 0.6 * dmax), fmt::arg("rate", r.pourRate),
         fmt::arg("hbed", r.bedHeight), fmt::arg("gap", 1e3 * kFollowGap), fmt::arg("gapm", kFollowGap), fmt::arg("tsettle", r.settleTime),
+        fmt::arg("fastMass", r.settleFastMassFraction > 0
+                                 ? fmt::format("# dem.settle_fast_mass_fraction: free fines still falling through the pores\n"
+                                               "# (up to this share of the mass) do not hold the settle back\n"
+                                               "fast_mass_fraction = {:g}\n", r.settleFastMassFraction)
+                                 : std::string()),
         fmt::arg("overlapLimit", dmax / smallestSizeWithMass(g.distribution) > 10 ? 5.0 : 2.0),
         // A squeezed fine granule (size ratio 80 in the full distribution) is shot out fast
         // when the coarse ones around it shift: allow it rather than stop the pour.

@@ -54,6 +54,7 @@ struct RunRecipe {
     double pourRate = 1.5;       // kg/s
     double dropHeight = 0.080;   // m: height of the pour zone
     double settleTime = 0.3;     // s of settling after the last batch (at least)
+    double settleFastMassFraction = 0; // share of the bed's mass that may still be faster than 0.5 m/s when settled
     bool embedFines = true;      // fines engulfed by granules 4x larger join them (dem [embedding])
     // [flow]
     double velocity = 0.68;      // m/s superficial (the study's base-case set point)

@@ -9,9 +9,11 @@ from published import PUB
 from runner import inputs_key, mean_sd
 
 
-def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None, law=None):
+def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None, law=None, fast_mass=None):
     lines_ = ["[granulation]", 'blend = "base_case"', 'material = "base_case_sinter"', f"cut_mm = {cut}", f"seed = {seed}",
               "[pot]", f"diameter_mm = {D * 1e3:g}", f"bed_height_mm = {H * 1e3:g}", "[dem]"]
+    if fast_mass is not None:
+        lines_.append(f"settle_fast_mass_fraction = {fast_mass:g}")
     if law is not None:
         lines_.append(f'normal_law = "{law}"')
     if E is not None:

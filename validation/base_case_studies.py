@@ -12,6 +12,12 @@ from report import check, named, say, wanted
 from runner import mean_sd, with_sd
 from trend_stats import falls_with
 
+# The size-distribution study's settle: what is still faster than 0.5 m/s may carry up to this
+# share of the bed's mass. A fine falling through the pores after the skeleton has stopped would
+# otherwise hold every full-distribution settle to its max_time (1.2 s: about an hour of the
+# 70 x 200 mm column on two cores); 1e-5 of that bed is 13 mg, one 2.3 mm granule. Both
+# distributions settle by the same rule.
+PSD_FAST_MASS = 1e-5
 
 # The two normal laws of the E study. The elastic one is the default of `sinterbed run`; the
 # hysteretic one (Rocky's first normal model) keeps the pour's impact dents, which is what moves
@@ -181,9 +187,15 @@ def calibration(R, a):
         "column blew up 0.45 s into the pour. A fine whose centre reaches a granule 4x its size or more joins it "
         "(mass, volume, momentum conserved; dem/README.md \"Embedded fines\"), in both runs alike.")
     say()
+    say("Both settles end when the kinetic energy is down and what is still faster than 0.5 m/s carries at most "
+        f"{PSD_FAST_MASS:g} of the bed's mass: the full distribution's free fines go on falling through the pores "
+        "for as long as a settle lasts, after the bed itself has stopped (dem/README.md, \"Fines still falling when "
+        "the bed has come to rest\").")
+    say()
     psd = {}
     for label, cut in (("truncated 0.5-10 mm", 0.5), ("full", 0.0)):
-        runs = [run_base_case(R, f"psd{cut:g}_s{s}", cut=cut, seed=s, D=D, H=H) for s in range(1, seeds + 1)]
+        runs = [run_base_case(R, f"psd{cut:g}_s{s}", cut=cut, seed=s, D=D, H=H, fast_mass=PSD_FAST_MASS)
+                for s in range(1, seeds + 1)]
         st = run_stats(runs)
         psd[label] = dict(n=st["n"][0], eps=st["eps"][0], dp=st["dp"][0], dp_sd=st["dp"][1], per_seed=st["per_seed"],
                           embedded=mean_sd([r["bed"].get("embedded_fines", 0) for r in runs])[0],

@@ -78,6 +78,8 @@ expect_error("pour zone outside the pot", recipe(pot="freeboard_mm = 20.0", dem=
              "freeboard_mm = 20", "drop_height_mm = 40")
 expect_error("cut above the top size", recipe(granulation="cut_mm = 12.0"), "cut_mm = 12", "allowed")
 expect_error("negative Young's modulus", recipe(dem="young_modulus_pa = -5.0"), "young_modulus_pa = -5", "allowed")
+expect_error("fast-fines allowance above 1 %", recipe(dem="settle_fast_mass_fraction = 0.5"),
+             "settle_fast_mass_fraction = 0.5", "allowed")
 expect_error("misspelt key", recipe(dem="young_modulus = 1e5"), "unknown key dem.young_modulus")
 expect_error("unknown normal law", recipe(dem='normal_law = "hysteretic"'), "normal_law = \"hysteretic\"",
              "linear-hysteretic")

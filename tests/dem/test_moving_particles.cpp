@@ -1,6 +1,8 @@
 // What a settle cut off by max_time reports as still moving.
 #include "sinterbed/dem/moving_particles.hpp"
 
+#include "dem_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,4 +42,26 @@ TEST(MovingParticles, NothingAboveTheSpeedGivesZeros)
     EXPECT_EQ(m.falling, 0u);
     EXPECT_EQ(m.massFraction, 0.0);
     EXPECT_EQ(m.maxRadius, 0.0);
+}
+
+// The settle's speed rule with and without an allowance for fast fines: a fine falling at
+// 0.6 m/s beside a granule at rest holds the settle back unless the allowance covers its
+// share of the mass; a granule as fast is never covered by a small allowance.
+TEST(MovingParticles, SettleAllowsFastFinesOnlyUpToTheirMassShare)
+{
+    auto settleMet = [](const std::string& fastLine, double fineRadius, double fineSpeed) {
+        const std::string text = sinterbed::dem::testing::smallGlassPour(1) +
+                                 "kinetic_energy_per_particle = 1.0\nmax_speed = 0.5\n" + fastLine;
+        sinterbed::dem::testing::RecipePour r(text);
+        r.sys.addParticle(0, 5e-3, Vec3(0, 0, 0.005));
+        const std::uint32_t k = r.sys.addParticle(0, fineRadius, Vec3(0, 0, 0.02));
+        r.sys.p.v[k] = Vec3(0, 0, -fineSpeed);
+        return r.pour->settleCriteriaMet();
+    };
+    // mass share of a 0.1 mm fine beside a 5 mm granule: (0.1/5)^3 / (1 + (0.1/5)^3) = 8.0e-6
+    EXPECT_TRUE(settleMet("", 1e-4, 0.4));                                 // slower than max_speed
+    EXPECT_FALSE(settleMet("", 1e-4, 0.6));                                // no allowance
+    EXPECT_FALSE(settleMet("fast_mass_fraction = 7e-6\n", 1e-4, 0.6));     // allowance below its share
+    EXPECT_TRUE(settleMet("fast_mass_fraction = 9e-6\n", 1e-4, 0.6));      // allowance above it
+    EXPECT_FALSE(settleMet("fast_mass_fraction = 1e-3\n", 2e-3, 0.6));     // a 4 mm granule: 6 % of the mass
 }

@@ -1,4 +1,5 @@
 #include "sinterbed/dem/pour/pour_settle.hpp"
+#include "sinterbed/dem/moving_particles.hpp"
 #include "sinterbed/dem/pour/progress_estimate.hpp"
 
 #include <algorithm>
@@ -157,7 +158,10 @@ bool PourSettle::settled() const
 bool PourSettle::settleCriteriaMet() const
 {
     const std::size_t n = std::max<std::size_t>(1, sys_.p.size());
-    return sys_.kineticEnergy() / n < settle_.kineticEnergyPerParticle && sys_.maxSpeed() < settle_.maxSpeed;
+    if (!(sys_.kineticEnergy() / n < settle_.kineticEnergyPerParticle)) return false;
+    if (sys_.maxSpeed() < settle_.maxSpeed) return true;
+    return settle_.fastMassFraction > 0 &&
+           movingParticles(sys_.p, settle_.maxSpeed).massFraction <= settle_.fastMassFraction;
 }
 
 std::uint64_t PourSettle::stepsToNextEvent(std::uint64_t untilStep, std::uint64_t minSteps,

@@ -357,6 +357,8 @@ Recipe parseRecipe(const std::string& tomlText, const std::string& source)
     S.maxTime = settle.number("max_time", S.minTime, 1e4, std::max(S.minTime, 2.0), "s (>= min_time)");
     S.kineticEnergyPerParticle = settle.number("kinetic_energy_per_particle", 0.0, 1.0, 1e-9, "J");
     S.maxSpeed = settle.number("max_speed", 0.0, 100.0, 1e-3, "m/s");
+    S.fastMassFraction = settle.number("fast_mass_fraction", 0.0, 0.01, 0.0,
+                                       "(share of the bed's mass allowed at or above max_speed)");
     S.checkInterval = settle.number("check_interval", 1e-6, 100.0, 0.01, "s");
     settle.finish();
 

@@ -35,6 +35,10 @@ struct SettleSpec {
     double maxTime = 2.0;       ///< s
     double kineticEnergyPerParticle = 1e-9; ///< J
     double maxSpeed = 1e-3;     ///< m/s
+    /// The particles at or above maxSpeed may carry up to this share of the bed's mass
+    /// (0: none may be that fast). Lets a full size distribution's bed end its settle
+    /// while free fines still fall through its pores (dem/README.md, "Fines still falling").
+    double fastMassFraction = 0.0;
     double checkInterval = 0.01; ///< s
 };
 
@@ -76,9 +80,10 @@ public:
     PourState& state() { return state_; }
     const PourState& state() const { return state_; }
     std::uint64_t stepsPerBatch() const;
-    /// Whether the settling thresholds hold now (kinetic energy per particle and largest
-    /// speed below theirs). A settle that reaches max_time ends without them: the pack
-    /// command then warns and marks the bed unsettled.
+    /// Whether the settling thresholds hold now: kinetic energy per particle below its
+    /// threshold, and the largest speed below max_speed, or the particles at or above it
+    /// carrying at most fast_mass_fraction of the bed's mass. A settle that reaches max_time
+    /// ends without them: the pack command then warns and marks the bed unsettled.
     bool settleCriteriaMet() const;
 
 private:
