@@ -294,7 +294,7 @@ void Foam::sinterbed::bedFields::createForRegistry()
         dimensionedVector("zero", dimVelocity, Zero), zeroGradientFvPatchVectorField::typeName));
     // Set to 1 by the coupling once it has mapped a bed. OpenFOAM turns an error
     // raised while a function object loads into a warning and runs on without
-    // it, which here would be a silent gas-only "bed": validate() stops instead.
+    // it, which here would be a silent gas-only "bed": requireMapped() stops instead.
     auto* mapped = new uniformDimensionedScalarField
     (
         IOobject(bedMappedName, mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE),
