@@ -83,7 +83,8 @@ void printFastParticles(const DemSystem& sys, double maxSpeed)
     if (m.massFraction < 1e-3 && 2 * m.falling > m.count)
         fmt::print(stderr, "  these are free fines falling through the bed's pores, which a full size distribution keeps "
                            "doing after its skeleton has come to rest (dem/README.md, \"Fines still falling when the bed "
-                           "has come to rest\"): the porosity and the pressure drop do not depend on them\n");
+                           "has come to rest\"): the porosity and the pressure drop do not depend on them. settle.fast_mass_fraction "
+                           "(dem.settle_fast_mass_fraction in a run recipe) lets such fines end the settle\n");
 }
 
 void runPack(const PackOptions& o)
