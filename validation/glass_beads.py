@@ -38,6 +38,41 @@ def velocity_readings():
     return out
 
 
+def needed_porosity(v, d, mu, rho, dp, height):
+    """The porosity at which Ergun makes `dp` over `height` at superficial velocity `v` (bisection:
+    Ergun's resistance falls monotonically with porosity on (0, 1))."""
+    lo, hi = 0.05, 0.95
+    if not ergun(v, hi, d, mu, rho) * height < dp < ergun(v, lo, d, mu, rho) * height:
+        raise ValueError(f"needed_porosity: dp {dp:g} Pa at {v:g} m/s over {height:g} m lies outside Ergun's range "
+                         f"for porosities {lo}-{hi}")
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ergun(v, mid, d, mu, rho) * height > dp else (lo, mid)
+    return 0.5 * (lo + hi)
+
+
+def flask_porosity_in_pot(bed, D):
+    """The measured flask porosity carried to a container of diameter D by the wall term of Zou & Yu's
+    loose-packing fit (same filling, less wall): the flask's 60 mm holds 10 to 20 bead diameters, the pot
+    23 to 47, so the flask's wall loosens its bed more."""
+    d = BEADS[bed]["diameter_m"]
+    return flask_porosity(bed, GLASS_RHO) - (zou_yu_loose(d / FLASK_D) - zou_yu_loose(d / D))
+
+
+def common_shift_window(rows, mu, rho, height, tolerance=0.10):
+    """The changes of porosity, one alike for every bed, that would bring each bed's Ergun pressure drop
+    (at its simulated porosity plus the change) within `tolerance` of its measured value: the intersection
+    over the beds of [eps((1 + tol) measured) - eps, eps((1 - tol) measured) - eps]. sinterbed follows Ergun
+    within a few per cent, so this says whether any filling that moved every bed's porosity alike could
+    pass them all. Returns (low, high, per-bed windows); low > high means no such change exists."""
+    windows = {}
+    for r in rows:
+        denser = needed_porosity(r["velocity"], r["d32"], mu, rho, (1 + tolerance) * r["measured"], height)
+        looser = needed_porosity(r["velocity"], r["d32"], mu, rho, (1 - tolerance) * r["measured"], height)
+        windows[r["bed"]] = (denser - r["eps"], looser - r["eps"])
+    return max(w[0] for w in windows.values()), min(w[1] for w in windows.values()), windows
+
+
 def judging_porosity(x3, simulated):
     """The porosity at which a bed's published velocity is judged against the set point: the one the
     measured flask density implies for the one-size beds, the simulated one for the mixtures (binary
@@ -104,6 +139,27 @@ def glass_beads(R, a):
         "both readings and compares with the measured value only where a reading is self-consistent (Ergun within "
         "25 % of the set point, at the porosity the measured flask density implies for the 3 mm and 6 mm beds; the "
         "mixtures have no measured density, so theirs is judged at their simulated porosity).")
+    say()
+    say("The porosity at which Ergun makes the set point at the self-consistent (swapped) reading, against the "
+        "measured flask porosity and that porosity carried to the pot (Zou & Yu's loose-packing wall term, "
+        f"from the {FLASK_D * 1e3:g} mm flask to the {D * 1e3:g} mm pot):")
+    say()
+    say("| bed | velocity (m/s) | porosity Ergun needs | flask porosity | carried to the pot | needed minus carried |")
+    say("|---|---|---|---|---|---|")
+    asked = {}
+    for bed in ("3mm", "6mm"):
+        v = readings[(bed, "swapped")][0]
+        need = needed_porosity(v, BEADS[bed]["diameter_m"], mu, rho, SET_POINT, PUB["bed_height_m"])
+        carried = flask_porosity_in_pot(bed, D)
+        asked[bed] = need - carried
+        say(f"| {bed} | {v:.2f} | {need:.4f} | {flask_porosity(bed, GLASS_RHO):.4f} | {carried:.4f} | {need - carried:+.4f} |")
+    say()
+    say(f"Filled alike, the two beads' flask densities predict pot beds of the porosities in the fifth column. The "
+        f"3 mm row asks for a bed {abs(asked['3mm']):.4f} {'denser' if asked['3mm'] < 0 else 'looser'} than that, the "
+        f"6 mm row one {abs(asked['6mm']):.4f} {'denser' if asked['6mm'] < 0 else 'looser'}: read with the flask "
+        f"densities, the two rows need fillings {abs(asked['6mm'] - asked['3mm']):.4f} apart in porosity. At these "
+        "porosities 0.01 is worth about 10 % of pressure drop. A simulation pours every bed the same way, so it "
+        "cannot meet both rows exactly.")
     say()
     beds = [b for b in PUB["glass_beads"]["beds"] if wanted(b["bed"])]
     results = []
@@ -217,6 +273,36 @@ def glass_beads(R, a):
             f"gradient is {100 * (scaled['75/25'] / scaled['3mm'] - 1):+.1f} % from the 3 mm bed's: the 3 mm share alone "
             "does not order the beds. The measured set-point velocities put the 75/25 bed above the 3 mm one under both "
             "readings of the table (1.30 m/s against 2.01 or 1.41).")
+        say()
+    judged = [s for s in summary if s["consistent"]]
+    if judged:
+        say("#### The porosity each measured value asks for")
+        say()
+        say("The porosity at which Ergun (the bed's sampled d32, the set point's air) makes the measured 9806 Pa "
+            "at the bed's self-consistent velocity, against the simulated porosity: the change is how far the bed's "
+            "porosity would have to move for Ergun to meet the measured value (negative: denser), the window the "
+            "changes that bring it within 10 %.")
+        say()
+        say("| bed | U (m/s) | d32 (mm) | simulated porosity | porosity Ergun needs | change | changes within 10 % |")
+        say("|---|---|---|---|---|---|---|")
+        low, high, windows = common_shift_window(judged, mu, rho, scale)
+        off_ergun = 100 * max(abs(s["grad"] / s["ergun"] - 1) for s in judged)
+        for s in judged:
+            need = needed_porosity(s["velocity"], s["d32"], mu, rho, s["measured"], scale)
+            w = windows[s["bed"]]
+            say(f"| {s['bed']} | {s['velocity']:.2f} | {s['d32'] * 1e3:.2f} | {s['eps']:.4f} | {need:.4f} "
+                f"| {need - s['eps']:+.4f} | {w[0]:+.4f} to {w[1]:+.4f} |")
+        say()
+        if low <= high:
+            say(f"One change of every bed's porosity alike, from {low:+.4f} to {high:+.4f} (a band {high - low:.4f} "
+                f"wide), would bring all {len(judged)} beds within 10 % of the measured values as Ergun reckons it "
+                f"(sinterbed's pressure drops here are within {off_ergun:.1f} % of Ergun's).")
+        else:
+            lo_bed = max(windows, key=lambda k: windows[k][0])
+            hi_bed = min(windows, key=lambda k: windows[k][1])
+            say(f"No one change of every bed's porosity alike brings all {len(judged)} beds within 10 % of the "
+                f"measured values: the {lo_bed} bed needs at least {low:+.4f}, the {hi_bed} bed at most {high:+.4f}. "
+                "Any filling that moves every bed alike leaves one of them outside 10 %.")
         say()
     for s in summary:
         if s["consistent"] and full:

@@ -79,6 +79,12 @@ add_test(NAME validation.set_point_velocity
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/set_point_velocity_checks.py)
 set_tests_properties(validation.set_point_velocity PROPERTIES LABELS "app" TIMEOUT 60)
 
+# The porosity Ergun needs for a measured pressure drop, the flask porosity carried to the pot, and the
+# window of porosity changes that would bring every bed within 10 % (forward Ergun as the judge).
+add_test(NAME validation.porosity_window
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porosity_window_checks.py)
+set_tests_properties(validation.porosity_window PROPERTIES LABELS "app" TIMEOUT 60)
+
 # A suite stopped by a failed run still writes its report so far and says where it stopped
 # (a simulator that always fails; seconds).
 add_test(NAME validation.stopped_report
