@@ -295,12 +295,12 @@ def glass_beads(R, a):
         say()
         if low <= high:
             say(f"One change of every bed's porosity alike, from {low:+.4f} to {high:+.4f} (a band {high - low:.4f} "
-                f"wide), would bring all {len(judged)} beds within 10 % of the measured values as Ergun reckons it "
+                f"wide), would bring {'both' if len(judged) == 2 else f'all {len(judged)}'} beds within 10 % of the measured values as Ergun reckons it "
                 f"(sinterbed's pressure drops here are within {off_ergun:.1f} % of Ergun's).")
         else:
             lo_bed = max(windows, key=lambda k: windows[k][0])
             hi_bed = min(windows, key=lambda k: windows[k][1])
-            say(f"No one change of every bed's porosity alike brings all {len(judged)} beds within 10 % of the "
+            say(f"No one change of every bed's porosity alike brings {'both' if len(judged) == 2 else f'all {len(judged)}'} beds within 10 % of the "
                 f"measured values: the {lo_bed} bed needs at least {low:+.4f}, the {hi_bed} bed at most {high:+.4f}. "
                 "Any filling that moves every bed alike leaves one of them outside 10 %.")
         say()
