@@ -73,6 +73,21 @@ def common_shift_window(rows, mu, rho, height, tolerance=0.10):
     return max(w[0] for w in windows.values()), min(w[1] for w in windows.values()), windows
 
 
+def window_sentence(low, high, windows, off_ergun):
+    """The report's reading of common_shift_window: the band of one porosity change that passes every bed,
+    or the two beds whose windows leave none."""
+    every = "both" if len(windows) == 2 else f"all {len(windows)}"
+    if low <= high:
+        return (f"One change of every bed's porosity alike, from {low:+.4f} to {high:+.4f} (a band {high - low:.4f} "
+                f"wide), would bring {every} beds within 10 % of the measured values as Ergun reckons it "
+                f"(sinterbed's pressure drops here are within {off_ergun:.1f} % of Ergun's).")
+    lo_bed = max(windows, key=lambda k: windows[k][0])
+    hi_bed = min(windows, key=lambda k: windows[k][1])
+    return (f"No one change of every bed's porosity alike brings {every} beds within 10 % of the measured values: "
+            f"the {lo_bed} bed needs at least {low:+.4f}, the {hi_bed} bed at most {high:+.4f}. Any filling that "
+            "moves every bed alike leaves one of them outside 10 %.")
+
+
 def judging_porosity(x3, simulated):
     """The porosity at which a bed's published velocity is judged against the set point: the one the
     measured flask density implies for the one-size beds, the simulated one for the mixtures (binary
@@ -293,16 +308,7 @@ def glass_beads(R, a):
             say(f"| {s['bed']} | {s['velocity']:.2f} | {s['d32'] * 1e3:.2f} | {s['eps']:.4f} | {need:.4f} "
                 f"| {need - s['eps']:+.4f} | {w[0]:+.4f} to {w[1]:+.4f} |")
         say()
-        if low <= high:
-            say(f"One change of every bed's porosity alike, from {low:+.4f} to {high:+.4f} (a band {high - low:.4f} "
-                f"wide), would bring {'both' if len(judged) == 2 else f'all {len(judged)}'} beds within 10 % of the measured values as Ergun reckons it "
-                f"(sinterbed's pressure drops here are within {off_ergun:.1f} % of Ergun's).")
-        else:
-            lo_bed = max(windows, key=lambda k: windows[k][0])
-            hi_bed = min(windows, key=lambda k: windows[k][1])
-            say(f"No one change of every bed's porosity alike brings {'both' if len(judged) == 2 else f'all {len(judged)}'} beds within 10 % of the "
-                f"measured values: the {lo_bed} bed needs at least {low:+.4f}, the {hi_bed} bed at most {high:+.4f}. "
-                "Any filling that moves every bed alike leaves one of them outside 10 %.")
+        say(window_sentence(low, high, windows, off_ergun))
         say()
     for s in summary:
         if s["consistent"] and full:

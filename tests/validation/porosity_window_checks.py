@@ -4,7 +4,8 @@ expectations: Ergun evaluated forward at the porosity found gives back the press
 pressure drop outside Ergun's range is refused by name; the flask porosity carried to its own flask is
 unchanged and carried to the 140 mm pot matches Zou & Yu's wall term worked by hand; and a porosity
 change inside the common window puts every bed's forward Ergun within 10 % of its measured value,
-while one just outside it leaves some bed out (so the window is neither too wide nor too narrow)."""
+while one just outside it leaves some bed out (so the window is neither too wide nor too narrow); the
+report's sentence names the band, or the beds that leave none."""
 import math
 import os
 import sys
@@ -12,7 +13,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "validation"))
 from correlations import air, ergun  # noqa: E402
-from glass_beads import common_shift_window, flask_porosity_in_pot, needed_porosity  # noqa: E402
+from glass_beads import common_shift_window, flask_porosity_in_pot, needed_porosity, window_sentence  # noqa: E402
 from published import FLASK_D  # noqa: E402
 
 mu, rho = air(p=101325.0 - 9806.65 / 2)
@@ -67,4 +68,11 @@ report(not all_within(low - 2e-4) and not all_within(high + 2e-4),
 rows.append(dict(bed="d", velocity=1.41, d32=0.003, eps=0.40, measured=9806.0))
 low2, high2, _ = common_shift_window(rows, mu, rho, H)
 report(low2 > high2, f"with a bed 0.034 looser than the first no common change exists ({low2:+.4f} > {high2:+.4f})")
+# the report's sentence names the band, or the two beds that leave none (the loose bed d needs the most
+# densifying, so it sets the upper end; a, the densest, the lower)
+said = window_sentence(low, high, windows, 1.0)
+report(said.startswith("One change") and "all 3 beds" in said, f"window sentence, band: {said}")
+said2 = window_sentence(*common_shift_window(rows, mu, rho, H), 1.0)
+report(said2.startswith("No one change") and "the a bed needs at least" in said2 and "the d bed at most" in said2,
+       f"window sentence, none: {said2}")
 sys.exit(1 if failures else 0)
