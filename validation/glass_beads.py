@@ -163,11 +163,11 @@ def glass_beads(R, a):
     say("|---|---|---|---|---|---|")
     asked = {}
     for bed in ("3mm", "6mm"):
-        v = readings[(bed, "swapped")][0]
+        v, eps_flask, _ = readings[(bed, "swapped")]
         need = needed_porosity(v, BEADS[bed]["diameter_m"], mu, rho, SET_POINT, PUB["bed_height_m"])
         carried = flask_porosity_in_pot(bed, D)
         asked[bed] = need - carried
-        say(f"| {bed} | {v:.2f} | {need:.4f} | {flask_porosity(bed, GLASS_RHO):.4f} | {carried:.4f} | {need - carried:+.4f} |")
+        say(f"| {bed} | {v:.2f} | {need:.4f} | {eps_flask:.4f} | {carried:.4f} | {asked[bed]:+.4f} |")
     say()
     say(f"Filled alike, the two beads' flask densities predict pot beds of the porosities in the fifth column. The "
         f"3 mm row asks for a bed {abs(asked['3mm']):.4f} {'denser' if asked['3mm'] < 0 else 'looser'} than that, the "
