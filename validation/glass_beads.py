@@ -88,6 +88,32 @@ def window_sentence(low, high, windows, off_ergun):
             "moves every bed alike leaves one of them outside 10 %.")
 
 
+def flask_gap_sentence(simulated, carried, need):
+    """The report's test of whether the disagreement between the 3 mm and 6 mm rows is the beds' or the
+    table's: the simulated 6 mm bed's porosity minus the 3 mm bed's, against the same difference of the
+    measured flask porosities carried to the pot. Where the two agree, the beds fill one bead relative to the
+    other as the measured flasks do, so the rows' needed changes stay as far apart as the flasks alone put
+    them, whatever the pour. The limit is half the flasks' gap between the rows' needs: a bed-to-bed
+    difference off by more than that would account for most of the gap itself."""
+    sim_gap = simulated["6mm"] - simulated["3mm"]
+    flask_gap = carried["6mm"] - carried["3mm"]
+    rows_gap = abs((need["6mm"] - carried["6mm"]) - (need["3mm"] - carried["3mm"]))
+    change = {b: need[b] - simulated[b] for b in ("3mm", "6mm")}
+    def looser(gap):
+        return f"{abs(gap):.4f} {'looser' if gap >= 0 else 'denser'}"
+    head = (f"The simulated 6 mm bed is {looser(sim_gap)} than the simulated 3 mm bed; the measured flask densities, "
+            f"carried to the pot, make the 6 mm bed {looser(flask_gap)} than the 3 mm one. ")
+    if abs(sim_gap - flask_gap) <= 0.5 * rows_gap:
+        return head + (f"The beds fill the two beads relative to each other as the measured flasks do (within "
+                       f"{abs(sim_gap - flask_gap):.4f}), so the two rows' changes, {change['3mm']:+.4f} and "
+                       f"{change['6mm']:+.4f} here, stay {abs(change['3mm'] - change['6mm']):.4f} apart, as the "
+                       f"flasks alone put them ({rows_gap:.4f}): that gap is the table's, not the pour's, and no "
+                       "filling alike for both beads meets both rows within a few per cent.")
+    return head + (f"The two differ by {abs(sim_gap - flask_gap):.4f}, more than half the {rows_gap:.4f} the flasks "
+                   "put between the rows' needs: the beds do not fill one bead relative to the other as the measured "
+                   "flasks do, and that, not only the table, sets the rows' changes apart.")
+
+
 def judging_porosity(x3, simulated):
     """The porosity at which a bed's published velocity is judged against the set point: the one the
     measured flask density implies for the one-size beds, the simulated one for the mixtures (binary
@@ -161,12 +187,13 @@ def glass_beads(R, a):
     say()
     say("| bed | velocity (m/s) | porosity Ergun needs | flask porosity | carried to the pot | needed minus carried |")
     say("|---|---|---|---|---|---|")
-    asked = {}
+    asked, needed_at_set_point, carried_to_pot = {}, {}, {}
     for bed in ("3mm", "6mm"):
         v, eps_flask, _ = readings[(bed, "swapped")]
         need = needed_porosity(v, BEADS[bed]["diameter_m"], mu, rho, SET_POINT, PUB["bed_height_m"])
         carried = flask_porosity_in_pot(bed, D)
         asked[bed] = need - carried
+        needed_at_set_point[bed], carried_to_pot[bed] = need, carried
         say(f"| {bed} | {v:.2f} | {need:.4f} | {eps_flask:.4f} | {carried:.4f} | {asked[bed]:+.4f} |")
     say()
     say(f"Filled alike, the two beads' flask densities predict pot beds of the porosities in the fifth column. The "
@@ -310,6 +337,10 @@ def glass_beads(R, a):
         say()
         say(window_sentence(low, high, windows, off_ergun))
         say()
+        simulated = {s["bed"]: s["eps"] for s in judged if s["bed"] in ("3mm", "6mm")}
+        if len(simulated) == 2:
+            say(flask_gap_sentence(simulated, carried_to_pot, needed_at_set_point))
+            say()
     for s in summary:
         if s["consistent"] and full:
             check(f"{s['bed']} at {s['velocity']:.2f} m/s: within 10 % of the measured set point",

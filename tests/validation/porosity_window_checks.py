@@ -5,7 +5,9 @@ pressure drop outside Ergun's range is refused by name; the flask porosity carri
 unchanged and carried to the 140 mm pot matches Zou & Yu's wall term worked by hand; and a porosity
 change inside the common window puts every bed's forward Ergun within 10 % of its measured value,
 while one just outside it leaves some bed out (so the window is neither too wide nor too narrow); the
-report's sentence names the band, or the beds that leave none."""
+report's sentence names the band, or the beds that leave none; and the sentence on the 3 mm / 6 mm gap
+says the beds fill the beads as the flasks do only when their porosity difference is the flasks' within
+half the rows' gap."""
 import math
 import os
 import sys
@@ -13,7 +15,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "validation"))
 from correlations import air, ergun  # noqa: E402
-from glass_beads import common_shift_window, flask_porosity_in_pot, needed_porosity, window_sentence  # noqa: E402
+from glass_beads import (common_shift_window, flask_gap_sentence, flask_porosity_in_pot, needed_porosity,  # noqa: E402
+                         window_sentence)
 from published import FLASK_D  # noqa: E402
 
 mu, rho = air(p=101325.0 - 9806.65 / 2)
@@ -75,4 +78,22 @@ report(said.startswith("One change") and "all 3 beds" in said, f"window sentence
 said2 = window_sentence(*common_shift_window(rows, mu, rho, H), 1.0)
 report(said2.startswith("No one change") and "the a bed needs at least" in said2 and "the d bed at most" in said2,
        f"window sentence, none: {said2}")
+# The 3 mm / 6 mm gap, worked by hand: the flasks carried to the pot say the 6 mm bed is 0.0034 looser
+# (0.3829 - 0.3795) and the two rows need 0.3781 and 0.3691, i.e. changes from the carried porosities of
+# -0.0014 and -0.0138, 0.0124 apart. Beds 0.0031 apart agree with the flasks (off by 0.0003 < 0.0062):
+# their changes are +0.0127 and +0.0006, 0.0121 apart.
+carried = {"3mm": 0.3795, "6mm": 0.3829}
+need = {"3mm": 0.3781, "6mm": 0.3691}
+said3 = flask_gap_sentence({"3mm": 0.3654, "6mm": 0.3685}, carried, need)
+report("0.0031 looser than the simulated 3 mm" in said3 and "0.0034 looser than the 3 mm one" in said3
+       and "as the measured flasks do (within 0.0003)" in said3 and "+0.0127 and +0.0006" in said3
+       and "stay 0.0121 apart" in said3 and "(0.0124)" in said3, f"gap sentence, beds as the flasks: {said3}")
+# a 6 mm bed 0.0080 denser than the 3 mm one is 0.0114 off the flasks' +0.0034, more than 0.0062
+said4 = flask_gap_sentence({"3mm": 0.3700, "6mm": 0.3620}, carried, need)
+report("0.0080 denser than the simulated 3 mm" in said4 and "differ by 0.0114" in said4
+       and "do not fill one bead relative to the other" in said4, f"gap sentence, beds unlike the flasks: {said4}")
+# the limit is half the rows' gap (0.0062): 0.0060 off agrees, 0.0064 off does not
+report("as the measured flasks do" in flask_gap_sentence({"3mm": 0.3654, "6mm": 0.3654 + 0.0034 + 0.0060}, carried, need)
+       and "do not fill" in flask_gap_sentence({"3mm": 0.3654, "6mm": 0.3654 + 0.0034 + 0.0064}, carried, need),
+       "gap sentence: the limit sits at half the rows' gap")
 sys.exit(1 if failures else 0)
