@@ -76,14 +76,14 @@ def common_shift_window(rows, mu, rho, height, tolerance=0.10):
 def window_sentence(low, high, windows, off_ergun):
     """The report's reading of common_shift_window: the band of one porosity change that passes every bed,
     or the two beds whose windows leave none."""
-    every = "both" if len(windows) == 2 else f"all {len(windows)}"
+    every = {1: "the one bed", 2: "both beds"}.get(len(windows), f"all {len(windows)} beds")
     if low <= high:
         return (f"One change of every bed's porosity alike, from {low:+.4f} to {high:+.4f} (a band {high - low:.4f} "
-                f"wide), would bring {every} beds within 10 % of the measured values as Ergun reckons it "
+                f"wide), would bring {every} within 10 % of the measured values as Ergun reckons it "
                 f"(sinterbed's pressure drops here are within {off_ergun:.1f} % of Ergun's).")
     lo_bed = max(windows, key=lambda k: windows[k][0])
     hi_bed = min(windows, key=lambda k: windows[k][1])
-    return (f"No one change of every bed's porosity alike brings {every} beds within 10 % of the measured values: "
+    return (f"No one change of every bed's porosity alike brings {every} within 10 % of the measured values: "
             f"the {lo_bed} bed needs at least {low:+.4f}, the {hi_bed} bed at most {high:+.4f}. Any filling that "
             "moves every bed alike leaves one of them outside 10 %.")
 

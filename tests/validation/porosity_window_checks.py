@@ -96,4 +96,7 @@ report("0.0080 denser than the simulated 3 mm" in said4 and "differ by 0.0114" i
 report("as the measured flasks do" in flask_gap_sentence({"3mm": 0.3654, "6mm": 0.3654 + 0.0034 + 0.0060}, carried, need)
        and "do not fill" in flask_gap_sentence({"3mm": 0.3654, "6mm": 0.3654 + 0.0034 + 0.0064}, carried, need),
        "gap sentence: the limit sits at half the rows' gap")
+# one bed alone: "the one bed", not "all 1 beds"
+one = window_sentence(*common_shift_window(rows[:1], mu, rho, H), 1.0)
+report("bring the one bed within 10 %" in one, f"window sentence, one bed: {one}")
 sys.exit(1 if failures else 0)
