@@ -187,14 +187,13 @@ def glass_beads(R, a):
     say()
     say("| bed | velocity (m/s) | porosity Ergun needs | flask porosity | carried to the pot | needed minus carried |")
     say("|---|---|---|---|---|---|")
-    asked, needed_at_set_point, carried_to_pot = {}, {}, {}
+    asked, carried_to_pot = {}, {}
     for bed in ("3mm", "6mm"):
         v, eps_flask, _ = readings[(bed, "swapped")]
         need = needed_porosity(v, BEADS[bed]["diameter_m"], mu, rho, SET_POINT, PUB["bed_height_m"])
-        carried = flask_porosity_in_pot(bed, D)
-        asked[bed] = need - carried
-        needed_at_set_point[bed], carried_to_pot[bed] = need, carried
-        say(f"| {bed} | {v:.2f} | {need:.4f} | {eps_flask:.4f} | {carried:.4f} | {asked[bed]:+.4f} |")
+        carried_to_pot[bed] = flask_porosity_in_pot(bed, D)
+        asked[bed] = need - carried_to_pot[bed]
+        say(f"| {bed} | {v:.2f} | {need:.4f} | {eps_flask:.4f} | {carried_to_pot[bed]:.4f} | {asked[bed]:+.4f} |")
     say()
     say(f"Filled alike, the two beads' flask densities predict pot beds of the porosities in the fifth column. The "
         f"3 mm row asks for a bed {abs(asked['3mm']):.4f} {'denser' if asked['3mm'] < 0 else 'looser'} than that, the "
@@ -329,8 +328,9 @@ def glass_beads(R, a):
         say("|---|---|---|---|---|---|---|")
         low, high, windows = common_shift_window(judged, mu, rho, scale)
         off_ergun = 100 * max(abs(s["grad"] / s["ergun"] - 1) for s in judged)
+        needed = {}
         for s in judged:
-            need = needed_porosity(s["velocity"], s["d32"], mu, rho, s["measured"], scale)
+            need = needed[s["bed"]] = needed_porosity(s["velocity"], s["d32"], mu, rho, s["measured"], scale)
             w = windows[s["bed"]]
             say(f"| {s['bed']} | {s['velocity']:.2f} | {s['d32'] * 1e3:.2f} | {s['eps']:.4f} | {need:.4f} "
                 f"| {need - s['eps']:+.4f} | {w[0]:+.4f} to {w[1]:+.4f} |")
@@ -339,7 +339,8 @@ def glass_beads(R, a):
         say()
         simulated = {s["bed"]: s["eps"] for s in judged if s["bed"] in ("3mm", "6mm")}
         if len(simulated) == 2:
-            say(flask_gap_sentence(simulated, carried_to_pot, needed_at_set_point))
+            # the table's own needed porosities, so the sentence's changes are the ones printed above it
+            say(flask_gap_sentence(simulated, carried_to_pot, needed))
             say()
     for s in summary:
         if s["consistent"] and full:
