@@ -225,6 +225,7 @@ void runPack(const PackOptions& o)
         fmt::print("wall time              {:.2f} s ({} thread(s))\n", wall, omp_get_max_threads());
     fmt::print("settled                {}\n", meta.settled ? "yes (below the settle thresholds)" : "NO (stopped at settle.max_time)");
     fmt::print("particle-steps/s       {:.4g}\n", (sys.particleSteps - steps0) / std::max(wall, 1e-9));
+    fmt::print("force loop             {}\n", sys.forceLoop());
     fmt::print("wall time by phase     neighbour lists {:.1f} s ({} rebuilds), forces {:.1f} s, integration {:.1f} s, "
                "checks {:.1f} s\n",
                sys.phaseTimes.rebuild, sys.rebuilds, sys.phaseTimes.forces, sys.phaseTimes.integrate,

@@ -68,6 +68,29 @@ void DemSystem::prepare()
                            it.reach() == 0.0;
         hhCoeffs_.push_back(HertzHistoryCoefficients::of(it.spec().props));
     }
+    // Fused kernel of the linear-size family (the sinter granules' model).
+    linearSizeAll_ = !hertzHistoryAll_;
+    linearSizeRolling_ = linearSizeAdhesion_ = false;
+    lsCoeffs_.clear();
+    for (std::size_t k = 0; k < interactions.size(); ++k) {
+        const Interaction& it = interactions[k];
+        const InteractionSpec& sp = it.spec();
+        linearSizeAll_ = linearSizeAll_ && it.isLinearSizeFamily() && it.tangentialOffset() == 0;
+        LinearSizeFamilyCoefficients c;
+        if (it.isLinearSizeFamily()) {
+            c.normal = LinearCoefficients::of(sp.props, sp.normal.params, true);
+            c.mu = sp.props.friction;
+            if (sp.rolling.name == "constant-torque") {
+                c.mur = sp.props.rollingFriction;
+                linearSizeRolling_ = true;
+            }
+            if (sp.adhesion.name == "force-fraction") {
+                c.adhesion = ForceFractionAdhesion::of(sp.adhesion.params);
+                linearSizeAdhesion_ = true;
+            }
+        }
+        lsCoeffs_.push_back(c);
+    }
     wallGeom_.assign(walls.size(), WallGeom{});
     for (std::size_t w = 0; w < walls.size(); ++w) {
         WallGeom& g = wallGeom_[w];
@@ -84,6 +107,14 @@ void DemSystem::prepare()
         }
     }
     prepared_ = true;
+}
+
+std::string DemSystem::forceLoop()
+{
+    prepare();
+    if (fusedKernel && hertzHistoryAll_) return "fused hertz-history";
+    if (fusedKernel && linearSizeAll_) return "fused linear-size";
+    return "generic";
 }
 
 namespace {

@@ -1,5 +1,6 @@
-// The fused hertz + history force loop (DemSystem::forceChunkHertzHistory) is
-// an optimisation only: from the same state it must give the forces, torques
+// The fused force loops (DemSystem::forceChunkHertzHistory for hertz + history,
+// DemSystem::forceChunkLinearSize for the sinter granules' linear-size family)
+// are optimisations only: from the same state it must give the forces, torques
 // and spring histories of the generic law-by-law path (ContactBatch + virtual
 // laws), whose physics the other tests check against theory, to rounding (it
 // shares the sphere's two cross products, so the last bits differ), and it
@@ -20,8 +21,23 @@ namespace {
 const std::string kRecipe = sinterbed::dem::testing::smallGlassPour(11);
 
 struct PourRun : sinterbed::dem::testing::RecipePour {
-    PourRun(bool fused, std::size_t parallelMin) : RecipePour(kRecipe, parallelMin, fused) {}
+    PourRun(bool fused, std::size_t parallelMin, const std::string& text = kRecipe)
+        : RecipePour(text, parallelMin, fused)
+    {
+    }
 };
+
+// The sinter granules' laws on the same pour: linear-size + history, with and without
+// constant-torque rolling and force-fraction adhesion (which reaches across a gap).
+const std::string kLinearSizeRecipe = sinterbed::dem::testing::smallGlassPour(
+    11, "normal = \"linear-size\"\nrolling = \"constant-torque\"\nrolling_friction = 0.15\n"
+        "adhesion = \"force-fraction\"\nadhesion_params = { force_fraction = 0.5, distance = 0.0002 }\n");
+// steps until a bed has formed (pair and wall contacts): the softer law has a shorter time step
+std::uint64_t bedSteps(const std::string& text)
+{
+    return text == kRecipe ? 3000 : 15000;
+}
+const std::string kLinearSizePlainRecipe = sinterbed::dem::testing::smallGlassPour(11, "normal = \"linear-size\"\n");
 
 // the trajectory and every contact's spring history
 std::vector<double> state(const DemSystem& s)
@@ -68,22 +84,46 @@ void expectSameForcePass(const DemSystem& a, const DemSystem& b)
     EXPECT_DOUBLE_EQ(b.lastMaxOverlapRatio(), a.lastMaxOverlapRatio());
 }
 
-TEST(FusedKernel, SameForcesAsTheGenericLawPathToRounding)
+// Two identical generic pours (the generic path is deterministic), then one
+// force pass from that same state by each path.
+void expectFusedPassMatchesGeneric(const std::string& text, const std::string& loop)
 {
-    // Two identical generic pours (the generic path is deterministic), then one
-    // force pass from that same state by each path.
-    PourRun generic(false, 2000), fused(false, 2000);
-    generic.pour->run(nullptr, {}, 0.5, 3000);
-    fused.pour->run(nullptr, {}, 0.5, 3000);
+    PourRun generic(false, 2000, text), fused(false, 2000, text);
+    // until a bed has formed (a softer law has a shorter time step)
+    for (std::uint64_t stop = 3000; stop <= 60000 && generic.sys.contactStats().pairContacts <= 50; stop += 3000) {
+        generic.pour->run(nullptr, {}, 0.5, stop);
+        fused.pour->run(nullptr, {}, 0.5, stop);
+    }
     ASSERT_EQ(state(fused.sys), state(generic.sys));
     ASSERT_GT(fused.sys.p.size(), 100u);
     const ContactStats c = fused.sys.contactStats();
     ASSERT_GT(c.pairContacts, 50u); // a bed has formed: pair and wall contacts are exercised
     ASSERT_GT(c.wallContacts, 10u);
+    EXPECT_EQ(fused.sys.forceLoop(), "generic");
     fused.sys.fusedKernel = true;
+    EXPECT_EQ(fused.sys.forceLoop(), loop);
     generic.sys.computeForces();
     fused.sys.computeForces();
     expectSameForcePass(generic.sys, fused.sys);
+}
+
+TEST(FusedKernel, SameForcesAsTheGenericLawPathToRounding)
+{
+    expectFusedPassMatchesGeneric(kRecipe, "fused hertz-history");
+}
+
+TEST(FusedKernel, LinearSizeFamilySameForcesAsTheGenericLawPath)
+{
+    expectFusedPassMatchesGeneric(kLinearSizeRecipe, "fused linear-size");
+    expectFusedPassMatchesGeneric(kLinearSizePlainRecipe, "fused linear-size");
+}
+
+// A law outside both families (here the hysteretic contact) keeps the generic path.
+TEST(FusedKernel, OtherLawsKeepTheGenericPath)
+{
+    PourRun other(true, 2000, sinterbed::dem::testing::smallGlassPour(11, "normal = \"linear-hysteretic\"\n"));
+    other.pour->run(nullptr, {}, 0.5, 10);
+    EXPECT_EQ(other.sys.forceLoop(), "generic");
 }
 
 // A monodisperse bed (one radius, mass and material) runs the fused loop with R*,
@@ -130,15 +170,18 @@ TEST(FusedKernel, SamePouredBedAsTheGenericLawPath)
 
 TEST(FusedKernel, SameResultOnOneAndTwoThreads)
 {
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(1);
-    PourRun one(true, 0);
-    one.pour->run(nullptr, {}, 0.5, 3000);
-    omp_set_num_threads(2);
-    PourRun two(true, 0);
-    two.pour->run(nullptr, {}, 0.5, 3000);
-    omp_set_num_threads(saved);
-    EXPECT_EQ(state(one.sys), state(two.sys));
+    for (const std::string& text : {kRecipe, kLinearSizeRecipe}) {
+        const int saved = omp_get_max_threads();
+        omp_set_num_threads(1);
+        PourRun one(true, 0, text);
+        one.pour->run(nullptr, {}, 0.5, bedSteps(text));
+        omp_set_num_threads(2);
+        PourRun two(true, 0, text);
+        two.pour->run(nullptr, {}, 0.5, bedSteps(text));
+        omp_set_num_threads(saved);
+        ASSERT_GT(one.sys.contactStats().pairContacts, 50u);
+        EXPECT_EQ(state(one.sys), state(two.sys));
+    }
 }
 
 // The owner-computes split (one run of blocks per thread) is planned for the

@@ -7,6 +7,7 @@
 // gravity vector, so that a test without gravity still sees adhesion).
 // Parameters: force_fraction (0..10), distance (m, >= 0).
 #include "sinterbed/dem/contact/contact_law.hpp"
+#include "sinterbed/dem/contact/linear_size_family.hpp"
 
 #include <algorithm>
 
@@ -16,22 +17,18 @@ namespace {
 class AdhesionForceFraction final : public AdhesionLaw {
 public:
     AdhesionForceFraction(const PairProperties&, const LawParams& q)
-        : fraction_(q.require("force_fraction", 0.0, 10.0)), distance_(q.require("distance", 0.0, 1.0))
+        : a_(ForceFractionAdhesion::of(q))
     {
         q.rejectUnused();
     }
-    double reach() const override { return distance_; }
+    double reach() const override { return a_.distance; }
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
     {
-        for (std::size_t c = begin; c < end; ++c) {
-            if (b.delta[c] < -distance_) { b.fadh[c] = 0.0; continue; }
-            const double m = b.mj[c] > 0.0 ? std::min(b.mi[c], b.mj[c]) : b.mi[c];
-            b.fadh[c] = fraction_ * m * kStandardGravity;
-        }
+        for (std::size_t c = begin; c < end; ++c) b.fadh[c] = a_.force(b.delta[c], b.mi[c], b.mj[c]);
     }
 
 private:
-    double fraction_, distance_;
+    ForceFractionAdhesion a_;
 };
 
 class NoAdhesion final : public AdhesionLaw {

@@ -20,7 +20,7 @@
 // tangential and normal oscillation periods of a sphere equal), damping
 // gt = `tangential_damping` sqrt(m* kt) (default 1, the study's formula).
 #include "sinterbed/dem/contact/contact_law.hpp"
-#include "sinterbed/dem/contact/restitution.hpp"
+#include "sinterbed/dem/contact/linear_size_family.hpp"
 
 #include <cmath>
 
@@ -33,23 +33,9 @@ template <StiffnessFrom From>
 class LinearSpringDashpot final : public NormalLaw {
 public:
     LinearSpringDashpot(const PairProperties& p, const LawParams& q)
-        : E_(p.youngsEff),
-          sizeModulus_((p.wall ? 2.0 : 4.0) * p.youngsSeries),
-          fixedK_(q.get("stiffness", 0.0, 0.0, 1e15)),
-          vRef_(From == StiffnessFrom::HertzOverlap ? q.get("reference_speed", 1.0, 1e-6, 1e3) : 1.0),
-          ktRatio_(q.get("tangential_ratio", 2.0 / 7.0, 0.0, 10.0)),
-          tDamp_(q.get("tangential_damping", 1.0, 0.0, 10.0)),
-          beta_(-dampingRatioFromRestitution(p.restitution))
+        : c_(LinearCoefficients::of(p, q, From == StiffnessFrom::ParticleSize))
     {
         q.rejectUnused();
-    }
-
-    double stiffness(double mEff, double rEff) const
-    {
-        if (fixedK_ > 0.0) return fixedK_;
-        if (From == StiffnessFrom::ParticleSize) return sizeModulus_ * rEff;
-        const double dH = std::pow(15.0 * mEff * vRef_ * vRef_ / (16.0 * E_ * std::sqrt(rEff)), 0.4);
-        return mEff * vRef_ * vRef_ / (dH * dH);
     }
 
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
@@ -65,25 +51,25 @@ public:
             if (b.mEff[c] != lastM || b.rEff[c] != lastR) {
                 lastM = b.mEff[c];
                 lastR = b.rEff[c];
-                k = stiffness(lastM, lastR);
+                k = c_.stiffness(lastM, lastR);
             }
-            const double kt = ktRatio_ * k;
+            const double kt = c_.ktRatio * k;
             b.kn[c] = k;
             b.kt[c] = kt;
-            b.gt[c] = tDamp_ * std::sqrt(b.mEff[c] * kt);
-            b.fn[c] = k * d + 2.0 * beta_ * std::sqrt(b.mEff[c] * k) * b.vn[c];
+            b.gt[c] = linearTangentialDamping(c_, kt, b.mEff[c]);
+            b.fn[c] = linearNormalForce(c_, k, b.mEff[c], d, b.vn[c]);
         }
     }
 
     double contactTime(double mEff, double rEff, double) const override
     {
-        const double k = stiffness(mEff, rEff);
+        const double k = c_.stiffness(mEff, rEff);
         const double w0 = std::sqrt(k / mEff);
-        return M_PI / (w0 * std::sqrt(1.0 - beta_ * beta_));
+        return M_PI / (w0 * std::sqrt(1.0 - c_.beta * c_.beta));
     }
 
 private:
-    double E_, sizeModulus_, fixedK_, vRef_, ktRatio_, tDamp_, beta_;
+    LinearCoefficients c_;
 };
 
 } // namespace

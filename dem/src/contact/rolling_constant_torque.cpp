@@ -5,6 +5,7 @@
 // It decelerates a rolling sphere uniformly; at rest it chatters with an
 // amplitude of order mu_r R* Fn dt / I, which is the known weakness of model A.
 #include "sinterbed/dem/contact/contact_law.hpp"
+#include "sinterbed/dem/contact/linear_size_family.hpp"
 
 #include <cmath>
 
@@ -21,11 +22,7 @@ public:
     {
         for (std::size_t c = begin; c < end; ++c) {
             if (b.delta[c] <= 0.0) { b.mr[c].setZero(); continue; }
-            const Vec3& n = b.n[c];
-            const Vec3 wt = b.wr[c] - b.wr[c].dot(n) * n;
-            const double wmag = wt.norm();
-            if (wmag <= 0.0) { b.mr[c].setZero(); continue; }
-            b.mr[c] = -(mur_ * b.rEff[c] * std::abs(b.fn[c]) / wmag) * wt;
+            b.mr[c] = constantRollingTorque(mur_, b.rEff[c], b.fn[c], b.wr[c], b.n[c]);
         }
     }
 

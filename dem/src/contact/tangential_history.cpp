@@ -29,23 +29,7 @@ public:
                 b.ft[c].setZero();
                 continue;
             }
-            const Vec3& n = b.n[c];
-            Vec3 xi(h[0], h[1], h[2]);
-            rotateHistory(xi, n);
-            xi += b.vt[c] * ctx.dt;
-            const double kt = b.kt[c];
-            const double elastic2 = kt * kt * xi.squaredNorm();
-            const double limit = mu_ * std::abs(b.fn[c]);
-            if (elastic2 > limit * limit) {
-                // sliding: the spring is cut back to the Coulomb limit, no damping
-                xi *= limit / std::sqrt(elastic2);
-                b.ft[c] = -kt * xi;
-            } else {
-                b.ft[c] = -kt * xi - b.gt[c] * b.vt[c];
-            }
-            h[0] = xi.x();
-            h[1] = xi.y();
-            h[2] = xi.z();
+            b.ft[c] = tangentialSpringForce(b.kt[c], b.gt[c], mu_, b.fn[c], b.vt[c], b.n[c], h, ctx.dt);
         }
     }
 

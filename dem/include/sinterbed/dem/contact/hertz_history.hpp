@@ -67,21 +67,7 @@ inline __attribute__((always_inline)) Vec3 hertzHistoryForceAt(const HertzHistor
     const double gt = c.shearRatio * gn;
     const double fn = kn * delta + gn * vn;
     // tangential (TangentialHistory::apply)
-    Vec3 xi(h[0], h[1], h[2]);
-    rotateHistory(xi, n);
-    xi += vt * dt;
-    const double elastic2 = kt * kt * xi.squaredNorm();
-    const double limit = c.mu * std::abs(fn);
-    Vec3 ft;
-    if (elastic2 > limit * limit) {
-        xi *= limit / std::sqrt(elastic2);
-        ft = -kt * xi;
-    } else {
-        ft = -kt * xi - gt * vt;
-    }
-    h[0] = xi.x();
-    h[1] = xi.y();
-    h[2] = xi.z();
+    const Vec3 ft = tangentialSpringForce(kt, gt, c.mu, fn, vt, n, h, dt);
     // Newton pass of the generic path: F = (fadh - fn) n + ft with fadh = 0
     return (0.0 - fn) * n + ft;
 }

@@ -1,5 +1,6 @@
-// The tangential spring's turn with the contact normal, shared by the generic
-// tangential-history law and the fused Hertz kernel (one arithmetic for both).
+// The tangential spring's turn with the contact normal and its Coulomb-capped
+// force, shared by the generic tangential-history law and the fused kernels
+// (one arithmetic for all).
 #pragma once
 #include "sinterbed/dem/types.hpp"
 
@@ -28,6 +29,30 @@ inline __attribute__((always_inline)) void rotateHistory(Vec3& xi, const Vec3& n
             if (l2 > 0.0) xi *= std::sqrt(len2 / l2);
         }
     }
+}
+
+/// One step of the tangential spring h[0..2] (turned onto the plane normal to n, then
+/// extended by vt dt) and its force: Ft = -kt xi - gt vt while |kt xi| <= mu |Fn|;
+/// past it the spring is cut back to the Coulomb limit and Ft = -kt xi (no damping).
+inline __attribute__((always_inline)) Vec3 tangentialSpringForce(double kt, double gt, double mu, double fn,
+                                                                 const Vec3& vt, const Vec3& n, double* h, double dt)
+{
+    Vec3 xi(h[0], h[1], h[2]);
+    rotateHistory(xi, n);
+    xi += vt * dt;
+    const double elastic2 = kt * kt * xi.squaredNorm();
+    const double limit = mu * std::abs(fn);
+    Vec3 ft;
+    if (elastic2 > limit * limit) {
+        xi *= limit / std::sqrt(elastic2);
+        ft = -kt * xi;
+    } else {
+        ft = -kt * xi - gt * vt;
+    }
+    h[0] = xi.x();
+    h[1] = xi.y();
+    h[2] = xi.z();
+    return ft;
 }
 
 } // namespace sinterbed::dem

@@ -39,6 +39,14 @@ public:
         return spec_.normal.name == "hertz" && spec_.tangential.name == "history" && spec_.rolling.name == "none" &&
                spec_.adhesion.name == "none";
     }
+    /// normal linear-size + tangential history, rolling constant-torque or none, adhesion
+    /// force-fraction or none (the sinter granule's model): the engine's fused kernel applies.
+    bool isLinearSizeFamily() const
+    {
+        return spec_.normal.name == "linear-size" && spec_.tangential.name == "history" &&
+               (spec_.rolling.name == "none" || spec_.rolling.name == "constant-torque") &&
+               (spec_.adhesion.name == "none" || spec_.adhesion.name == "force-fraction");
+    }
     int tangentialOffset() const { return offTangential_; }
     /// Where a capillary bridge keeps its liquid volume in the history record, or -1 when
     /// the adhesion law holds no liquid (the embedding of a fine returns its bridges' liquid).

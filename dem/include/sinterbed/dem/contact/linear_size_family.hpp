@@ -1,0 +1,99 @@
+// The sinter granule's contact model "normal linear-size + tangential history,
+// rolling constant-torque or none, adhesion force-fraction or none" as inline
+// functions and coefficient records, shared by the laws (linear_spring_dashpot.cpp,
+// rolling_constant_torque.cpp, adhesion_force_fraction.cpp) and the engine's
+// fused loop for that family (system_fused_linear.cpp): one arithmetic, one
+// reading of the parameters and their defaults.
+#pragma once
+#include "sinterbed/dem/contact/contact_law.hpp"
+#include "sinterbed/dem/contact/restitution.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinterbed::dem {
+
+/// Linear spring-dashpot coefficients (both stiffness choices; see linear_spring_dashpot.cpp).
+struct LinearCoefficients {
+    double E = 0;            ///< E* (Hertz-overlap stiffness)
+    double sizeModulus = 0;  ///< (4, or 2 for a wall) E_s: kn = sizeModulus R* (linear-size)
+    double fixedK = 0;       ///< a stiffness given in N/m, or 0
+    double vRef = 1;         ///< reference impact speed of the Hertz-overlap stiffness
+    double ktRatio = 2.0 / 7.0;
+    double tDamp = 1;
+    double beta = 0;         ///< |ln e| / sqrt(pi^2 + ln^2 e) >= 0
+    bool fromSize = true;    ///< linear-size (true) or linear (Hertz-overlap stiffness)
+
+    static LinearCoefficients of(const PairProperties& p, const LawParams& q, bool fromSize)
+    {
+        LinearCoefficients c;
+        c.fromSize = fromSize;
+        c.E = p.youngsEff;
+        c.sizeModulus = (p.wall ? 2.0 : 4.0) * p.youngsSeries;
+        c.fixedK = q.get("stiffness", 0.0, 0.0, 1e15);
+        c.vRef = fromSize ? 1.0 : q.get("reference_speed", 1.0, 1e-6, 1e3);
+        c.ktRatio = q.get("tangential_ratio", 2.0 / 7.0, 0.0, 10.0);
+        c.tDamp = q.get("tangential_damping", 1.0, 0.0, 10.0);
+        c.beta = -dampingRatioFromRestitution(p.restitution);
+        return c;
+    }
+
+    double stiffness(double mEff, double rEff) const
+    {
+        if (fixedK > 0.0) return fixedK;
+        if (fromSize) return sizeModulus * rEff;
+        const double dH = std::pow(15.0 * mEff * vRef * vRef / (16.0 * E * std::sqrt(rEff)), 0.4);
+        return mEff * vRef * vRef / (dH * dH);
+    }
+};
+
+/// The normal force of an overlapping contact (delta > 0) of stiffness k:
+/// Fn = k delta + 2 beta sqrt(m* k) vn.
+inline double linearNormalForce(const LinearCoefficients& c, double k, double mEff, double delta, double vn)
+{
+    return k * delta + 2.0 * c.beta * std::sqrt(mEff * k) * vn;
+}
+
+/// The tangential damping gt = tangential_damping sqrt(m* kt).
+inline double linearTangentialDamping(const LinearCoefficients& c, double kt, double mEff)
+{
+    return c.tDamp * std::sqrt(mEff * kt);
+}
+
+/// Constant directional torque: Mr = -mu_r R* |Fn| wr_t / |wr_t|, zero when the
+/// contact does not roll (wr_t = 0) or does not overlap.
+inline Vec3 constantRollingTorque(double mur, double rEff, double fn, const Vec3& wr, const Vec3& n)
+{
+    const Vec3 wt = wr - wr.dot(n) * n;
+    const double wmag = wt.norm();
+    if (wmag <= 0.0) return Vec3::Zero();
+    return -(mur * rEff * std::abs(fn) / wmag) * wt;
+}
+
+/// Constant force-fraction adhesion (see adhesion_force_fraction.cpp).
+struct ForceFractionAdhesion {
+    double fraction = 0;  ///< of the smaller weight
+    double distance = 0;  ///< largest gap (m) at which it acts
+
+    static ForceFractionAdhesion of(const LawParams& q)
+    {
+        return {q.require("force_fraction", 0.0, 10.0), q.require("distance", 0.0, 1.0)};
+    }
+    /// The attraction at overlap delta (a gap is delta < 0); mj = 0 for a wall.
+    double force(double delta, double mi, double mj) const
+    {
+        if (delta < -distance) return 0.0;
+        const double m = mj > 0.0 ? std::min(mi, mj) : mi;
+        return fraction * m * kStandardGravity;
+    }
+};
+
+/// One interaction of the family, for the engine's fused loop.
+struct LinearSizeFamilyCoefficients {
+    LinearCoefficients normal;
+    double mu = 0;                  ///< sliding friction
+    double mur = 0;                 ///< rolling friction (0: no rolling law)
+    ForceFractionAdhesion adhesion; ///< fraction 0: no adhesion law
+};
+
+} // namespace sinterbed::dem

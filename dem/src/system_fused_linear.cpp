@@ -1,0 +1,204 @@
+// DemSystem's fused force loop for the linear-size family: normal linear-size
+// + tangential history, rolling constant-torque or none, adhesion
+// force-fraction or none (the sinter granules' model; dem/README.md "Fused
+// force loop").
+#include "sinterbed/dem/system.hpp"
+#include "sinterbed/dem/contact/history_rotation.hpp"
+#include "system_wall_distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sinterbed::dem {
+namespace {
+// Rows whose touching pairs share one pass of square roots and divisions,
+// small enough for the scratch to stay in L1.
+constexpr std::uint32_t kFusedGroupRows = 32;
+
+// One contact's force on i, torque of rolling resistance and updated spring,
+// by the laws' arithmetic (linear_size_family.hpp, TangentialHistory).
+// delta > 0 or, for an adhesive gap, delta <= 0 (no spring, no friction).
+template <bool Rolling, bool Adhesion>
+inline __attribute__((always_inline)) Vec3 linearSizeForce(const LinearSizeFamilyCoefficients& c,
+                                                           double delta, double rEff, double mEff, double mi,
+                                                           double mj, double vn, const Vec3& vt, const Vec3& wr,
+                                                           const Vec3& n, double* h, double dt, Vec3& mr)
+{
+    const double fadh = Adhesion ? c.adhesion.force(delta, mi, mj) : 0.0;
+    if (delta <= 0.0) {
+        h[0] = h[1] = h[2] = 0.0;
+        mr = Vec3::Zero();
+        return (fadh - 0.0) * n + Vec3::Zero();
+    }
+    const double k = c.normal.stiffness(mEff, rEff);
+    const double kt = c.normal.ktRatio * k;
+    const double gt = linearTangentialDamping(c.normal, kt, mEff);
+    const double fn = linearNormalForce(c.normal, k, mEff, delta, vn);
+    const Vec3 ft = tangentialSpringForce(kt, gt, c.mu, fn, vt, n, h, dt);
+    if constexpr (Rolling) mr = c.mur > 0.0 ? constantRollingTorque(c.mur, rEff, fn, wr, n) : Vec3::Zero();
+    else mr = Vec3::Zero();
+    return (fadh - fn) * n + ft;
+}
+} // namespace
+
+void DemSystem::forceChunkLinearSize(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
+{
+    if (linearSizeRolling_) {
+        if (linearSizeAdhesion_) forceChunkLinearSizeOf<true, true>(i0, i1, maxRatio);
+        else forceChunkLinearSizeOf<true, false>(i0, i1, maxRatio);
+    } else if (linearSizeAdhesion_) {
+        forceChunkLinearSizeOf<false, true>(i0, i1, maxRatio);
+    } else {
+        forceChunkLinearSizeOf<false, false>(i0, i1, maxRatio);
+    }
+}
+
+// Per row i, its pair contacts then its wall contacts, each one detected,
+// evaluated and applied to both partners at once, in the order forceChunk gives
+// every particle its contributions (rows before i as partner j, then its own
+// row, then its walls); the laws' arithmetic except that a sphere pair's two spin
+// terms and two torques each share one cross product (its contact point lies on
+// the normal). So the forces equal the generic path's to rounding (tested) and
+// do not depend on the thread count.
+template <bool Rolling, bool Adhesion>
+void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
+{
+    const Vec3* x = p.x.data();
+    const Vec3* v = p.v.data();
+    const Vec3* w = p.w.data();
+    Vec3* f = p.f.data();
+    Vec3* tq = p.t.data();
+    const double* rad = p.radius.data();
+    const double* mass = p.mass.data();
+    const std::uint16_t* mat = p.material.data();
+    const std::uint32_t* offset = nl.offset.data();
+    const std::uint32_t* partner = nl.partner.data();
+    const std::uint16_t* inter = nl.inter.data();
+    std::uint8_t* active = nl.active.data();
+    double* hist = nl.history.data();
+    double* wHist = wallHistory.data();
+    std::uint8_t* wActive = wallActive.data();
+    const std::uint8_t* wNear = wallNear_.data();
+    const LinearSizeFamilyCoefficients* co = lsCoeffs_.data();
+    const double* reach = reachOfInteraction_.data();
+    const std::size_t stride = static_cast<std::size_t>(stride_);
+    const std::size_t nw = walls.size();
+    const double h = dt;
+    double mr = maxRatio;
+    // Scratch of a group's reached pairs (slot, |d|^2, then 1/|d|, overlap) and where
+    // each row's pairs start.
+    static thread_local std::vector<std::uint32_t> reached, rowFirst;
+    static thread_local std::vector<double> scratch;
+    for (std::uint32_t g0 = i0; g0 < i1; g0 += kFusedGroupRows) {
+        const std::uint32_t g1 = std::min<std::uint32_t>(i1, g0 + kFusedGroupRows);
+        const std::size_t groupSlots = offset[g1] - offset[g0];
+        if (reached.size() < groupSlots) {
+            reached.resize(groupSlots);
+            scratch.resize(4 * groupSlots);
+        }
+        if (rowFirst.size() < kFusedGroupRows + 1) rowFirst.resize(kFusedGroupRows + 1);
+        std::uint32_t* rch = reached.data();
+        std::uint32_t* first = rowFirst.data();
+        const std::size_t cap = reached.size();
+        double* sd2 = scratch.data();
+        double* srsum = sd2 + cap;
+        double* sInv = srsum + cap;
+        double* sDelta = sInv + cap;
+        // Pass 1, branch-free: which slots are within reach (contact or adhesive gap);
+        // retire the contacts that ended.
+        std::uint32_t nr = 0;
+        for (std::uint32_t i = g0; i < g1; ++i) {
+            first[i - g0] = nr;
+            const Vec3 xi = x[i];
+            const double ri = rad[i];
+            for (std::uint32_t s = offset[i], s1 = offset[i + 1]; s < s1; ++s) {
+                const std::uint32_t j = partner[s];
+                const Vec3 d = x[j] - xi;
+                const double rsum = rad[j] + ri;
+                const double lim = rsum + reach[inter[s]];
+                const double d2 = d.squaredNorm();
+                const bool in = d2 < lim * lim;
+                rch[nr] = s;
+                sd2[nr] = d2;
+                srsum[nr] = rsum;
+                nr += in;
+                if (!in & (active[s] != 0)) {
+                    active[s] = 0;
+                    std::fill_n(hist + s * stride, stride, 0.0);
+                }
+            }
+        }
+        first[g1 - g0] = nr;
+#pragma omp simd
+        for (std::uint32_t k = 0; k < nr; ++k) {
+            const double dist = std::sqrt(sd2[k]);
+            sInv[k] = 1.0 / dist;
+            sDelta[k] = srsum[k] - dist;
+        }
+        // Pass 2, row by row: the reached pairs in slot order, then the walls.
+        for (std::uint32_t i = g0; i < g1; ++i) {
+            const Vec3 xi = x[i], vi = v[i], wi = w[i];
+            const double ri = rad[i], mi = mass[i];
+            Vec3 fi = f[i], ti = tq[i];
+            for (std::uint32_t k = first[i - g0], ke = first[i - g0 + 1]; k < ke; ++k) {
+                const std::uint32_t s = rch[k];
+                const std::uint32_t j = partner[s];
+                const Vec3 d = x[j] - xi;
+                const double rj = rad[j], mj = mass[j];
+                const Vec3 n = d * sInv[k];
+                const double delta = sDelta[k];
+                const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
+                const Vec3 wj = w[j];
+                const Vec3 vrel = vi - v[j] + (ai * wi + aj * wj).cross(n);
+                const double vn = vrel.dot(n);
+                const Vec3 vt = vrel - vn * n;
+                const double rmin = std::min(ri, rj);
+                if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
+                const double rEff = ri * rj / (ri + rj);
+                const double mEff = mi * mj / (mi + mj);
+                Vec3 mroll;
+                const Vec3 F = linearSizeForce<Rolling, Adhesion>(co[inter[s]], delta, rEff, mEff, mi, mj, vn, vt,
+                                                                   wi - wj, n, hist + s * stride, h, mroll);
+                const Vec3 nxF = n.cross(F);
+                fi += F;
+                ti += ai * nxF + mroll;
+                f[j] -= F;
+                tq[j] += aj * nxF - mroll;
+                active[s] = 1;
+            }
+            for (std::size_t k = 0; k < nw; ++k) {
+                const std::size_t ws = static_cast<std::size_t>(i) * nw + k;
+                if (!wNear[ws]) continue;
+                Vec3 n;
+                const double dist = wallDistance(k, xi, n);
+                const double delta = ri - dist;
+                const std::uint16_t it = wallInteraction_[k][mat[i]];
+                double* hs = wHist + ws * stride;
+                if (delta <= -reach[it]) {
+                    if (wActive[ws]) {
+                        wActive[ws] = 0;
+                        std::fill_n(hs, stride, 0.0);
+                    }
+                    continue;
+                }
+                const Vec3 ci = (ri - 0.5 * delta) * n;
+                const Vec3 vrel = vi + wi.cross(ci);
+                const double vn = vrel.dot(n);
+                const Vec3 vt = vrel - vn * n;
+                if (delta > mr * ri) mr = std::max(mr, delta / ri);
+                Vec3 mroll;
+                const Vec3 F =
+                    linearSizeForce<Rolling, Adhesion>(co[it], delta, ri, mi, mi, 0.0, vn, vt, wi, n, hs, h, mroll);
+                fi += F;
+                ti += ci.cross(F) + mroll;
+                wActive[ws] = 1;
+            }
+            f[i] = fi;
+            tq[i] = ti;
+        }
+    }
+    maxRatio = mr;
+}
+
+} // namespace sinterbed::dem
