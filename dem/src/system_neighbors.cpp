@@ -137,7 +137,7 @@ void DemSystem::rebuildNeighbors()
             const Vec3 xi = x[i];
             const double ri = rad[i] + extra;
             const std::uint32_t ii = static_cast<std::uint32_t>(i);
-            grid_.forEachCandidate(ii, xi, [&](std::uint32_t j) {
+            grid_.forEachCandidate(ii, xi, ri, [&](std::uint32_t j) {
                 if (m == out.size()) out.resize(2 * m);
                 const double cut = ri + rad[j];
                 out[m] = {std::min(ii, j), std::max(ii, j)};

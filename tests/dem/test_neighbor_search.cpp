@@ -105,7 +105,8 @@ TEST(NeighborSearch, CandidateWorkPerParticleDoesNotGrowWithN)
         const double extra = 0.25 * kDmin;
         g.build(sys->p, sys->domainLo, sys->domainHi, extra);
         std::size_t visits = 0;
-        for (std::uint32_t i = 0; i < sys->p.size(); ++i) g.forEachCandidate(i, sys->p.x[i], [&](std::uint32_t) { ++visits; });
+        for (std::uint32_t i = 0; i < sys->p.size(); ++i)
+            g.forEachCandidate(i, sys->p.x[i], sys->p.radius[i] + extra, [&](std::uint32_t) { ++visits; });
         EXPECT_GE(g.levels(), 4); // 40:1 in radius needs several levels (cell size doubles per level)
         return static_cast<double>(visits) / static_cast<double>(n);
     };

@@ -34,18 +34,21 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
     const int nl = 1 + std::max(0, static_cast<int>(std::ceil(std::log2(smax / smin) - 1e-9)));
     levels_.resize(nl); // a kept level's arrays are reset below, their memory reused
     std::vector<std::size_t> count(nl, 0);
+    std::vector<double> rmax(nl, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         const double s = 2 * p.radius[i] + extra;
         int l = std::max(0, static_cast<int>(std::ceil(std::log2(s / smin) - 1e-9)));
         l = std::min(l, nl - 1);
         levelOf_[i] = static_cast<std::uint8_t>(l);
         ++count[l];
+        rmax[l] = std::max(rmax[l], p.radius[i]);
     }
     const Vec3 span = hi - lo;
     for (int l = 0; l < nl; ++l) {
         Level& L = levels_[l];
         L.h = smin * std::ldexp(1.0, l);
         if (l == nl - 1) L.h = std::max(L.h, smax);
+        L.rmax = rmax[l];
         L.origin = lo - Vec3::Constant(L.h);
         L.nx = std::max(1L, static_cast<long>(std::ceil(span.x() / L.h)) + 2);
         L.ny = std::max(1L, static_cast<long>(std::ceil(span.y() / L.h)) + 2);

@@ -35,9 +35,12 @@ public:
     /// order is the identity, since the sort is stable.
     bool coarseSorted() const { return coarseSorted_; }
 
-    /// Calls f(j) for every candidate partner j of particle i (each pair once overall).
+    /// Calls f(j) for every candidate partner j of particle i (each pair once overall):
+    /// every j of the cells that the box xi +- (ri + r_max of the level + extra) touches,
+    /// ri + extra given as `reach` (a coarse level's 27 cells around a fine particle
+    /// span several coarse diameters; the box touches 8 of them at most).
     template <class F>
-    void forEachCandidate(std::uint32_t i, const Vec3& xi, F&& f) const;
+    void forEachCandidate(std::uint32_t i, const Vec3& xi, double reach, F&& f) const;
 
     int levels() const { return static_cast<int>(levels_.size()); }
     std::size_t memoryBytes() const; ///< bytes held by the grid's arrays (hashed levels' maps estimated)
@@ -46,6 +49,7 @@ public:
 private:
     struct Level {
         double h = 0;
+        double rmax = 0; ///< largest radius of its members
         Eigen::Vector3d origin;
         long nx = 1, ny = 1, nz = 1;
         bool dense = true;
@@ -66,7 +70,7 @@ private:
 };
 
 template <class F>
-void HierarchicalGrid::forEachCandidate(std::uint32_t i, const Vec3& xi, F&& f) const
+void HierarchicalGrid::forEachCandidate(std::uint32_t i, const Vec3& xi, double reach, F&& f) const
 {
     const int li = levelOf_[i];
     for (int l = li; l < static_cast<int>(levels_.size()); ++l) {
@@ -74,13 +78,21 @@ void HierarchicalGrid::forEachCandidate(std::uint32_t i, const Vec3& xi, F&& f) 
         if (L.members.empty()) continue;
         long ix, iy, iz;
         L.coords(xi, ix, iy, iz);
+        // The cells the search box touches: within i's own cell and its 26 neighbours,
+        // since the cell is at least 2 r_max + extra >= the box's half width.
+        const Vec3 w = Vec3::Constant(reach + L.rmax);
+        long ax, ay, az, bx, by, bz;
+        L.coords(xi - w, ax, ay, az);
+        L.coords(xi + w, bx, by, bz);
+        ax = std::max(ax, ix - 1), ay = std::max(ay, iy - 1), az = std::max(az, iz - 1);
+        bx = std::min(bx, ix + 1), by = std::min(by, iy + 1), bz = std::min(bz, iz + 1);
         const bool same = (l == li);
         // Half shell: the cells before i's own (in key order) hold only j < i.
         const bool half = same && coarseSorted_ && l + 1 == static_cast<int>(levels_.size());
-        for (long z = std::max(0L, half ? iz : iz - 1); z <= std::min(L.nz - 1, iz + 1); ++z)
-            for (long y = std::max(0L, half && z == iz ? iy : iy - 1); y <= std::min(L.ny - 1, iy + 1); ++y) {
-                const long x0 = half && z == iz && y == iy ? ix : std::max(0L, ix - 1);
-                const long x1 = std::min(L.nx - 1, ix + 1);
+        for (long z = half ? std::max(az, iz) : az; z <= bz; ++z)
+            for (long y = half && z == iz ? std::max(ay, iy) : ay; y <= by; ++y) {
+                const long x0 = half && z == iz && y == iy ? std::max(ax, ix) : ax;
+                const long x1 = bx;
                 if (L.dense) {
                     // the three cells along x are contiguous in memory
                     const std::uint32_t b = L.cellStart[L.key(x0, y, z)], e = L.cellStart[L.key(x1, y, z) + 1];
