@@ -16,14 +16,30 @@ namespace {
 // small enough for the scratch to stay in L1.
 constexpr std::uint32_t kFusedGroupRows = 32;
 
+// The pair terms that depend only on the overlap's sizes and masses (taken for a
+// whole group at once, off each contact's critical path): stiffness k = K R* (or a
+// given k), kt = ratio k, gt = damping sqrt(m* kt), and the normal dashpot's
+// 2 beta sqrt(m* k), in linear_size_family.hpp's order of operations.
+struct PairStiffness {
+    double k, kt, gt, dashpot;
+};
+
+inline PairStiffness pairStiffness(const LinearCoefficients& c, double mEff, double rEff)
+{
+    const double k = c.stiffness(mEff, rEff);
+    const double kt = c.ktRatio * k;
+    return {k, kt, linearTangentialDamping(c, kt, mEff), 2.0 * c.beta * std::sqrt(mEff * k)};
+}
+
 // One contact's force on i, torque of rolling resistance and updated spring,
-// by the laws' arithmetic (linear_size_family.hpp, TangentialHistory).
+// by the laws' arithmetic (linear_size_family.hpp, tangentialSpringForce).
 // delta > 0 or, for an adhesive gap, delta <= 0 (no spring, no friction).
 template <bool Rolling, bool Adhesion>
 inline __attribute__((always_inline)) Vec3 linearSizeForce(const LinearSizeFamilyCoefficients& c,
-                                                           double delta, double rEff, double mEff, double mi,
-                                                           double mj, double vn, const Vec3& vt, const Vec3& wr,
-                                                           const Vec3& n, double* h, double dt, Vec3& mr)
+                                                           const PairStiffness& st, double delta, double rEff,
+                                                           double mi, double mj, double vn, const Vec3& vt,
+                                                           const Vec3& wr, const Vec3& n, double* h, double dt,
+                                                           Vec3& mr)
 {
     const double fadh = Adhesion ? c.adhesion.force(delta, mi, mj) : 0.0;
     if (delta <= 0.0) {
@@ -31,11 +47,8 @@ inline __attribute__((always_inline)) Vec3 linearSizeForce(const LinearSizeFamil
         mr = Vec3::Zero();
         return (fadh - 0.0) * n + Vec3::Zero();
     }
-    const double k = c.normal.stiffness(mEff, rEff);
-    const double kt = c.normal.ktRatio * k;
-    const double gt = linearTangentialDamping(c.normal, kt, mEff);
-    const double fn = linearNormalForce(c.normal, k, mEff, delta, vn);
-    const Vec3 ft = tangentialSpringForce(kt, gt, c.mu, fn, vt, n, h, dt);
+    const double fn = st.k * delta + st.dashpot * vn;
+    const Vec3 ft = tangentialSpringForce(st.kt, st.gt, c.mu, fn, vt, n, h, dt);
     if constexpr (Rolling) mr = c.mur > 0.0 ? constantRollingTorque(c.mur, rEff, fn, wr, n) : Vec3::Zero();
     else mr = Vec3::Zero();
     return (fadh - fn) * n + ft;
@@ -86,42 +99,77 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
     const std::size_t nw = walls.size();
     const double h = dt;
     double mr = maxRatio;
-    // Scratch of a group's reached pairs (slot, |d|^2, then 1/|d|, overlap) and where
-    // each row's pairs start.
+    // Scratch of a group's reached pairs (slot, |d|^2, ri + rj, ri, rj, mi, mj,
+    // interaction, then 1/|d|, overlap, R* and the stiffness terms) and where each
+    // row's pairs start: a few kB that stay in L1.
+    constexpr int kIn = 6, kOut = 7;
     static thread_local std::vector<std::uint32_t> reached, rowFirst;
+    static thread_local std::vector<std::uint16_t> reachedInter;
     static thread_local std::vector<double> scratch;
+    // Each interaction's stiffness law as k = kMul R* + kAdd (a size modulus, or a given k).
+    static thread_local std::vector<double> kMul, kAdd, ktRatio, tDamp, beta2;
+    const std::size_t ni = lsCoeffs_.size();
+    kMul.resize(ni), kAdd.resize(ni), ktRatio.resize(ni), tDamp.resize(ni), beta2.resize(ni);
+    for (std::size_t q = 0; q < ni; ++q) {
+        const LinearCoefficients& c = co[q].normal;
+        kMul[q] = c.fixedK > 0.0 ? 0.0 : c.sizeModulus;
+        kAdd[q] = c.fixedK > 0.0 ? c.fixedK : 0.0;
+        ktRatio[q] = c.ktRatio;
+        tDamp[q] = c.tDamp;
+        beta2[q] = 2.0 * c.beta;
+    }
+    const double *cMul = kMul.data(), *cAdd = kAdd.data(), *cKt = ktRatio.data(), *cTd = tDamp.data(),
+                 *cB2 = beta2.data();
     for (std::uint32_t g0 = i0; g0 < i1; g0 += kFusedGroupRows) {
         const std::uint32_t g1 = std::min<std::uint32_t>(i1, g0 + kFusedGroupRows);
         const std::size_t groupSlots = offset[g1] - offset[g0];
         if (reached.size() < groupSlots) {
             reached.resize(groupSlots);
-            scratch.resize(4 * groupSlots);
+            reachedInter.resize(groupSlots);
+            scratch.resize((kIn + kOut) * groupSlots);
         }
         if (rowFirst.size() < kFusedGroupRows + 1) rowFirst.resize(kFusedGroupRows + 1);
         std::uint32_t* rch = reached.data();
+        std::uint16_t* rit = reachedInter.data();
         std::uint32_t* first = rowFirst.data();
         const std::size_t cap = reached.size();
         double* sd2 = scratch.data();
         double* srsum = sd2 + cap;
-        double* sInv = srsum + cap;
+        double* sri = srsum + cap;
+        double* srj = sri + cap;
+        double* smi = srj + cap;
+        double* smj = smi + cap;
+        double* sInv = smj + cap;
         double* sDelta = sInv + cap;
+        double* sREff = sDelta + cap;
+        double* sK = sREff + cap;
+        double* sKt = sK + cap;
+        double* sGt = sKt + cap;
+        double* sDash = sGt + cap;
         // Pass 1, branch-free: which slots are within reach (contact or adhesive gap);
         // retire the contacts that ended.
         std::uint32_t nr = 0;
         for (std::uint32_t i = g0; i < g1; ++i) {
             first[i - g0] = nr;
             const Vec3 xi = x[i];
-            const double ri = rad[i];
+            const double ri = rad[i], mi = mass[i];
             for (std::uint32_t s = offset[i], s1 = offset[i + 1]; s < s1; ++s) {
                 const std::uint32_t j = partner[s];
                 const Vec3 d = x[j] - xi;
-                const double rsum = rad[j] + ri;
-                const double lim = rsum + reach[inter[s]];
+                const double rj = rad[j];
+                const double rsum = rj + ri;
+                const std::uint16_t it = inter[s];
+                const double lim = rsum + reach[it];
                 const double d2 = d.squaredNorm();
                 const bool in = d2 < lim * lim;
                 rch[nr] = s;
+                rit[nr] = it;
                 sd2[nr] = d2;
                 srsum[nr] = rsum;
+                sri[nr] = ri;
+                srj[nr] = rj;
+                smi[nr] = mi;
+                smj[nr] = mass[j];
                 nr += in;
                 if (!in & (active[s] != 0)) {
                     active[s] = 0;
@@ -130,11 +178,24 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
             }
         }
         first[g1 - g0] = nr;
+        // The reached pairs' square roots and divisions for the whole group at once:
+        // independent of each other, so they fill the vector lanes.
 #pragma omp simd
         for (std::uint32_t k = 0; k < nr; ++k) {
             const double dist = std::sqrt(sd2[k]);
+            const double ri = sri[k], rj = srj[k], mi = smi[k], mj = smj[k];
+            const double rEff = ri * rj / (ri + rj);
+            const double mEff = mi * mj / (mi + mj);
+            const std::uint16_t it = rit[k];
+            const double kn = cMul[it] * rEff + cAdd[it];
+            const double kt = cKt[it] * kn;
             sInv[k] = 1.0 / dist;
             sDelta[k] = srsum[k] - dist;
+            sREff[k] = rEff;
+            sK[k] = kn;
+            sKt[k] = kt;
+            sGt[k] = cTd[it] * std::sqrt(mEff * kt);
+            sDash[k] = cB2[it] * std::sqrt(mEff * kn);
         }
         // Pass 2, row by row: the reached pairs in slot order, then the walls.
         for (std::uint32_t i = g0; i < g1; ++i) {
@@ -145,7 +206,7 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
                 const std::uint32_t s = rch[k];
                 const std::uint32_t j = partner[s];
                 const Vec3 d = x[j] - xi;
-                const double rj = rad[j], mj = mass[j];
+                const double rj = srj[k], mj = smj[k];
                 const Vec3 n = d * sInv[k];
                 const double delta = sDelta[k];
                 const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
@@ -155,10 +216,9 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
                 const Vec3 vt = vrel - vn * n;
                 const double rmin = std::min(ri, rj);
                 if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
-                const double rEff = ri * rj / (ri + rj);
-                const double mEff = mi * mj / (mi + mj);
+                const PairStiffness st{sK[k], sKt[k], sGt[k], sDash[k]};
                 Vec3 mroll;
-                const Vec3 F = linearSizeForce<Rolling, Adhesion>(co[inter[s]], delta, rEff, mEff, mi, mj, vn, vt,
+                const Vec3 F = linearSizeForce<Rolling, Adhesion>(co[rit[k]], st, delta, sREff[k], mi, mj, vn, vt,
                                                                    wi - wj, n, hist + s * stride, h, mroll);
                 const Vec3 nxF = n.cross(F);
                 fi += F;
@@ -188,8 +248,8 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
                 const Vec3 vt = vrel - vn * n;
                 if (delta > mr * ri) mr = std::max(mr, delta / ri);
                 Vec3 mroll;
-                const Vec3 F =
-                    linearSizeForce<Rolling, Adhesion>(co[it], delta, ri, mi, mi, 0.0, vn, vt, wi, n, hs, h, mroll);
+                const Vec3 F = linearSizeForce<Rolling, Adhesion>(co[it], pairStiffness(co[it].normal, mi, ri), delta,
+                                                                   ri, mi, 0.0, vn, vt, wi, n, hs, h, mroll);
                 fi += F;
                 ti += ci.cross(F) + mroll;
                 wActive[ws] = 1;
