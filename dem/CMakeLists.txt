@@ -5,7 +5,7 @@ add_library(sinterbed_dem
   src/system_neighbors.cpp
   src/system_forces.cpp
   src/system_fused_hertz.cpp
-  src/system_fused_linear.cpp
+  src/system_fused_family.cpp
   src/embedding.cpp
   src/size_sampler.cpp
   src/time_step.cpp

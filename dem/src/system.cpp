@@ -68,28 +68,38 @@ void DemSystem::prepare()
                            it.reach() == 0.0;
         hhCoeffs_.push_back(HertzHistoryCoefficients::of(it.spec().props));
     }
-    // Fused kernel of the linear-size family (the sinter granules' model).
-    linearSizeAll_ = !hertzHistoryAll_;
-    linearSizeRolling_ = linearSizeAdhesion_ = false;
-    lsCoeffs_.clear();
+    // Fused loop of the contact family: one normal law and one rolling law for all.
+    familyAll_ = !hertzHistoryAll_ && interactions.size() > 0;
+    familyAdhesion_ = false;
+    familyCoeffs_.clear();
     for (std::size_t k = 0; k < interactions.size(); ++k) {
         const Interaction& it = interactions[k];
         const InteractionSpec& sp = it.spec();
-        linearSizeAll_ = linearSizeAll_ && it.isLinearSizeFamily() && it.tangentialOffset() == 0;
-        LinearSizeFamilyCoefficients c;
-        if (it.isLinearSizeFamily()) {
-            c.normal = LinearCoefficients::of(sp.props, sp.normal.params, true);
+        ContactFamilyCoefficients c;
+        if (it.isContactFamily()) {
+            c.hertz = sp.normal.name == "hertz";
+            if (c.hertz) c.hertzC = HertzHistoryCoefficients::of(sp.props);
+            else c.linear = LinearCoefficients::of(sp.props, sp.normal.params, true);
             c.mu = sp.props.friction;
-            if (sp.rolling.name == "constant-torque") {
-                c.mur = sp.props.rollingFriction;
-                linearSizeRolling_ = true;
-            }
+            c.mur = sp.props.rollingFriction;
+            c.rolling = sp.rolling.name == "constant-torque"   ? FamilyRolling::ConstantTorque
+                        : sp.rolling.name == "elastic-plastic" ? FamilyRolling::ElasticPlastic
+                                                               : FamilyRolling::None;
+            if (c.rolling == FamilyRolling::ElasticPlastic)
+                c.rollingDamping = elasticPlasticRollingDamping(sp.rolling.params);
             if (sp.adhesion.name == "force-fraction") {
                 c.adhesion = ForceFractionAdhesion::of(sp.adhesion.params);
-                linearSizeAdhesion_ = true;
+                familyAdhesion_ = true;
             }
         }
-        lsCoeffs_.push_back(c);
+        if (k == 0) {
+            familyHertz_ = c.hertz;
+            familyRolling_ = c.rolling;
+        }
+        familyAll_ = familyAll_ && it.isContactFamily() && it.tangentialOffset() == 0 && c.hertz == familyHertz_ &&
+                     c.rolling == familyRolling_ &&
+                     (c.rolling != FamilyRolling::ElasticPlastic || it.rollingOffset() == 3);
+        familyCoeffs_.push_back(c);
     }
     wallGeom_.assign(walls.size(), WallGeom{});
     for (std::size_t w = 0; w < walls.size(); ++w) {
@@ -113,7 +123,7 @@ std::string DemSystem::forceLoop()
 {
     prepare();
     if (fusedKernel && hertzHistoryAll_) return "fused hertz-history";
-    if (fusedKernel && linearSizeAll_) return "fused linear-size";
+    if (fusedKernel && familyAll_) return familyHertz_ ? "fused hertz family" : "fused linear-size family";
     return "generic";
 }
 

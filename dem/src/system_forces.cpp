@@ -29,7 +29,7 @@ void DemSystem::computeForces()
     if (ownerAtRebuild_ != rebuilds || static_cast<int>(ownerBlock_.size()) != team + 1) assignOwners(team);
     const std::size_t nBlocks = nl.blockStart.empty() ? 0 : nl.blockStart.size() - 1;
     const bool fused = fusedKernel && hertzHistoryAll_;
-    const bool fusedLinear = fusedKernel && linearSizeAll_;
+    const bool fusedFamily = fusedKernel && familyAll_;
     // Each block's force time, for the next cut between the threads' runs (one
     // thread has no cut to place, so it is not timed).
     const bool timed = team > 1;
@@ -72,8 +72,8 @@ void DemSystem::computeForces()
             const double tb = timed ? omp_get_wtime() : 0.0;
             if (fused)
                 forceChunkHertzHistory(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
-            else if (fusedLinear)
-                forceChunkLinearSize(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
+            else if (fusedFamily)
+                forceChunkFamily(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
             else
                 for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
                     forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);

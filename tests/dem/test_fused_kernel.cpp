@@ -1,5 +1,6 @@
 // The fused force loops (DemSystem::forceChunkHertzHistory for hertz + history,
-// DemSystem::forceChunkLinearSize for the sinter granules' linear-size family)
+// DemSystem::forceChunkFamily for the contact family: linear-size or hertz with
+// rolling resistance and adhesion)
 // are optimisations only: from the same state it must give the forces, torques
 // and spring histories of the generic law-by-law path (ContactBatch + virtual
 // laws), whose physics the other tests check against theory, to rounding (it
@@ -32,12 +33,21 @@ struct PourRun : sinterbed::dem::testing::RecipePour {
 const std::string kLinearSizeRecipe = sinterbed::dem::testing::smallGlassPour(
     11, "normal = \"linear-size\"\nrolling = \"constant-torque\"\nrolling_friction = 0.15\n"
         "adhesion = \"force-fraction\"\nadhesion_params = { force_fraction = 0.5, distance = 0.0002 }\n");
+const std::string kLinearSizePlainRecipe = sinterbed::dem::testing::smallGlassPour(11, "normal = \"linear-size\"\n");
+// Hertz with rolling resistance (elastic-plastic: its own spring history) or with
+// constant-torque rolling and adhesion.
+const std::string kHertzRollingRecipe = sinterbed::dem::testing::smallGlassPour(
+    11, "rolling = \"elastic-plastic\"\nrolling_friction = 0.15\n");
+const std::string kHertzAdhesiveRecipe = sinterbed::dem::testing::smallGlassPour(
+    11, "rolling = \"constant-torque\"\nrolling_friction = 0.15\n"
+        "adhesion = \"force-fraction\"\nadhesion_params = { force_fraction = 0.5, distance = 0.0002 }\n");
+const std::string kLinearSizeEpsdRecipe = sinterbed::dem::testing::smallGlassPour(
+    11, "normal = \"linear-size\"\nrolling = \"elastic-plastic\"\nrolling_friction = 0.15\n");
 // steps until a bed has formed (pair and wall contacts): the softer law has a shorter time step
 std::uint64_t bedSteps(const std::string& text)
 {
-    return text == kRecipe ? 3000 : 15000;
+    return text == kRecipe || text == kHertzRollingRecipe ? 3000 : 15000;
 }
-const std::string kLinearSizePlainRecipe = sinterbed::dem::testing::smallGlassPour(11, "normal = \"linear-size\"\n");
 
 // the trajectory and every contact's spring history
 std::vector<double> state(const DemSystem& s)
@@ -112,10 +122,13 @@ TEST(FusedKernel, SameForcesAsTheGenericLawPathToRounding)
     expectFusedPassMatchesGeneric(kRecipe, "fused hertz-history");
 }
 
-TEST(FusedKernel, LinearSizeFamilySameForcesAsTheGenericLawPath)
+TEST(FusedKernel, ContactFamilySameForcesAsTheGenericLawPath)
 {
-    expectFusedPassMatchesGeneric(kLinearSizeRecipe, "fused linear-size");
-    expectFusedPassMatchesGeneric(kLinearSizePlainRecipe, "fused linear-size");
+    expectFusedPassMatchesGeneric(kLinearSizeRecipe, "fused linear-size family");
+    expectFusedPassMatchesGeneric(kLinearSizePlainRecipe, "fused linear-size family");
+    expectFusedPassMatchesGeneric(kLinearSizeEpsdRecipe, "fused linear-size family");
+    expectFusedPassMatchesGeneric(kHertzRollingRecipe, "fused hertz family");
+    expectFusedPassMatchesGeneric(kHertzAdhesiveRecipe, "fused hertz family");
 }
 
 // A law outside both families (here the hysteretic contact) keeps the generic path.
@@ -170,7 +183,7 @@ TEST(FusedKernel, SamePouredBedAsTheGenericLawPath)
 
 TEST(FusedKernel, SameResultOnOneAndTwoThreads)
 {
-    for (const std::string& text : {kRecipe, kLinearSizeRecipe}) {
+    for (const std::string& text : {kRecipe, kLinearSizeRecipe, kHertzRollingRecipe}) {
         const int saved = omp_get_max_threads();
         omp_set_num_threads(1);
         PourRun one(true, 0, text);

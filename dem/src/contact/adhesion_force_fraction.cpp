@@ -7,7 +7,7 @@
 // gravity vector, so that a test without gravity still sees adhesion).
 // Parameters: force_fraction (0..10), distance (m, >= 0).
 #include "sinterbed/dem/contact/contact_law.hpp"
-#include "sinterbed/dem/contact/linear_size_family.hpp"
+#include "sinterbed/dem/contact/contact_family.hpp"
 
 #include <algorithm>
 

@@ -20,7 +20,7 @@
 // tangential and normal oscillation periods of a sphere equal), damping
 // gt = `tangential_damping` sqrt(m* kt) (default 1, the study's formula).
 #include "sinterbed/dem/contact/contact_law.hpp"
-#include "sinterbed/dem/contact/linear_size_family.hpp"
+#include "sinterbed/dem/contact/contact_family.hpp"
 
 #include <cmath>
 

@@ -5,7 +5,7 @@
 // It decelerates a rolling sphere uniformly; at rest it chatters with an
 // amplitude of order mu_r R* Fn dt / I, which is the known weakness of model A.
 #include "sinterbed/dem/contact/contact_law.hpp"
-#include "sinterbed/dem/contact/linear_size_family.hpp"
+#include "sinterbed/dem/contact/contact_family.hpp"
 
 #include <cmath>
 

@@ -6,6 +6,7 @@
 // while the spring is below the cap. Unlike the constant-torque model it holds
 // a sphere at rest without chattering.
 #include "sinterbed/dem/contact/contact_law.hpp"
+#include "sinterbed/dem/contact/contact_family.hpp"
 
 #include <cmath>
 
@@ -15,7 +16,7 @@ namespace {
 class RollingEpsd final : public RollingLaw {
 public:
     RollingEpsd(const PairProperties& p, const LawParams& q)
-        : mur_(p.rollingFriction), damping_(q.get("damping", 0.0, 0.0, 1e6))
+        : mur_(p.rollingFriction), damping_(elasticPlasticRollingDamping(q))
     {
         q.rejectUnused();
     }
@@ -30,26 +31,8 @@ public:
                 b.mr[c].setZero();
                 continue;
             }
-            const Vec3& n = b.n[c];
-            const Vec3 wt = b.wr[c] - b.wr[c].dot(n) * n;
-            const double R = b.rEff[c];
-            const double kr = 2.25 * b.kn[c] * mur_ * mur_ * R * R;
-            Vec3 m(h[0], h[1], h[2]);
-            m -= m.dot(n) * n; // keep the spring in the tangent plane
-            m -= kr * ctx.dt * wt;
-            const double mmax = mur_ * R * std::abs(b.fn[c]);
-            const double mag = m.norm();
-            Vec3 out;
-            if (mag > mmax) {
-                m *= mmax / mag;
-                out = m;
-            } else {
-                out = m - damping_ * wt;
-            }
-            h[0] = m.x();
-            h[1] = m.y();
-            h[2] = m.z();
-            b.mr[c] = out;
+            b.mr[c] = elasticPlasticRollingTorque(mur_, damping_, b.kn[c], b.rEff[c], b.fn[c], b.wr[c], b.n[c], h,
+                                                  ctx.dt);
         }
     }
 

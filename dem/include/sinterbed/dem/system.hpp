@@ -9,7 +9,7 @@
 #pragma once
 #include "sinterbed/dem/contact/hertz_history.hpp"
 #include "sinterbed/dem/contact/interaction.hpp"
-#include "sinterbed/dem/contact/linear_size_family.hpp"
+#include "sinterbed/dem/contact/contact_family.hpp"
 #include "sinterbed/dem/material.hpp"
 #include "sinterbed/dem/neighbor/hierarchical_grid.hpp"
 #include "sinterbed/dem/neighbor/neighbor_list.hpp"
@@ -53,8 +53,9 @@ public:
     int checkInterval = 50;           ///< steps between blow-up checks
     std::size_t parallelMin = 2000;   ///< below this many particles a thread team costs more than it saves
     /// When every interaction is hertz + history without rolling or adhesion, or every one
-    /// is of the linear-size family (linear-size + history, constant-torque rolling or none,
-    /// force-fraction adhesion or none), run that family's fused force loop (the generic path's forces to rounding, same order of contributions;
+    /// is of the contact family (linear-size or hertz + history, one rolling law of
+    /// constant-torque, elastic-plastic or none, force-fraction adhesion or none), run that
+    /// fused force loop (the generic path's forces to rounding, same order of contributions;
     /// 1.3x faster on the quiet 2-core EPYC test machine, see dem/README.md).
     bool fusedKernel = true;
     /// In the fused loop, a bed of one radius, mass and material (checked exactly at each
@@ -62,8 +63,8 @@ public:
     bool uniformFastPath = true;
     /// Whether the last list build found such a bed.
     bool uniformBed() const { return uniform_; }
-    /// Which force loop the interactions run: "fused hertz-history", "fused linear-size" or
-    /// "generic" (the law-by-law path every law combination takes).
+    /// Which force loop the interactions run: "fused hertz-history", "fused linear-size family",
+    /// "fused hertz family" or "generic" (the law-by-law path every law combination takes).
     std::string forceLoop();
 
     /// Fines engulfed by a much larger granule become part of it (dem/README.md,
@@ -146,10 +147,10 @@ private:
     void forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
     template <bool Uniform>
     void forceChunkHertzHistoryOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
-    /// The fused loop of the linear-size family (system_fused_linear.cpp).
-    void forceChunkLinearSize(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
-    template <bool Rolling, bool Adhesion>
-    void forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
+    /// The fused loop of the contact family (system_fused_family.cpp).
+    void forceChunkFamily(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
+    template <bool Hertz, FamilyRolling Rolling, bool Adhesion>
+    void forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
     /// At the last list build: every particle of one radius, mass and material (a
     /// monodisperse bead bed), so the fused loop takes R*, m* and the coefficients as constants.
     bool uniform_ = false;
@@ -166,8 +167,9 @@ private:
     std::vector<WallGeom> wallGeom_;
     std::vector<HertzHistoryCoefficients> hhCoeffs_; ///< per interaction
     bool hertzHistoryAll_ = false;
-    std::vector<LinearSizeFamilyCoefficients> lsCoeffs_; ///< per interaction
-    bool linearSizeAll_ = false, linearSizeRolling_ = false, linearSizeAdhesion_ = false;
+    std::vector<ContactFamilyCoefficients> familyCoeffs_; ///< per interaction
+    bool familyAll_ = false, familyHertz_ = false, familyAdhesion_ = false;
+    FamilyRolling familyRolling_ = FamilyRolling::None;
     /// Owner-computes: thread t takes the blocks [ownerBlock_[t], ownerBlock_[t + 1]) in
     /// the force pass and their particles in the kicks, drift and body forces, so that a
     /// particle's arrays stay in one core's cache (dem/README.md, "Threads").

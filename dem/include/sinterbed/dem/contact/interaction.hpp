@@ -39,14 +39,18 @@ public:
         return spec_.normal.name == "hertz" && spec_.tangential.name == "history" && spec_.rolling.name == "none" &&
                spec_.adhesion.name == "none";
     }
-    /// normal linear-size + tangential history, rolling constant-torque or none, adhesion
-    /// force-fraction or none (the sinter granule's model): the engine's fused kernel applies.
-    bool isLinearSizeFamily() const
+    /// normal linear-size or hertz + tangential history, rolling constant-torque,
+    /// elastic-plastic or none, adhesion force-fraction or none: the engine's fused
+    /// family loop applies (contact_family.hpp).
+    bool isContactFamily() const
     {
-        return spec_.normal.name == "linear-size" && spec_.tangential.name == "history" &&
-               (spec_.rolling.name == "none" || spec_.rolling.name == "constant-torque") &&
+        const auto& r = spec_.rolling.name;
+        return (spec_.normal.name == "linear-size" || spec_.normal.name == "hertz") &&
+               spec_.tangential.name == "history" &&
+               (r == "none" || r == "constant-torque" || r == "elastic-plastic") &&
                (spec_.adhesion.name == "none" || spec_.adhesion.name == "force-fraction");
     }
+    int rollingOffset() const { return offRolling_; }
     int tangentialOffset() const { return offTangential_; }
     /// Where a capillary bridge keeps its liquid volume in the history record, or -1 when
     /// the adhesion law holds no liquid (the embedding of a fine returns its bridges' liquid).

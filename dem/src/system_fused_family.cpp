@@ -1,12 +1,13 @@
-// DemSystem's fused force loop for the linear-size family: normal linear-size
-// + tangential history, rolling constant-torque or none, adhesion
-// force-fraction or none (the sinter granules' model; dem/README.md "Fused
-// force loop").
+// DemSystem's fused force loop for the contact family (contact_family.hpp):
+// normal linear-size (the sinter granules' model) or hertz, tangential history,
+// rolling constant-torque, elastic-plastic or none, adhesion force-fraction or
+// none (dem/README.md "Fused force loop").
 #include "sinterbed/dem/system.hpp"
 #include "sinterbed/dem/contact/history_rotation.hpp"
 #include "system_wall_distance.hpp"
 
 #include <algorithm>
+#include <type_traits>
 #include <cmath>
 #include <vector>
 
@@ -16,55 +17,77 @@ namespace {
 // small enough for the scratch to stay in L1.
 constexpr std::uint32_t kFusedGroupRows = 32;
 
-// The pair terms that depend only on the overlap's sizes and masses (taken for a
-// whole group at once, off each contact's critical path): stiffness k = K R* (or a
-// given k), kt = ratio k, gt = damping sqrt(m* kt), and the normal dashpot's
-// 2 beta sqrt(m* k), in linear_size_family.hpp's order of operations.
+// The pair terms of the normal and tangential springs and dashpots that do not
+// depend on the contact's motion (taken for a whole group at once, off each
+// contact's critical path): kn, kt, gt and the normal dashpot gn, with
+// Fn = kn delta + gn vn, in the laws' order of operations.
 struct PairStiffness {
     double k, kt, gt, dashpot;
 };
 
-inline PairStiffness pairStiffness(const LinearCoefficients& c, double mEff, double rEff)
+// linear-size: kn = K R* (or a given k), kt = ratio kn, gt = damping sqrt(m* kt),
+// gn = 2 beta sqrt(m* kn) (linear_spring_dashpot.cpp)
+inline PairStiffness linearStiffness(const LinearCoefficients& c, double mEff, double rEff)
 {
     const double k = c.stiffness(mEff, rEff);
     const double kt = c.ktRatio * k;
     return {k, kt, linearTangentialDamping(c, kt, mEff), 2.0 * c.beta * std::sqrt(mEff * k)};
 }
 
-// One contact's force on i, torque of rolling resistance and updated spring,
-// by the laws' arithmetic (linear_size_family.hpp, tangentialSpringForce).
+// hertz: Sn = 2 E* sqrt(R* delta), kn = 2/3 Sn, kt = 8 G* sqrt(R* delta),
+// gn = damp sqrt(Sn m*), gt = sqrt(4 G*/E*) gn (hertz_mindlin.cpp); delta > 0
+inline PairStiffness hertzStiffness(const HertzHistoryCoefficients& c, double mEff, double rEff, double delta)
+{
+    const double sqrtRd = std::sqrt(rEff * delta);
+    const double Sn = 2.0 * c.E * sqrtRd;
+    const double gn = c.damp * std::sqrt(Sn * mEff);
+    return {(2.0 / 3.0) * Sn, 8.0 * c.G * sqrtRd, c.shearRatio * gn, gn};
+}
+
+// One contact's force on i, torque of rolling resistance and updated springs,
+// by the laws' arithmetic (contact_family.hpp, tangentialSpringForce).
 // delta > 0 or, for an adhesive gap, delta <= 0 (no spring, no friction).
-template <bool Rolling, bool Adhesion>
-inline __attribute__((always_inline)) Vec3 linearSizeForce(const LinearSizeFamilyCoefficients& c,
-                                                           const PairStiffness& st, double delta, double rEff,
-                                                           double mi, double mj, double vn, const Vec3& vt,
-                                                           const Vec3& wr, const Vec3& n, double* h, double dt,
-                                                           Vec3& mr)
+template <FamilyRolling Rolling, bool Adhesion>
+inline __attribute__((always_inline)) Vec3 familyForce(const ContactFamilyCoefficients& c, const PairStiffness& st,
+                                                       double delta, double rEff, double mi, double mj, double vn,
+                                                       const Vec3& vt, const Vec3& wr, const Vec3& n, double* h,
+                                                       double dt, Vec3& mr)
 {
     const double fadh = Adhesion ? c.adhesion.force(delta, mi, mj) : 0.0;
     if (delta <= 0.0) {
         h[0] = h[1] = h[2] = 0.0;
+        if constexpr (Rolling == FamilyRolling::ElasticPlastic) h[3] = h[4] = h[5] = 0.0;
         mr = Vec3::Zero();
         return (fadh - 0.0) * n + Vec3::Zero();
     }
     const double fn = st.k * delta + st.dashpot * vn;
     const Vec3 ft = tangentialSpringForce(st.kt, st.gt, c.mu, fn, vt, n, h, dt);
-    if constexpr (Rolling) mr = c.mur > 0.0 ? constantRollingTorque(c.mur, rEff, fn, wr, n) : Vec3::Zero();
+    if constexpr (Rolling == FamilyRolling::ConstantTorque) mr = constantRollingTorque(c.mur, rEff, fn, wr, n);
+    else if constexpr (Rolling == FamilyRolling::ElasticPlastic)
+        mr = elasticPlasticRollingTorque(c.mur, c.rollingDamping, st.k, rEff, fn, wr, n, h + 3, dt);
     else mr = Vec3::Zero();
     return (fadh - fn) * n + ft;
 }
 } // namespace
 
-void DemSystem::forceChunkLinearSize(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
+void DemSystem::forceChunkFamily(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
 {
-    if (linearSizeRolling_) {
-        if (linearSizeAdhesion_) forceChunkLinearSizeOf<true, true>(i0, i1, maxRatio);
-        else forceChunkLinearSizeOf<true, false>(i0, i1, maxRatio);
-    } else if (linearSizeAdhesion_) {
-        forceChunkLinearSizeOf<false, true>(i0, i1, maxRatio);
-    } else {
-        forceChunkLinearSizeOf<false, false>(i0, i1, maxRatio);
-    }
+    auto pick = [&](auto hertz, auto rolling) {
+        constexpr bool H = decltype(hertz)::value;
+        constexpr FamilyRolling R = decltype(rolling)::value;
+        if (familyAdhesion_) forceChunkFamilyOf<H, R, true>(i0, i1, maxRatio);
+        else forceChunkFamilyOf<H, R, false>(i0, i1, maxRatio);
+    };
+    auto pickRolling = [&](auto hertz) {
+        using RC = FamilyRolling;
+        switch (familyRolling_) {
+        case RC::ConstantTorque: pick(hertz, std::integral_constant<RC, RC::ConstantTorque>{}); break;
+        case RC::ElasticPlastic: pick(hertz, std::integral_constant<RC, RC::ElasticPlastic>{}); break;
+        default: pick(hertz, std::integral_constant<RC, RC::None>{}); break;
+        }
+    };
+    if (familyHertz_) pickRolling(std::true_type{});
+    else pickRolling(std::false_type{});
 }
 
 // Per row i, its pair contacts then its wall contacts, each one detected,
@@ -74,8 +97,8 @@ void DemSystem::forceChunkLinearSize(std::uint32_t i0, std::uint32_t i1, double&
 // terms and two torques each share one cross product (its contact point lies on
 // the normal). So the forces equal the generic path's to rounding (tested) and
 // do not depend on the thread count.
-template <bool Rolling, bool Adhesion>
-void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
+template <bool Hertz, FamilyRolling Rolling, bool Adhesion>
+void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
 {
     const Vec3* x = p.x.data();
     const Vec3* v = p.v.data();
@@ -93,7 +116,7 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
     double* wHist = wallHistory.data();
     std::uint8_t* wActive = wallActive.data();
     const std::uint8_t* wNear = wallNear_.data();
-    const LinearSizeFamilyCoefficients* co = lsCoeffs_.data();
+    const ContactFamilyCoefficients* co = familyCoeffs_.data();
     const double* reach = reachOfInteraction_.data();
     const std::size_t stride = static_cast<std::size_t>(stride_);
     const std::size_t nw = walls.size();
@@ -106,20 +129,24 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
     static thread_local std::vector<std::uint32_t> reached, rowFirst;
     static thread_local std::vector<std::uint16_t> reachedInter;
     static thread_local std::vector<double> scratch;
-    // Each interaction's stiffness law as k = kMul R* + kAdd (a size modulus, or a given k).
-    static thread_local std::vector<double> kMul, kAdd, ktRatio, tDamp, beta2;
-    const std::size_t ni = lsCoeffs_.size();
-    kMul.resize(ni), kAdd.resize(ni), ktRatio.resize(ni), tDamp.resize(ni), beta2.resize(ni);
+    // Each interaction's spring constants, for the vector pass: linear-size
+    // kn = cA R* + cB (a size modulus, or a given k), kt ratio cC, tangential damping cD,
+    // 2 beta cE; hertz E* cA, G* cB, damping cC, shear ratio cD.
+    static thread_local std::vector<double> coefA, coefB, coefC, coefD, coefE;
+    const std::size_t ni = familyCoeffs_.size();
+    coefA.resize(ni), coefB.resize(ni), coefC.resize(ni), coefD.resize(ni), coefE.resize(ni);
     for (std::size_t q = 0; q < ni; ++q) {
-        const LinearCoefficients& c = co[q].normal;
-        kMul[q] = c.fixedK > 0.0 ? 0.0 : c.sizeModulus;
-        kAdd[q] = c.fixedK > 0.0 ? c.fixedK : 0.0;
-        ktRatio[q] = c.ktRatio;
-        tDamp[q] = c.tDamp;
-        beta2[q] = 2.0 * c.beta;
+        if constexpr (Hertz) {
+            const HertzHistoryCoefficients& c = co[q].hertzC;
+            coefA[q] = c.E, coefB[q] = c.G, coefC[q] = c.damp, coefD[q] = c.shearRatio, coefE[q] = 0.0;
+        } else {
+            const LinearCoefficients& c = co[q].linear;
+            coefA[q] = c.fixedK > 0.0 ? 0.0 : c.sizeModulus;
+            coefB[q] = c.fixedK > 0.0 ? c.fixedK : 0.0;
+            coefC[q] = c.ktRatio, coefD[q] = c.tDamp, coefE[q] = 2.0 * c.beta;
+        }
     }
-    const double *cMul = kMul.data(), *cAdd = kAdd.data(), *cKt = ktRatio.data(), *cTd = tDamp.data(),
-                 *cB2 = beta2.data();
+    const double *cA = coefA.data(), *cB = coefB.data(), *cC = coefC.data(), *cD = coefD.data(), *cE = coefE.data();
     for (std::uint32_t g0 = i0; g0 < i1; g0 += kFusedGroupRows) {
         const std::uint32_t g1 = std::min<std::uint32_t>(i1, g0 + kFusedGroupRows);
         const std::size_t groupSlots = offset[g1] - offset[g0];
@@ -147,29 +174,24 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
         double* sGt = sKt + cap;
         double* sDash = sGt + cap;
         // Pass 1, branch-free: which slots are within reach (contact or adhesive gap);
-        // retire the contacts that ended.
+        // retire the contacts that ended. Every slot is written and the count advances
+        // only for a reached one, so the writes are kept few.
         std::uint32_t nr = 0;
         for (std::uint32_t i = g0; i < g1; ++i) {
             first[i - g0] = nr;
             const Vec3 xi = x[i];
-            const double ri = rad[i], mi = mass[i];
+            const double ri = rad[i];
             for (std::uint32_t s = offset[i], s1 = offset[i + 1]; s < s1; ++s) {
                 const std::uint32_t j = partner[s];
                 const Vec3 d = x[j] - xi;
                 const double rj = rad[j];
                 const double rsum = rj + ri;
-                const std::uint16_t it = inter[s];
-                const double lim = rsum + reach[it];
+                const double lim = rsum + reach[inter[s]];
                 const double d2 = d.squaredNorm();
                 const bool in = d2 < lim * lim;
                 rch[nr] = s;
-                rit[nr] = it;
                 sd2[nr] = d2;
-                srsum[nr] = rsum;
-                sri[nr] = ri;
                 srj[nr] = rj;
-                smi[nr] = mi;
-                smj[nr] = mass[j];
                 nr += in;
                 if (!in & (active[s] != 0)) {
                     active[s] = 0;
@@ -178,6 +200,18 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
             }
         }
         first[g1 - g0] = nr;
+        // The reached pairs' own data: i's radius and mass, j's mass, the interaction.
+        for (std::uint32_t i = g0; i < g1; ++i) {
+            const double ri = rad[i], mi = mass[i];
+            for (std::uint32_t k = first[i - g0], ke = first[i - g0 + 1]; k < ke; ++k) {
+                const std::uint32_t sl = rch[k];
+                sri[k] = ri;
+                smi[k] = mi;
+                smj[k] = mass[partner[sl]];
+                rit[k] = inter[sl];
+                srsum[k] = srj[k] + ri;
+            }
+        }
         // The reached pairs' square roots and divisions for the whole group at once:
         // independent of each other, so they fill the vector lanes.
 #pragma omp simd
@@ -187,15 +221,27 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
             const double rEff = ri * rj / (ri + rj);
             const double mEff = mi * mj / (mi + mj);
             const std::uint16_t it = rit[k];
-            const double kn = cMul[it] * rEff + cAdd[it];
-            const double kt = cKt[it] * kn;
+            const double delta = srsum[k] - dist;
             sInv[k] = 1.0 / dist;
-            sDelta[k] = srsum[k] - dist;
+            sDelta[k] = delta;
             sREff[k] = rEff;
-            sK[k] = kn;
-            sKt[k] = kt;
-            sGt[k] = cTd[it] * std::sqrt(mEff * kt);
-            sDash[k] = cB2[it] * std::sqrt(mEff * kn);
+            if constexpr (Hertz) {
+                // (an adhesive gap's terms are not used: 0, not the root of a negative)
+                const double sqrtRd = std::sqrt(rEff * std::max(delta, 0.0));
+                const double Sn = 2.0 * cA[it] * sqrtRd;
+                const double gn = cC[it] * std::sqrt(Sn * mEff);
+                sK[k] = (2.0 / 3.0) * Sn;
+                sKt[k] = 8.0 * cB[it] * sqrtRd;
+                sGt[k] = cD[it] * gn;
+                sDash[k] = gn;
+            } else {
+                const double kn = cA[it] * rEff + cB[it];
+                const double kt = cC[it] * kn;
+                sK[k] = kn;
+                sKt[k] = kt;
+                sGt[k] = cD[it] * std::sqrt(mEff * kt);
+                sDash[k] = cE[it] * std::sqrt(mEff * kn);
+            }
         }
         // Pass 2, row by row: the reached pairs in slot order, then the walls.
         for (std::uint32_t i = g0; i < g1; ++i) {
@@ -218,7 +264,7 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
                 if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
                 const PairStiffness st{sK[k], sKt[k], sGt[k], sDash[k]};
                 Vec3 mroll;
-                const Vec3 F = linearSizeForce<Rolling, Adhesion>(co[rit[k]], st, delta, sREff[k], mi, mj, vn, vt,
+                const Vec3 F = familyForce<Rolling, Adhesion>(co[rit[k]], st, delta, sREff[k], mi, mj, vn, vt,
                                                                    wi - wj, n, hist + s * stride, h, mroll);
                 const Vec3 nxF = n.cross(F);
                 fi += F;
@@ -248,8 +294,10 @@ void DemSystem::forceChunkLinearSizeOf(std::uint32_t i0, std::uint32_t i1, doubl
                 const Vec3 vt = vrel - vn * n;
                 if (delta > mr * ri) mr = std::max(mr, delta / ri);
                 Vec3 mroll;
-                const Vec3 F = linearSizeForce<Rolling, Adhesion>(co[it], pairStiffness(co[it].normal, mi, ri), delta,
-                                                                   ri, mi, 0.0, vn, vt, wi, n, hs, h, mroll);
+                PairStiffness st;
+                if constexpr (Hertz) st = hertzStiffness(co[it].hertzC, mi, ri, std::max(delta, 0.0));
+                else st = linearStiffness(co[it].linear, mi, ri);
+                const Vec3 F = familyForce<Rolling, Adhesion>(co[it], st, delta, ri, mi, 0.0, vn, vt, wi, n, hs, h, mroll);
                 fi += F;
                 ti += ci.cross(F) + mroll;
                 wActive[ws] = 1;

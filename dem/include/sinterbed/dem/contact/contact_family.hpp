@@ -1,11 +1,13 @@
-// The sinter granule's contact model "normal linear-size + tangential history,
-// rolling constant-torque or none, adhesion force-fraction or none" as inline
-// functions and coefficient records, shared by the laws (linear_spring_dashpot.cpp,
-// rolling_constant_torque.cpp, adhesion_force_fraction.cpp) and the engine's
-// fused loop for that family (system_fused_linear.cpp): one arithmetic, one
-// reading of the parameters and their defaults.
+// The spherical granules' contact family that the engine runs in one fused
+// loop (system_fused_family.cpp): normal linear-size or hertz, tangential
+// history, rolling constant-torque, elastic-plastic or none, adhesion
+// force-fraction or none. Inline functions and coefficient records shared by
+// the laws (linear_spring_dashpot.cpp, rolling_constant_torque.cpp,
+// rolling_epsd.cpp, adhesion_force_fraction.cpp) and that loop: one arithmetic,
+// one reading of the parameters and their defaults.
 #pragma once
 #include "sinterbed/dem/contact/contact_law.hpp"
+#include "sinterbed/dem/contact/hertz_history.hpp"
 #include "sinterbed/dem/contact/restitution.hpp"
 
 #include <algorithm>
@@ -70,6 +72,38 @@ inline Vec3 constantRollingTorque(double mur, double rEff, double fn, const Vec3
     return -(mur * rEff * std::abs(fn) / wmag) * wt;
 }
 
+/// Elastic-plastic spring-dashpot rolling resistance (see rolling_epsd.cpp): the spring
+/// m (h[0..2], kept in the tangent plane) takes -kr wr_t dt, kr = 2.25 kn mu_r^2 R*^2, and is
+/// capped at mu_r R* |Fn|; the viscous part acts only below the cap.
+inline Vec3 elasticPlasticRollingTorque(double mur, double damping, double kn, double rEff, double fn,
+                                        const Vec3& wr, const Vec3& n, double* h, double dt)
+{
+    const Vec3 wt = wr - wr.dot(n) * n;
+    const double kr = 2.25 * kn * mur * mur * rEff * rEff;
+    Vec3 m(h[0], h[1], h[2]);
+    m -= m.dot(n) * n;
+    m -= kr * dt * wt;
+    const double mmax = mur * rEff * std::abs(fn);
+    const double mag = m.norm();
+    Vec3 out;
+    if (mag > mmax) {
+        m *= mmax / mag;
+        out = m;
+    } else {
+        out = m - damping * wt;
+    }
+    h[0] = m.x();
+    h[1] = m.y();
+    h[2] = m.z();
+    return out;
+}
+
+/// The elastic-plastic rolling law's `damping` parameter (N m s, default 0).
+inline double elasticPlasticRollingDamping(const LawParams& q)
+{
+    return q.get("damping", 0.0, 0.0, 1e6);
+}
+
 /// Constant force-fraction adhesion (see adhesion_force_fraction.cpp).
 struct ForceFractionAdhesion {
     double fraction = 0;  ///< of the smaller weight
@@ -88,11 +122,18 @@ struct ForceFractionAdhesion {
     }
 };
 
+/// The family's rolling laws.
+enum class FamilyRolling { None, ConstantTorque, ElasticPlastic };
+
 /// One interaction of the family, for the engine's fused loop.
-struct LinearSizeFamilyCoefficients {
-    LinearCoefficients normal;
+struct ContactFamilyCoefficients {
+    bool hertz = false;             ///< normal hertz (else linear-size)
+    LinearCoefficients linear;      ///< normal linear-size
+    HertzHistoryCoefficients hertzC; ///< normal hertz (and its mu)
     double mu = 0;                  ///< sliding friction
-    double mur = 0;                 ///< rolling friction (0: no rolling law)
+    FamilyRolling rolling = FamilyRolling::None;
+    double mur = 0;                 ///< rolling friction
+    double rollingDamping = 0;      ///< elastic-plastic rolling's viscous part (N m s)
     ForceFractionAdhesion adhesion; ///< fraction 0: no adhesion law
 };
 
