@@ -200,11 +200,16 @@ void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& m
             }
         }
         first[g1 - g0] = nr;
-        // The reached pairs' own data: i's radius and mass, j's mass, the interaction.
+        // The reached pairs' own data: i's radius and mass, j's mass, the interaction; and
+        // their spring histories fetched into the cache ahead of the row pass (a reached
+        // slot's record is one or two lines of an array too large for the core's cache,
+        // read at scattered places, so the hardware does not see it coming).
         for (std::uint32_t i = g0; i < g1; ++i) {
             const double ri = rad[i], mi = mass[i];
             for (std::uint32_t k = first[i - g0], ke = first[i - g0 + 1]; k < ke; ++k) {
                 const std::uint32_t sl = rch[k];
+                __builtin_prefetch(hist + sl * stride, 1);
+                __builtin_prefetch(hist + sl * stride + stride - 1, 1);
                 sri[k] = ri;
                 smi[k] = mi;
                 smj[k] = mass[partner[sl]];

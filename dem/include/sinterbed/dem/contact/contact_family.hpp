@@ -64,7 +64,7 @@ inline double linearTangentialDamping(const LinearCoefficients& c, double kt, do
 
 /// Constant directional torque: Mr = -mu_r R* |Fn| wr_t / |wr_t|, zero when the
 /// contact does not roll (wr_t = 0) or does not overlap.
-inline Vec3 constantRollingTorque(double mur, double rEff, double fn, const Vec3& wr, const Vec3& n)
+inline __attribute__((always_inline)) Vec3 constantRollingTorque(double mur, double rEff, double fn, const Vec3& wr, const Vec3& n)
 {
     const Vec3 wt = wr - wr.dot(n) * n;
     const double wmag = wt.norm();
@@ -75,7 +75,7 @@ inline Vec3 constantRollingTorque(double mur, double rEff, double fn, const Vec3
 /// Elastic-plastic spring-dashpot rolling resistance (see rolling_epsd.cpp): the spring
 /// m (h[0..2], kept in the tangent plane) takes -kr wr_t dt, kr = 2.25 kn mu_r^2 R*^2, and is
 /// capped at mu_r R* |Fn|; the viscous part acts only below the cap.
-inline Vec3 elasticPlasticRollingTorque(double mur, double damping, double kn, double rEff, double fn,
+inline __attribute__((always_inline)) Vec3 elasticPlasticRollingTorque(double mur, double damping, double kn, double rEff, double fn,
                                         const Vec3& wr, const Vec3& n, double* h, double dt)
 {
     const Vec3 wt = wr - wr.dot(n) * n;
