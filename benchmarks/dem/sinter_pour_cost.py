@@ -37,6 +37,21 @@ BASE_CLASSES = [(0.00475, 0.010, 51.00), (0.002, 0.00475, 39.64), (0.001, 0.002,
 RATIO_CUT = {"10": 0.001, "20": 0.0005, "40": 0.00025, "80": 0.0}
 
 
+# The base case's laws between granules and against the steel walls (as `sinterbed run` writes them).
+LAWS = "".join(f"""[[interactions]]
+materials = ["granule", "{other}"]
+pairs = "{pairs}"
+normal = "linear-size"
+tangential = "history"
+rolling = "constant-torque"
+adhesion = "force-fraction"
+restitution = 0.1
+friction = 1
+rolling_friction = 0.15
+adhesion_params = {{ force_fraction = 0.1, distance = 0.0001 }}
+""" for other, pairs in (("granule", "particle-particle"), ("steel", "particle-wall")))
+
+
 def granule_recipe(sizes_toml, n, skin, d_min):
     """A pack recipe of the base-case granules at fixed count in a 70 mm column."""
     return f"""seed = 1
@@ -50,29 +65,7 @@ name = "steel"
 density = 7850.0
 youngs_modulus = 2.0e11
 poisson_ratio = 0.3
-[[interactions]]
-materials = ["granule", "granule"]
-pairs = "particle-particle"
-normal = "linear-size"
-tangential = "history"
-rolling = "constant-torque"
-adhesion = "force-fraction"
-restitution = 0.1
-friction = 1
-rolling_friction = 0.15
-adhesion_params = {{ force_fraction = 0.1, distance = 0.0001 }}
-[[interactions]]
-materials = ["granule", "steel"]
-pairs = "particle-wall"
-normal = "linear-size"
-tangential = "history"
-rolling = "constant-torque"
-adhesion = "force-fraction"
-restitution = 0.1
-friction = 1
-rolling_friction = 0.15
-adhesion_params = {{ force_fraction = 0.1, distance = 0.0001 }}
-[pot]
+{LAWS}[pot]
 diameter = 0.07
 height = 0.30
 wall_material = "steel"
