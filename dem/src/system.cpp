@@ -101,6 +101,18 @@ void DemSystem::prepare()
                      (c.rolling != FamilyRolling::ElasticPlastic || it.rollingOffset() == 3);
         familyCoeffs_.push_back(c);
     }
+    familySprings_.clear();
+    for (const ContactFamilyCoefficients& c : familyCoeffs_) {
+        if (c.hertz) {
+            const HertzHistoryCoefficients& h = c.hertzC;
+            familySprings_.insert(familySprings_.end(), {h.E, h.G, h.damp, h.shearRatio, 0.0});
+        } else {
+            const LinearCoefficients& l = c.linear;
+            familySprings_.insert(familySprings_.end(), {l.fixedK > 0.0 ? 0.0 : l.sizeModulus,
+                                                         l.fixedK > 0.0 ? l.fixedK : 0.0, l.ktRatio, l.tDamp,
+                                                         2.0 * l.beta});
+        }
+    }
     wallGeom_.assign(walls.size(), WallGeom{});
     for (std::size_t w = 0; w < walls.size(); ++w) {
         WallGeom& g = wallGeom_[w];

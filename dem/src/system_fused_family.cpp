@@ -129,24 +129,8 @@ void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& m
     static thread_local std::vector<std::uint32_t> reached, rowFirst;
     static thread_local std::vector<std::uint16_t> reachedInter;
     static thread_local std::vector<double> scratch;
-    // Each interaction's spring constants, for the vector pass: linear-size
-    // kn = cA R* + cB (a size modulus, or a given k), kt ratio cC, tangential damping cD,
-    // 2 beta cE; hertz E* cA, G* cB, damping cC, shear ratio cD.
-    static thread_local std::vector<double> coefA, coefB, coefC, coefD, coefE;
-    const std::size_t ni = familyCoeffs_.size();
-    coefA.resize(ni), coefB.resize(ni), coefC.resize(ni), coefD.resize(ni), coefE.resize(ni);
-    for (std::size_t q = 0; q < ni; ++q) {
-        if constexpr (Hertz) {
-            const HertzHistoryCoefficients& c = co[q].hertzC;
-            coefA[q] = c.E, coefB[q] = c.G, coefC[q] = c.damp, coefD[q] = c.shearRatio, coefE[q] = 0.0;
-        } else {
-            const LinearCoefficients& c = co[q].linear;
-            coefA[q] = c.fixedK > 0.0 ? 0.0 : c.sizeModulus;
-            coefB[q] = c.fixedK > 0.0 ? c.fixedK : 0.0;
-            coefC[q] = c.ktRatio, coefD[q] = c.tDamp, coefE[q] = 2.0 * c.beta;
-        }
-    }
-    const double *cA = coefA.data(), *cB = coefB.data(), *cC = coefC.data(), *cD = coefD.data(), *cE = coefE.data();
+    // Each interaction's spring constants for the vector pass (DemSystem::prepare).
+    const double* sp = familySprings_.data();
     for (std::uint32_t g0 = i0; g0 < i1; g0 += kFusedGroupRows) {
         const std::uint32_t g1 = std::min<std::uint32_t>(i1, g0 + kFusedGroupRows);
         const std::size_t groupSlots = offset[g1] - offset[g0];
@@ -233,19 +217,19 @@ void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& m
             if constexpr (Hertz) {
                 // (an adhesive gap's terms are not used: 0, not the root of a negative)
                 const double sqrtRd = std::sqrt(rEff * std::max(delta, 0.0));
-                const double Sn = 2.0 * cA[it] * sqrtRd;
-                const double gn = cC[it] * std::sqrt(Sn * mEff);
+                const double Sn = 2.0 * sp[5 * it + 0] * sqrtRd;
+                const double gn = sp[5 * it + 2] * std::sqrt(Sn * mEff);
                 sK[k] = (2.0 / 3.0) * Sn;
-                sKt[k] = 8.0 * cB[it] * sqrtRd;
-                sGt[k] = cD[it] * gn;
+                sKt[k] = 8.0 * sp[5 * it + 1] * sqrtRd;
+                sGt[k] = sp[5 * it + 3] * gn;
                 sDash[k] = gn;
             } else {
-                const double kn = cA[it] * rEff + cB[it];
-                const double kt = cC[it] * kn;
+                const double kn = sp[5 * it + 0] * rEff + sp[5 * it + 1];
+                const double kt = sp[5 * it + 2] * kn;
                 sK[k] = kn;
                 sKt[k] = kt;
-                sGt[k] = cD[it] * std::sqrt(mEff * kt);
-                sDash[k] = cE[it] * std::sqrt(mEff * kn);
+                sGt[k] = sp[5 * it + 3] * std::sqrt(mEff * kt);
+                sDash[k] = sp[5 * it + 4] * std::sqrt(mEff * kn);
             }
         }
         // Pass 2, row by row: the reached pairs in slot order, then the walls.

@@ -168,6 +168,10 @@ private:
     std::vector<HertzHistoryCoefficients> hhCoeffs_; ///< per interaction
     bool hertzHistoryAll_ = false;
     std::vector<ContactFamilyCoefficients> familyCoeffs_; ///< per interaction
+    /// The family loop's spring constants, five per interaction: linear-size kn = [0] R* + [1]
+    /// (a size modulus, or a given k), kt ratio [2], tangential damping [3], 2 beta [4];
+    /// hertz E* [0], G* [1], damping [2], shear ratio [3].
+    std::vector<double> familySprings_;
     bool familyAll_ = false, familyHertz_ = false, familyAdhesion_ = false;
     FamilyRolling familyRolling_ = FamilyRolling::None;
     /// Owner-computes: thread t takes the blocks [ownerBlock_[t], ownerBlock_[t + 1]) in
