@@ -77,9 +77,16 @@ void DemSystem::prepare()
         const InteractionSpec& sp = it.spec();
         ContactFamilyCoefficients c;
         if (it.isContactFamily()) {
-            c.hertz = sp.normal.name == "hertz";
-            if (c.hertz) c.hertzC = HertzHistoryCoefficients::of(sp.props);
+            const std::string& normal = sp.normal.name;
+            c.normal = normal == "hertz"               ? FamilyNormal::Hertz
+                       : normal == "linear-hysteretic" ? FamilyNormal::Hysteretic
+                                                       : FamilyNormal::LinearSize;
+            if (c.normal == FamilyNormal::Hertz) c.hertzC = HertzHistoryCoefficients::of(sp.props);
             else c.linear = LinearCoefficients::of(sp.props, sp.normal.params, true);
+            if (c.normal == FamilyNormal::Hysteretic) {
+                c.linear.beta = 0.0; // no dashpot
+                c.stiffening = hystereticStiffening(sp.props.restitution, sp.normal.params.path());
+            }
             c.mu = sp.props.friction;
             c.mur = sp.props.rollingFriction;
             c.rolling = sp.rolling.name == "constant-torque"   ? FamilyRolling::ConstantTorque
@@ -93,17 +100,19 @@ void DemSystem::prepare()
             }
         }
         if (k == 0) {
-            familyHertz_ = c.hertz;
+            familyNormal_ = c.normal;
             familyRolling_ = c.rolling;
         }
-        familyAll_ = familyAll_ && it.isContactFamily() && it.tangentialOffset() == 0 && c.hertz == familyHertz_ &&
-                     c.rolling == familyRolling_ &&
-                     (c.rolling != FamilyRolling::ElasticPlastic || it.rollingOffset() == 3);
+        // The loop's history record: [d_max (hysteretic)][tangential spring][rolling spring].
+        const int normalHistory = c.normal == FamilyNormal::Hysteretic ? 1 : 0;
+        familyAll_ = familyAll_ && it.isContactFamily() && it.tangentialOffset() == normalHistory &&
+                     c.normal == familyNormal_ && c.rolling == familyRolling_ &&
+                     (c.rolling != FamilyRolling::ElasticPlastic || it.rollingOffset() == normalHistory + 3);
         familyCoeffs_.push_back(c);
     }
     familySprings_.clear();
     for (const ContactFamilyCoefficients& c : familyCoeffs_) {
-        if (c.hertz) {
+        if (c.normal == FamilyNormal::Hertz) {
             const HertzHistoryCoefficients& h = c.hertzC;
             familySprings_.insert(familySprings_.end(), {h.E, h.G, h.damp, h.shearRatio, 0.0});
         } else {
@@ -135,7 +144,13 @@ std::string DemSystem::forceLoop()
 {
     prepare();
     if (fusedKernel && hertzHistoryAll_) return "fused hertz-history";
-    if (fusedKernel && familyAll_) return familyHertz_ ? "fused hertz family" : "fused linear-size family";
+    if (fusedKernel && familyAll_) {
+        switch (familyNormal_) {
+        case FamilyNormal::Hertz: return "fused hertz family";
+        case FamilyNormal::Hysteretic: return "fused linear-hysteretic family";
+        default: return "fused linear-size family";
+        }
+    }
     return "generic";
 }
 

@@ -1,5 +1,6 @@
 // DemSystem's fused force loop for the contact family (contact_family.hpp):
-// normal linear-size (the sinter granules' model) or hertz, tangential history,
+// normal linear-size or linear-hysteretic (the sinter granules' models) or
+// hertz, tangential history,
 // rolling constant-torque, elastic-plastic or none, adhesion force-fraction or
 // none (dem/README.md "Fused force loop").
 #include "sinterbed/dem/system.hpp"
@@ -26,7 +27,8 @@ struct PairStiffness {
 };
 
 // linear-size: kn = K R* (or a given k), kt = ratio kn, gt = damping sqrt(m* kt),
-// gn = 2 beta sqrt(m* kn) (linear_spring_dashpot.cpp)
+// gn = 2 beta sqrt(m* kn) (linear_spring_dashpot.cpp); linear-hysteretic: the same
+// loading spring K1 with beta = 0
 inline PairStiffness linearStiffness(const LinearCoefficients& c, double mEff, double rEff)
 {
     const double k = c.stiffness(mEff, rEff);
@@ -47,24 +49,34 @@ inline PairStiffness hertzStiffness(const HertzHistoryCoefficients& c, double mE
 // One contact's force on i, torque of rolling resistance and updated springs,
 // by the laws' arithmetic (contact_family.hpp, tangentialSpringForce).
 // delta > 0 or, for an adhesive gap, delta <= 0 (no spring, no friction).
-template <FamilyRolling Rolling, bool Adhesion>
+// The history record h: [d_max (hysteretic)][tangential spring][rolling spring].
+template <FamilyNormal Normal, FamilyRolling Rolling, bool Adhesion>
 inline __attribute__((always_inline)) Vec3 familyForce(const ContactFamilyCoefficients& c, const PairStiffness& st,
                                                        double delta, double rEff, double mi, double mj, double vn,
                                                        const Vec3& vt, const Vec3& wr, const Vec3& n, double* h,
                                                        double dt, Vec3& mr)
 {
+    constexpr int kNormalHistory = Normal == FamilyNormal::Hysteretic ? 1 : 0;
+    double* ht = h + kNormalHistory;
     const double fadh = Adhesion ? c.adhesion.force(delta, mi, mj) : 0.0;
     if (delta <= 0.0) {
-        h[0] = h[1] = h[2] = 0.0;
-        if constexpr (Rolling == FamilyRolling::ElasticPlastic) h[3] = h[4] = h[5] = 0.0;
+        if constexpr (kNormalHistory == 1) h[0] = 0.0;
+        ht[0] = ht[1] = ht[2] = 0.0;
+        if constexpr (Rolling == FamilyRolling::ElasticPlastic) ht[3] = ht[4] = ht[5] = 0.0;
         mr = Vec3::Zero();
         return (fadh - 0.0) * n + Vec3::Zero();
     }
-    const double fn = st.k * delta + st.dashpot * vn;
-    const Vec3 ft = tangentialSpringForce(st.kt, st.gt, c.mu, fn, vt, n, h, dt);
+    double fn, kn;
+    if constexpr (Normal == FamilyNormal::Hysteretic) {
+        fn = hystereticNormalForce(c.stiffening, st.k, delta, h[0], kn);
+    } else {
+        fn = st.k * delta + st.dashpot * vn;
+        kn = st.k;
+    }
+    const Vec3 ft = tangentialSpringForce(st.kt, st.gt, c.mu, fn, vt, n, ht, dt);
     if constexpr (Rolling == FamilyRolling::ConstantTorque) mr = constantRollingTorque(c.mur, rEff, fn, wr, n);
     else if constexpr (Rolling == FamilyRolling::ElasticPlastic)
-        mr = elasticPlasticRollingTorque(c.mur, c.rollingDamping, st.k, rEff, fn, wr, n, h + 3, dt);
+        mr = elasticPlasticRollingTorque(c.mur, c.rollingDamping, kn, rEff, fn, wr, n, ht + 3, dt);
     else mr = Vec3::Zero();
     return (fadh - fn) * n + ft;
 }
@@ -72,22 +84,26 @@ inline __attribute__((always_inline)) Vec3 familyForce(const ContactFamilyCoeffi
 
 void DemSystem::forceChunkFamily(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
 {
-    auto pick = [&](auto hertz, auto rolling) {
-        constexpr bool H = decltype(hertz)::value;
+    auto pick = [&](auto normal, auto rolling) {
+        constexpr FamilyNormal N = decltype(normal)::value;
         constexpr FamilyRolling R = decltype(rolling)::value;
-        if (familyAdhesion_) forceChunkFamilyOf<H, R, true>(i0, i1, maxRatio);
-        else forceChunkFamilyOf<H, R, false>(i0, i1, maxRatio);
+        if (familyAdhesion_) forceChunkFamilyOf<N, R, true>(i0, i1, maxRatio);
+        else forceChunkFamilyOf<N, R, false>(i0, i1, maxRatio);
     };
-    auto pickRolling = [&](auto hertz) {
+    auto pickRolling = [&](auto normal) {
         using RC = FamilyRolling;
         switch (familyRolling_) {
-        case RC::ConstantTorque: pick(hertz, std::integral_constant<RC, RC::ConstantTorque>{}); break;
-        case RC::ElasticPlastic: pick(hertz, std::integral_constant<RC, RC::ElasticPlastic>{}); break;
-        default: pick(hertz, std::integral_constant<RC, RC::None>{}); break;
+        case RC::ConstantTorque: pick(normal, std::integral_constant<RC, RC::ConstantTorque>{}); break;
+        case RC::ElasticPlastic: pick(normal, std::integral_constant<RC, RC::ElasticPlastic>{}); break;
+        default: pick(normal, std::integral_constant<RC, RC::None>{}); break;
         }
     };
-    if (familyHertz_) pickRolling(std::true_type{});
-    else pickRolling(std::false_type{});
+    using NC = FamilyNormal;
+    switch (familyNormal_) {
+    case NC::Hertz: pickRolling(std::integral_constant<NC, NC::Hertz>{}); break;
+    case NC::Hysteretic: pickRolling(std::integral_constant<NC, NC::Hysteretic>{}); break;
+    default: pickRolling(std::integral_constant<NC, NC::LinearSize>{}); break;
+    }
 }
 
 // Per row i, its pair contacts then its wall contacts, each one detected,
@@ -97,7 +113,7 @@ void DemSystem::forceChunkFamily(std::uint32_t i0, std::uint32_t i1, double& max
 // terms and two torques each share one cross product (its contact point lies on
 // the normal). So the forces equal the generic path's to rounding (tested) and
 // do not depend on the thread count.
-template <bool Hertz, FamilyRolling Rolling, bool Adhesion>
+template <FamilyNormal Normal, FamilyRolling Rolling, bool Adhesion>
 void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
 {
     const Vec3* x = p.x.data();
@@ -214,7 +230,7 @@ void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& m
             sInv[k] = 1.0 / dist;
             sDelta[k] = delta;
             sREff[k] = rEff;
-            if constexpr (Hertz) {
+            if constexpr (Normal == FamilyNormal::Hertz) {
                 // (an adhesive gap's terms are not used: 0, not the root of a negative)
                 const double sqrtRd = std::sqrt(rEff * std::max(delta, 0.0));
                 const double Sn = 2.0 * sp[5 * it + 0] * sqrtRd;
@@ -253,7 +269,7 @@ void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& m
                 if (delta > mr * rmin) mr = std::max(mr, delta / rmin);
                 const PairStiffness st{sK[k], sKt[k], sGt[k], sDash[k]};
                 Vec3 mroll;
-                const Vec3 F = familyForce<Rolling, Adhesion>(co[rit[k]], st, delta, sREff[k], mi, mj, vn, vt,
+                const Vec3 F = familyForce<Normal, Rolling, Adhesion>(co[rit[k]], st, delta, sREff[k], mi, mj, vn, vt,
                                                                    wi - wj, n, hist + s * stride, h, mroll);
                 const Vec3 nxF = n.cross(F);
                 fi += F;
@@ -284,9 +300,9 @@ void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& m
                 if (delta > mr * ri) mr = std::max(mr, delta / ri);
                 Vec3 mroll;
                 PairStiffness st;
-                if constexpr (Hertz) st = hertzStiffness(co[it].hertzC, mi, ri, std::max(delta, 0.0));
+                if constexpr (Normal == FamilyNormal::Hertz) st = hertzStiffness(co[it].hertzC, mi, ri, std::max(delta, 0.0));
                 else st = linearStiffness(co[it].linear, mi, ri);
-                const Vec3 F = familyForce<Rolling, Adhesion>(co[it], st, delta, ri, mi, 0.0, vn, vt, wi, n, hs, h, mroll);
+                const Vec3 F = familyForce<Normal, Rolling, Adhesion>(co[it], st, delta, ri, mi, 0.0, vn, vt, wi, n, hs, h, mroll);
                 fi += F;
                 ti += ci.cross(F) + mroll;
                 wActive[ws] = 1;

@@ -43,6 +43,14 @@ const std::string kHertzAdhesiveRecipe = sinterbed::dem::testing::smallGlassPour
         "adhesion = \"force-fraction\"\nadhesion_params = { force_fraction = 0.5, distance = 0.0002 }\n");
 const std::string kLinearSizeEpsdRecipe = sinterbed::dem::testing::smallGlassPour(
     11, "normal = \"linear-size\"\nrolling = \"elastic-plastic\"\nrolling_friction = 0.15\n");
+// The plastic granules: linear-hysteretic (its deepest overlap kept ahead of the
+// tangential spring in the history record) with the granules' rolling and adhesion,
+// and with elastic-plastic rolling (whose spring then sits one place further on).
+const std::string kHystereticRecipe = sinterbed::dem::testing::smallGlassPour(
+    11, "normal = \"linear-hysteretic\"\nrolling = \"constant-torque\"\nrolling_friction = 0.15\n"
+        "adhesion = \"force-fraction\"\nadhesion_params = { force_fraction = 0.5, distance = 0.0002 }\n");
+const std::string kHystereticEpsdRecipe = sinterbed::dem::testing::smallGlassPour(
+    11, "normal = \"linear-hysteretic\"\nrolling = \"elastic-plastic\"\nrolling_friction = 0.15\n");
 // steps until a bed has formed (pair and wall contacts): the softer law has a shorter time step
 std::uint64_t bedSteps(const std::string& text)
 {
@@ -129,12 +137,15 @@ TEST(FusedKernel, ContactFamilySameForcesAsTheGenericLawPath)
     expectFusedPassMatchesGeneric(kLinearSizeEpsdRecipe, "fused linear-size family");
     expectFusedPassMatchesGeneric(kHertzRollingRecipe, "fused hertz family");
     expectFusedPassMatchesGeneric(kHertzAdhesiveRecipe, "fused hertz family");
+    expectFusedPassMatchesGeneric(kHystereticRecipe, "fused linear-hysteretic family");
+    expectFusedPassMatchesGeneric(kHystereticEpsdRecipe, "fused linear-hysteretic family");
 }
 
-// A law outside both families (here the hysteretic contact) keeps the generic path.
+// A law outside both families (here the linear spring of Hertz-overlap stiffness) keeps
+// the generic path.
 TEST(FusedKernel, OtherLawsKeepTheGenericPath)
 {
-    PourRun other(true, 2000, sinterbed::dem::testing::smallGlassPour(11, "normal = \"linear-hysteretic\"\n"));
+    PourRun other(true, 2000, sinterbed::dem::testing::smallGlassPour(11, "normal = \"linear\"\n"));
     other.pour->run(nullptr, {}, 0.5, 10);
     EXPECT_EQ(other.sys.forceLoop(), "generic");
 }

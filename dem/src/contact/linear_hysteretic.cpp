@@ -13,16 +13,15 @@
 // pressure drop higher as E falls. There is no dashpot: the loop is the damping.
 //
 // K1 comes from the particle sizes as in `linear-size` (1/K1 = 1/(E_i d_i) +
-// 1/(E_j d_j)), or is `stiffness` (N/m). History: d_max (reset when the
-// surfaces part). Tangential stiffness `tangential_ratio` K1 (default 2/7),
+// 1/(E_j d_j)), or is `stiffness` (N/m); the parameters and the force are the
+// contact family's (contact_family.hpp), which the fused loop shares. History:
+// d_max (reset when the surfaces part). Tangential stiffness `tangential_ratio` K1 (default 2/7),
 // damping `tangential_damping` sqrt(m* kt) (default 1), as the linear law. The normal
 // stiffness handed on (the elastic-plastic rolling law's kr) is the current branch's:
 // K1 while loading, K2 otherwise.
 // The time step must resolve the stiff branch: the contact time reported is
 // that of the spring K2.
-#include "sinterbed/dem/contact/contact_law.hpp"
-
-#include <fmt/core.h>
+#include "sinterbed/dem/contact/contact_family.hpp"
 
 #include <cmath>
 
@@ -32,12 +31,9 @@ namespace {
 class LinearHysteretic final : public NormalLaw {
 public:
     LinearHysteretic(const PairProperties& p, const LawParams& q)
-        : sizeModulus_((p.wall ? 2.0 : 4.0) * p.youngsSeries),
-          fixedK_(q.get("stiffness", 0.0, 0.0, 1e15)),
-          ktRatio_(q.get("tangential_ratio", 2.0 / 7.0, 0.0, 10.0)),
-          tDamp_(q.get("tangential_damping", 1.0, 0.0, 10.0)),
-          stiffening_(stiffeningFromRestitution(p.restitution, q))
+        : stiffening_(hystereticStiffening(p.restitution, q.path())), c_(LinearCoefficients::of(p, q, true))
     {
+        c_.beta = 0.0; // no dashpot: the loop is the damping
         q.rejectUnused();
     }
 
@@ -53,41 +49,22 @@ public:
                 b.fn[c] = b.kn[c] = b.kt[c] = b.gt[c] = 0.0;
                 continue;
             }
-            const double k1 = stiffness(b.rEff[c]);
-            const double kt = ktRatio_ * k1;
+            const double k1 = c_.stiffness(b.mEff[c], b.rEff[c]);
+            const double kt = c_.ktRatio * k1;
             b.kt[c] = kt;
-            b.gt[c] = tDamp_ * std::sqrt(b.mEff[c] * kt);
-            if (d >= *dMax) {
-                *dMax = d;
-                b.kn[c] = k1;
-                b.fn[c] = k1 * d;
-            } else {
-                const double k2 = stiffening_ * k1;
-                const double dPlastic = *dMax * (1.0 - 1.0 / stiffening_);
-                b.kn[c] = k2;
-                b.fn[c] = d > dPlastic ? k2 * (d - dPlastic) : 0.0;
-            }
+            b.gt[c] = linearTangentialDamping(c_, kt, b.mEff[c]);
+            b.fn[c] = hystereticNormalForce(stiffening_, k1, d, *dMax, b.kn[c]);
         }
     }
 
     double contactTime(double mEff, double rEff, double) const override
     {
-        return M_PI * std::sqrt(mEff / (stiffening_ * stiffness(rEff)));
+        return M_PI * std::sqrt(mEff / (stiffening_ * c_.stiffness(mEff, rEff)));
     }
 
 private:
-    double stiffness(double rEff) const { return fixedK_ > 0.0 ? fixedK_ : sizeModulus_ * rEff; }
-
-    // K2 / K1 = 1 / e^2. e = 0 would be an infinitely stiff unloading branch.
-    static double stiffeningFromRestitution(double e, const LawParams& q)
-    {
-        if (!(e >= 0.01 && e <= 1.0))
-            throw RecipeError(fmt::format("{}: restitution = {}: the hysteretic linear law needs a restitution "
-                                          "in [0.01, 1] (its unloading stiffness is K1 / e^2)", q.path(), e));
-        return 1.0 / (e * e);
-    }
-
-    double sizeModulus_, fixedK_, ktRatio_, tDamp_, stiffening_;
+    double stiffening_; // K2 / K1 = 1 / e^2 (checked before the spring reads the restitution)
+    LinearCoefficients c_;
 };
 
 } // namespace

@@ -149,7 +149,7 @@ private:
     void forceChunkHertzHistoryOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
     /// The fused loop of the contact family (system_fused_family.cpp).
     void forceChunkFamily(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
-    template <bool Hertz, FamilyRolling Rolling, bool Adhesion>
+    template <FamilyNormal Normal, FamilyRolling Rolling, bool Adhesion>
     void forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
     /// At the last list build: every particle of one radius, mass and material (a
     /// monodisperse bead bed), so the fused loop takes R*, m* and the coefficients as constants.
@@ -172,7 +172,8 @@ private:
     /// (a size modulus, or a given k), kt ratio [2], tangential damping [3], 2 beta [4];
     /// hertz E* [0], G* [1], damping [2], shear ratio [3].
     std::vector<double> familySprings_;
-    bool familyAll_ = false, familyHertz_ = false, familyAdhesion_ = false;
+    bool familyAll_ = false, familyAdhesion_ = false;
+    FamilyNormal familyNormal_ = FamilyNormal::LinearSize;
     FamilyRolling familyRolling_ = FamilyRolling::None;
     /// Owner-computes: thread t takes the blocks [ownerBlock_[t], ownerBlock_[t + 1]) in
     /// the force pass and their particles in the kicks, drift and body forces, so that a

@@ -1,17 +1,21 @@
 // The spherical granules' contact family that the engine runs in one fused
-// loop (system_fused_family.cpp): normal linear-size or hertz, tangential
-// history, rolling constant-torque, elastic-plastic or none, adhesion
-// force-fraction or none. Inline functions and coefficient records shared by
-// the laws (linear_spring_dashpot.cpp, rolling_constant_torque.cpp,
-// rolling_epsd.cpp, adhesion_force_fraction.cpp) and that loop: one arithmetic,
-// one reading of the parameters and their defaults.
+// loop (system_fused_family.cpp): normal linear-size, linear-hysteretic or
+// hertz, tangential history, rolling constant-torque, elastic-plastic or none,
+// adhesion force-fraction or none. Inline functions and coefficient records
+// shared by the laws (linear_spring_dashpot.cpp, linear_hysteretic.cpp,
+// rolling_constant_torque.cpp, rolling_epsd.cpp, adhesion_force_fraction.cpp)
+// and that loop: one arithmetic, one reading of the parameters and their
+// defaults.
 #pragma once
 #include "sinterbed/dem/contact/contact_law.hpp"
 #include "sinterbed/dem/contact/hertz_history.hpp"
 #include "sinterbed/dem/contact/restitution.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace sinterbed::dem {
 
@@ -60,6 +64,35 @@ inline double linearNormalForce(const LinearCoefficients& c, double k, double mE
 inline double linearTangentialDamping(const LinearCoefficients& c, double kt, double mEff)
 {
     return c.tDamp * std::sqrt(mEff * kt);
+}
+
+/// The hysteretic law's unloading stiffness over its loading one, K2 / K1 = 1 / e^2
+/// (a head-on impact then rebounds with exactly e). `path` names the recipe field.
+inline double hystereticStiffening(double restitution, const std::string& path)
+{
+    if (!(restitution >= 0.01 && restitution <= 1.0))
+        throw RecipeError(fmt::format("{}: restitution = {}: the hysteretic linear law needs a restitution "
+                                      "in [0.01, 1] (its unloading stiffness is K1 / e^2)",
+                                      path, restitution));
+    return 1.0 / (restitution * restitution);
+}
+
+/// The hysteretic (Walton-Braun) normal force of an overlapping contact (delta > 0)
+/// of loading stiffness k1: K1 delta while loading (the deepest overlap dMax follows),
+/// else K2 (delta - d_p) >= 0 with K2 = stiffening K1 and the dent
+/// d_p = dMax (1 - 1 / stiffening). kn is the current branch's stiffness.
+inline __attribute__((always_inline)) double hystereticNormalForce(double stiffening, double k1, double delta,
+                                                                   double& dMax, double& kn)
+{
+    if (delta >= dMax) {
+        dMax = delta;
+        kn = k1;
+        return k1 * delta;
+    }
+    const double k2 = stiffening * k1;
+    const double dPlastic = dMax * (1.0 - 1.0 / stiffening);
+    kn = k2;
+    return delta > dPlastic ? k2 * (delta - dPlastic) : 0.0;
 }
 
 /// Constant directional torque: Mr = -mu_r R* |Fn| wr_t / |wr_t|, zero when the
@@ -122,13 +155,18 @@ struct ForceFractionAdhesion {
     }
 };
 
+/// The family's normal laws: linear-size (spring and dashpot), linear-hysteretic (the
+/// same loading spring, no dashpot, one history value: the deepest overlap) and hertz.
+enum class FamilyNormal { LinearSize, Hysteretic, Hertz };
+
 /// The family's rolling laws.
 enum class FamilyRolling { None, ConstantTorque, ElasticPlastic };
 
 /// One interaction of the family, for the engine's fused loop.
 struct ContactFamilyCoefficients {
-    bool hertz = false;             ///< normal hertz (else linear-size)
-    LinearCoefficients linear;      ///< normal linear-size
+    FamilyNormal normal = FamilyNormal::LinearSize;
+    LinearCoefficients linear;      ///< normal linear-size, or linear-hysteretic's loading spring (beta 0)
+    double stiffening = 1;          ///< linear-hysteretic: K2 / K1
     HertzHistoryCoefficients hertzC; ///< normal hertz (and its mu)
     double mu = 0;                  ///< sliding friction
     FamilyRolling rolling = FamilyRolling::None;

@@ -39,13 +39,14 @@ public:
         return spec_.normal.name == "hertz" && spec_.tangential.name == "history" && spec_.rolling.name == "none" &&
                spec_.adhesion.name == "none";
     }
-    /// normal linear-size or hertz + tangential history, rolling constant-torque,
+    /// normal linear-size, linear-hysteretic or hertz + tangential history, rolling constant-torque,
     /// elastic-plastic or none, adhesion force-fraction or none: the engine's fused
     /// family loop applies (contact_family.hpp).
     bool isContactFamily() const
     {
         const auto& r = spec_.rolling.name;
-        return (spec_.normal.name == "linear-size" || spec_.normal.name == "hertz") &&
+        const auto& nm = spec_.normal.name;
+        return (nm == "linear-size" || nm == "linear-hysteretic" || nm == "hertz") &&
                spec_.tangential.name == "history" &&
                (r == "none" || r == "constant-torque" || r == "elastic-plastic") &&
                (spec_.adhesion.name == "none" || spec_.adhesion.name == "force-fraction");
