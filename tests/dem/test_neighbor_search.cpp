@@ -147,6 +147,28 @@ TEST(NeighborSearch, GridReportsSortedParticlesExactlyWhenItsOrderIsTheIdentity)
     EXPECT_NE(order, iota);
 }
 
+// The coarsest level's z layers are the blocks the force pass shares between
+// threads, and a pair within the cut-off must lie in one layer or two adjacent
+// ones: so its cells are exactly the largest search size 2 r_max + extra, not
+// the next doubling of the finest (which reaches up to twice that: here 0.5 mm
+// fines with a 10 mm granule would get 16 mm cells for an 11.5 mm cut-off).
+TEST(NeighborSearch, CoarsestCellIsTheLargestSearchSize)
+{
+    sinterbed::dem::testing::PairSetup setup;
+    auto sys = sinterbed::dem::testing::makeSystem(setup);
+    sys->domainLo = Vec3(-0.02, -0.02, -0.02);
+    sys->domainHi = Vec3(0.1, 0.1, 0.1);
+    sys->addParticle(0, 0.25e-3, Vec3(0.01, 0.01, 0.01));
+    sys->addParticle(0, 5e-3, Vec3(0.05, 0.05, 0.05));
+    const double extra = 1.5e-3;
+    HierarchicalGrid g;
+    g.build(sys->p, sys->domainLo, sys->domainHi, extra);
+    ASSERT_EQ(g.levels(), 4); // 2 mm, 4 mm, 8 mm, then the coarse level
+    EXPECT_DOUBLE_EQ(g.cellSize(0), 2 * 0.25e-3 + extra);
+    EXPECT_DOUBLE_EQ(g.cellSize(2), 4 * (2 * 0.25e-3 + extra));
+    EXPECT_DOUBLE_EQ(g.cellSize(3), 2 * 5e-3 + extra);
+}
+
 namespace {
 
 struct StreamsResult {

@@ -46,8 +46,11 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
     const Vec3 span = hi - lo;
     for (int l = 0; l < nl; ++l) {
         Level& L = levels_[l];
-        L.h = smin * std::ldexp(1.0, l);
-        if (l == nl - 1) L.h = std::max(L.h, smax);
+        // The coarsest level's cells hold its largest search size and no more: the
+        // doubling would make them up to twice that, and each z layer of them is a
+        // block of the threads' force pass, so thicker layers mean fewer blocks to
+        // share between the threads (and more candidates per coarse particle).
+        L.h = l == nl - 1 ? smax : smin * std::ldexp(1.0, l);
         L.rmax = rmax[l];
         L.origin = lo - Vec3::Constant(L.h);
         L.nx = std::max(1L, static_cast<long>(std::ceil(span.x() / L.h)) + 2);
