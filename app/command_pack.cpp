@@ -230,6 +230,12 @@ void runPack(const PackOptions& o)
                "checks {:.1f} s\n",
                sys.phaseTimes.rebuild, sys.rebuilds, sys.phaseTimes.forces, sys.phaseTimes.integrate,
                sys.phaseTimes.checks);
+    if (sys.phaseTimes.forceBusy.size() > 1) {
+        std::string busy;
+        for (double b : sys.phaseTimes.forceBusy) busy += fmt::format("{}{:.1f}", busy.empty() ? "" : " / ", b);
+        fmt::print("force pass balance     {:.3f} (threads busy {} s of the pass's {:.1f} s)\n",
+                   sys.phaseTimes.forceBalance(), busy, sys.phaseTimes.forces);
+    }
     fmt::print("memory (engine)        {:.1f} MB ({:.0f} B/particle)\n", sys.memoryBytes() / 1e6,
                sys.memoryBytes() / std::max<double>(1, sys.p.size()));
     fmt::print("radial porosity profile (distance from wall / d32, porosity):\n");

@@ -34,6 +34,7 @@ void DemSystem::computeForces()
     // thread has no cut to place, so it is not timed).
     const bool timed = team > 1;
     if (timed && blockSeconds_.size() != nBlocks) blockSeconds_.assign(nBlocks, 0.0);
+    if (timed && static_cast<int>(phaseTimes.forceBusy.size()) < team) phaseTimes.forceBusy.resize(team, 0.0);
 
 #pragma omp parallel num_threads(team) reduction(max : maxRatio) if (par)
     {
@@ -77,7 +78,11 @@ void DemSystem::computeForces()
             else
                 for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
                     forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);
-            if (timed) blockSeconds_[blk] += omp_get_wtime() - tb;
+            if (timed) {
+                const double sec = omp_get_wtime() - tb;
+                blockSeconds_[blk] += sec;
+                phaseTimes.forceBusy[tid] += sec;
+            }
         };
         if (omp_get_num_threads() == 1) {
             // One thread: blocks 0, 2, 1, 4, 3, ... instead of all even blocks, then all odd
@@ -105,6 +110,16 @@ void DemSystem::computeForces()
     lastMaxOverlapRatio_ = maxRatio;
     processBridgeEvents();
     forcesValid_ = true;
+}
+
+double DemSystem::PhaseTimes::forceBalance() const
+{
+    double sum = 0.0, slowest = 0.0;
+    for (double b : forceBusy) {
+        sum += b;
+        slowest = std::max(slowest, b);
+    }
+    return slowest > 0.0 ? sum / (double(forceBusy.size()) * slowest) : 1.0;
 }
 
 std::vector<double> DemSystem::blockCosts()

@@ -112,6 +112,11 @@ public:
     /// Wall-clock seconds spent in each part of step() (diagnostics, not checkpointed).
     struct PhaseTimes {
         double rebuild = 0, forces = 0, integrate = 0, checks = 0;
+        /// Per thread of the force pass, the seconds spent on its contact blocks (not
+        /// waiting at the pass's barriers); empty on one thread.
+        std::vector<double> forceBusy;
+        /// Mean over the slowest thread's busy time: 1 when the blocks are shared evenly.
+        double forceBalance() const;
     } phaseTimes;
 
     // ---- diagnostics
