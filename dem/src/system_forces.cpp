@@ -1,7 +1,9 @@
 // DemSystem's force pass: body forces, then the contacts block by block on
 // the threads (the generic path: shape layer -> ContactBatch -> laws ->
-// Newton's third law), then the liquid-bridge events in a fixed order.
+// Newton's third law), then what each block gave the one above, then the
+// liquid-bridge events in a fixed order.
 #include "sinterbed/dem/system.hpp"
+#include "vector_reuse.hpp"
 
 #include <omp.h>
 
@@ -35,6 +37,8 @@ void DemSystem::computeForces()
     const bool timed = team > 1;
     if (timed && blockSeconds_.size() != nBlocks) blockSeconds_.assign(nBlocks, 0.0);
     if (timed && static_cast<int>(phaseTimes.forceBusy.size()) < team) phaseTimes.forceBusy.resize(team, 0.0);
+    detail::resizeReusing(belowForce_, n);
+    detail::resizeReusing(belowTorque_, n);
 
 #pragma omp parallel num_threads(team) reduction(max : maxRatio) if (par)
     {
@@ -48,10 +52,14 @@ void DemSystem::computeForces()
             // unaliased pointers: through the vectors each store would reload their data pointers
             Vec3* __restrict f = p.f.data();
             Vec3* __restrict t = p.t.data();
+            Vec3* __restrict fb = belowForce_.data();
+            Vec3* __restrict tb = belowTorque_.data();
             const double* __restrict m = p.mass.data();
             for (std::size_t i = i0; i < i1; ++i) {
                 f[i] = m[i] * g;
                 t[i].setZero();
+                fb[i].setZero();
+                tb[i].setZero();
             }
             if (p.fExt.size() == n) {
                 const Vec3* __restrict fe = p.fExt.data();
@@ -64,44 +72,36 @@ void DemSystem::computeForces()
         b.events = &events_[tid];
         b.liquid = p.liquid.data();
         b.maxOverlapRatio = 0.0;
-        // Even blocks, then odd blocks: a block writes only to itself and the
-        // next one, so blocks of one parity never touch the same particle.
-        // Each thread its own contiguous run of blocks (owner-computes).
+        // Each thread its own contiguous run of blocks (owner-computes), in one pass: a
+        // block writes only its own particles and the buffer of what the next block's
+        // receive from it (belowForce_), so no two threads touch the same value.
         const std::size_t b0 = planned ? std::min(ownerBlock_[tid], nBlocks) : 0;
         const std::size_t b1 = planned ? std::min(ownerBlock_[tid + 1], nBlocks) : (tid == 0 ? nBlocks : 0);
-        auto forceBlock = [&](std::size_t blk) {
+        for (std::size_t blk = b0; blk < b1; ++blk) {
             const double tb = timed ? omp_get_wtime() : 0.0;
+            const std::uint32_t r0 = nl.blockStart[blk], r1 = nl.blockStart[blk + 1];
             if (fused)
-                forceChunkHertzHistory(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
+                forceChunkHertzHistory(r0, r1, b.maxOverlapRatio);
             else if (fusedFamily)
-                forceChunkFamily(nl.blockStart[blk], nl.blockStart[blk + 1], b.maxOverlapRatio);
+                forceChunkFamily(r0, r1, b.maxOverlapRatio);
             else
-                for (std::uint32_t c0 = nl.blockStart[blk]; c0 < nl.blockStart[blk + 1]; c0 += kChunk)
-                    forceChunk(c0, std::min<std::uint32_t>(nl.blockStart[blk + 1], c0 + kChunk), b, ctx);
+                for (std::uint32_t c0 = r0; c0 < r1; c0 += kChunk)
+                    forceChunk(c0, std::min<std::uint32_t>(r1, c0 + kChunk), r1, b, ctx);
             if (timed) {
                 const double sec = omp_get_wtime() - tb;
                 blockSeconds_[blk] += sec;
                 phaseTimes.forceBusy[tid] += sec;
             }
-        };
-        if (omp_get_num_threads() == 1) {
-            // One thread: blocks 0, 2, 1, 4, 3, ... instead of all even blocks, then all odd
-            // ones. A particle of block B takes contributions only from rows of B - 1 and B, and
-            // the parity order gives an even B its own block's before B - 1's and an odd B
-            // B - 1's before its own; this order keeps both, so every particle sums the same
-            // terms in the same order (bit-identical to any thread count), while each block is
-            // reached while the previous one's partners are still in cache.
-            if (nBlocks > 0) forceBlock(0);
-            std::size_t k = 2;
-            for (; k < nBlocks; k += 2) {
-                forceBlock(k);
-                forceBlock(k - 1);
-            }
-            if (k - 1 < nBlocks) forceBlock(k - 1); // the last block, odd, after its even predecessor
-        } else {
-            for (std::size_t parity = 0; parity < 2; ++parity) {
-                for (std::size_t blk = b0 + ((b0 & 1) != parity); blk < b1; blk += 2) forceBlock(blk);
+        }
 #pragma omp barrier
+        {
+            Vec3* __restrict f = p.f.data();
+            Vec3* __restrict t = p.t.data();
+            const Vec3* __restrict fb = belowForce_.data();
+            const Vec3* __restrict tb = belowTorque_.data();
+            for (std::size_t i = i0; i < i1; ++i) {
+                f[i] += fb[i];
+                t[i] += tb[i];
             }
         }
         maxRatio = std::max(maxRatio, b.maxOverlapRatio);
@@ -170,20 +170,19 @@ void DemSystem::assignOwners(int nt)
     ownerBlock_.assign(nt + 1, nBlocks);
     ownerBlock_[0] = 0;
     if (nt == 2) {
-        // The even blocks run between two barriers, then the odd ones: the pass
-        // takes the slower thread's even time plus the slower thread's odd time.
-        // Try every cut and keep the one that minimises that sum.
-        double even = 0.0, odd = 0.0;
-        for (std::size_t b = 0; b < nBlocks; ++b) ((b & 1) ? odd : even) += cost[b];
-        double e0 = 0.0, o0 = 0.0, best = std::max(even, odd) * 2.0 + 1.0;
+        // One pass takes the slower thread's run: try every cut and keep the one that
+        // minimises it.
+        double total = 0.0;
+        for (double c : cost) total += c;
+        double run0 = 0.0, best = total + 1.0;
         std::size_t cut = 0;
         for (std::size_t c = 0; c <= nBlocks; ++c) {
-            const double pass = std::max(e0, even - e0) + std::max(o0, odd - o0);
+            const double pass = std::max(run0, total - run0);
             if (pass < best) {
                 best = pass;
                 cut = c;
             }
-            if (c < nBlocks) ((c & 1) ? o0 : e0) += cost[c];
+            if (c < nBlocks) run0 += cost[c];
         }
         ownerBlock_[1] = cut;
     } else {
@@ -212,7 +211,8 @@ std::pair<std::size_t, std::size_t> DemSystem::ownedParticles(int t, int nt) con
     return {start(t), std::max(start(t), start(t + 1))};
 }
 
-void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, const LawContext& ctx)
+void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, std::uint32_t blockEnd, ContactBatch& b,
+                           const LawContext& ctx)
 {
     const std::size_t nw = walls.size();
     DetectionTables tables;
@@ -279,6 +279,8 @@ void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, 
     {
         Vec3* f = p.f.data();
         Vec3* tq = p.t.data();
+        Vec3* fAbove = belowForce_.data();
+        Vec3* tAbove = belowTorque_.data();
         std::uint8_t* pairActive = nl.active.data();
         std::uint8_t* wActive = wallActive.data();
         const std::uint32_t* bi = b.i.data();
@@ -298,8 +300,9 @@ void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, 
             tq[i] += ci[c].cross(F) + mr[c];
             if (c < nPairs) {
                 const std::uint32_t j = static_cast<std::uint32_t>(bj[c]);
-                f[j] -= F;
-                tq[j] -= cj[c].cross(F) + mr[c];
+                const bool own = j < blockEnd; // else j is in the block above
+                (own ? f : fAbove)[j] -= F;
+                (own ? tq : tAbove)[j] -= cj[c].cross(F) + mr[c];
                 pairActive[slot[c]] = 1;
             } else {
                 wActive[slot[c]] = 1;

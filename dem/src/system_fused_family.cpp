@@ -106,13 +106,12 @@ void DemSystem::forceChunkFamily(std::uint32_t i0, std::uint32_t i1, double& max
     }
 }
 
-// Per row i, its pair contacts then its wall contacts, each one detected,
-// evaluated and applied to both partners at once, in the order forceChunk gives
-// every particle its contributions (rows before i as partner j, then its own
-// row, then its walls); the laws' arithmetic except that a sphere pair's two spin
-// terms and two torques each share one cross product (its contact point lies on
-// the normal). So the forces equal the generic path's to rounding (tested) and
-// do not depend on the thread count.
+// Per row i, its pair contacts then its wall contacts, each one detected, evaluated and applied to
+// both partners at once, in the order forceChunk gives every particle its contributions (its
+// block's rows before i as partner j, then its own row, then its walls; then the block below's,
+// added after the pass); the laws' arithmetic except that a sphere pair's two spin terms and two
+// torques each share one cross product (its contact point lies on the normal). So the forces equal
+// the generic path's to rounding (tested) and do not depend on the thread count.
 template <FamilyNormal Normal, FamilyRolling Rolling, bool Adhesion>
 void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
 {
@@ -121,6 +120,8 @@ void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& m
     const Vec3* w = p.w.data();
     Vec3* f = p.f.data();
     Vec3* tq = p.t.data();
+    Vec3* fAbove = belowForce_.data(); // what the block above receives from this one
+    Vec3* tAbove = belowTorque_.data();
     const double* rad = p.radius.data();
     const double* mass = p.mass.data();
     const std::uint16_t* mat = p.material.data();
@@ -274,8 +275,9 @@ void DemSystem::forceChunkFamilyOf(std::uint32_t i0, std::uint32_t i1, double& m
                 const Vec3 nxF = n.cross(F);
                 fi += F;
                 ti += ai * nxF + mroll;
-                f[j] -= F;
-                tq[j] += aj * nxF - mroll;
+                const bool own = j < i1; // else j is in the block above
+                (own ? f : fAbove)[j] -= F;
+                (own ? tq : tAbove)[j] += aj * nxF - mroll;
                 active[s] = 1;
             }
             for (std::size_t k = 0; k < nw; ++k) {

@@ -15,15 +15,14 @@ namespace {
 constexpr std::uint32_t kFusedGroupRows = 32;
 } // namespace
 
-// Fused force loop for hertz + history: per row i, its pair contacts then its
-// wall contacts, each one detected, evaluated and applied to both partners at
-// once. Every particle receives the same contributions in the same order as
-// in forceChunk (rows before i as partner j, then its own row, then its
-// walls), and every contact's arithmetic is that of the laws except that a
-// sphere pair's two spin terms and two torques each share one cross product
-// (its contact point lies on the normal), so the result equals the generic
-// path's to rounding (tested) and is bit-identical for any thread count. i's force and torque stay in
-// registers during its row (no later row of the block touches them).
+// Fused force loop for hertz + history: per row i, its pair contacts then its wall contacts, each
+// one detected, evaluated and applied to both partners at once. Every particle receives the same
+// contributions in the same order as in forceChunk (its block's rows before i as partner j, then
+// its own row, then its walls; then the block below's, added after the pass), and every contact's
+// arithmetic is that of the laws except that a sphere pair's two spin terms and two torques each
+// share one cross product (its contact point lies on the normal), so the result equals the generic
+// path's to rounding (tested) and is bit-identical for any thread count. i's force and torque stay
+// in registers during its row (no later row of the block touches them).
 void DemSystem::forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio)
 {
     if (uniform_ && uniformFastPath) forceChunkHertzHistoryOf<true>(i0, i1, maxRatio);
@@ -41,6 +40,8 @@ void DemSystem::forceChunkHertzHistoryOf(std::uint32_t i0, std::uint32_t i1, dou
     const Vec3* w = p.w.data();
     Vec3* f = p.f.data();
     Vec3* tq = p.t.data();
+    Vec3* fAbove = belowForce_.data(); // what the block above receives from this one
+    Vec3* tAbove = belowTorque_.data();
     const double* rad = p.radius.data();
     const double* mass = p.mass.data();
     const std::uint16_t* mat = p.material.data();
@@ -154,8 +155,9 @@ void DemSystem::forceChunkHertzHistoryOf(std::uint32_t i0, std::uint32_t i1, dou
                 const Vec3 nxF = n.cross(F);
                 fi += F;
                 ti += ai * nxF;
-                f[j] -= F;
-                tq[j] += aj * nxF;
+                const bool own = j < i1; // else j is in the block above
+                (own ? f : fAbove)[j] -= F;
+                (own ? tq : tAbove)[j] += aj * nxF;
                 active[s] = 1;
             }
             for (std::size_t k = 0; k < nw; ++k) {

@@ -4,8 +4,9 @@
 //   closed the skin between them (the box around all displacements since the
 //   build has a diagonal beyond the skin) or one a wall's (it moved a whole
 //   skin)  ->  forces  ->  half kick.
-// Forces are summed per particle in a fixed order (blocks of even parity,
-// then odd; rows in index order), so a run is bit-identical for any thread count.
+// Forces are summed per particle in a fixed order (its own block's rows in
+// index order, then the block below's), so a run is bit-identical for any
+// thread count.
 #pragma once
 #include "sinterbed/dem/contact/hertz_history.hpp"
 #include "sinterbed/dem/contact/interaction.hpp"
@@ -148,7 +149,8 @@ private:
     /// One step; returns whether its closing half kick was deferred (only if mayDeferKick).
     bool advance(bool closingKickPending, bool mayDeferKick);
     void processBridgeEvents();
-    void forceChunk(std::uint32_t i0, std::uint32_t i1, ContactBatch& b, const LawContext& ctx);
+    void forceChunk(std::uint32_t i0, std::uint32_t i1, std::uint32_t blockEnd, ContactBatch& b,
+                    const LawContext& ctx);
     void forceChunkHertzHistory(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
     template <bool Uniform>
     void forceChunkHertzHistoryOf(std::uint32_t i0, std::uint32_t i1, double& maxRatio);
@@ -185,8 +187,13 @@ private:
     /// particle's arrays stay in one core's cache (dem/README.md, "Threads").
     std::vector<std::size_t> ownerBlock_;
     std::uint64_t ownerAtRebuild_ = ~std::uint64_t(0);
-    /// The cut between the threads' runs balances each parity of blocks on the measured
-    /// force time of their coarse z layers (dem/README.md, "Balancing the owners' runs").
+    /// What each particle receives from the rows of the block below its own, summed into
+    /// p.f and p.t after the pass: a block writes only its own particles' forces and this
+    /// buffer of the next block's, so neighbouring blocks run at once on different threads,
+    /// and every particle adds the same terms in the same order on any number of threads.
+    std::vector<Vec3> belowForce_, belowTorque_;
+    /// The cut between the threads' runs balances the measured force time of their
+    /// coarse z layers (dem/README.md, "Threads").
     /// Only where the work goes depends on it, never what is computed.
     std::vector<std::uint32_t> blockLayer_;    ///< coarse z layer of each block being timed
     std::vector<std::uint32_t> blockLayerNew_; ///< the same for the list just built

@@ -3,8 +3,9 @@
 // plus everything that lives per pair slot (interaction, contact history).
 // Particles are sorted so that each z layer of coarse cells is one index
 // range ("block"); a pair never spans more than two adjacent blocks, so the
-// force pass can update both partners directly, even blocks then odd blocks
-// in parallel, race-free and in an order that does not depend on threads.
+// force pass can update both partners directly (a partner in the block above
+// through a second buffer), race-free and in an order that does not depend on
+// threads.
 #pragma once
 #include "sinterbed/dem/types.hpp"
 
