@@ -25,6 +25,7 @@ add_library(sinterbed_dem
   src/contact/adhesion_jkr_simplified.cpp
   src/contact/adhesion_capillary_soulie.cpp
   src/shape/sphere_shape.cpp
+  src/shape/convex_core.cpp
   src/wall/walls.cpp
   src/neighbor/neighbor_list.cpp
   src/neighbor/hierarchical_grid.cpp

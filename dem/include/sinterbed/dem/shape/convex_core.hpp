@@ -1,0 +1,61 @@
+// The core of a rounded convex granule: a convex polytope (given by its
+// vertices in the body frame; one vertex for a sphere, two for a capsule) that a
+// sphere of the rounding radius sweeps. Two rounded bodies touch where the
+// distance between their cores is below the sum of their rounding radii; the
+// overlap is that sum minus the distance, along the normal between the cores'
+// closest points. The distance comes from GJK (Gilbert, Johnson & Keerthi
+// 1988), the simplex's nearest point found by its Voronoi regions (Ericson,
+// Real-Time Collision Detection, 2005, sections 5.1 and 9.5).
+#pragma once
+#include "sinterbed/dem/types.hpp"
+
+#include <vector>
+
+namespace sinterbed::dem {
+
+using Quat = Eigen::Quaterniond;
+
+/// A convex core in its body frame: the vertices of its convex hull (interior
+/// points are allowed and never chosen as support points).
+struct ConvexCore {
+    std::vector<Vec3> vertices;
+};
+
+/// Where a body is: its reference point and its orientation (body to world).
+struct Placement {
+    Vec3 position = Vec3::Zero();
+    Quat orientation = Quat::Identity();
+};
+
+/// The core's farthest point in world direction `dir` (any length > 0).
+Vec3 supportPoint(const ConvexCore& core, const Placement& at, const Vec3& dir);
+
+/// The closest points of two cores.
+struct CoreDistance {
+    bool intersecting = false; ///< the cores themselves overlap (then the rest is not set)
+    double distance = 0;       ///< between the cores (m), >= 0
+    Vec3 pointA = Vec3::Zero(), pointB = Vec3::Zero(); ///< closest points (world)
+    Vec3 normal = Vec3::UnitZ(); ///< unit, from A towards B
+    int iterations = 0;
+};
+
+/// GJK distance between two placed cores. Converged when the next support point
+/// brings the Minkowski difference's closest point no nearer than `relTol` of its
+/// squared distance (so the distance is exact to about relTol / 2).
+CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const ConvexCore& b, const Placement& pb,
+                          double relTol = 1e-13);
+
+/// Two rounded bodies (cores swept by spheres of radius ra and rb): whether they touch,
+/// the overlap ra + rb - distance (> 0 when they do), the normal from a towards b and
+/// the contact point, midway through the overlap along the normal.
+struct RoundedContact {
+    bool touching = false;
+    bool coresIntersect = false; ///< deeper than the rounding: no overlap is defined here
+    double overlap = 0;
+    Vec3 normal = Vec3::UnitZ();
+    Vec3 point = Vec3::Zero();
+};
+RoundedContact roundedContact(const ConvexCore& a, const Placement& pa, double ra, const ConvexCore& b,
+                              const Placement& pb, double rb);
+
+} // namespace sinterbed::dem
