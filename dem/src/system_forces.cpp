@@ -19,6 +19,7 @@ void DemSystem::computeForces()
 {
     prepare();
     if (needRebuild_) rebuildNeighbors();
+    if (!uniformKnown_) detectUniformBed();
     const std::size_t n = p.size();
     const int nt = omp_get_max_threads();
     if (static_cast<int>(batches_.size()) < nt) batches_.resize(nt);

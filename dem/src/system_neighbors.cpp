@@ -63,6 +63,25 @@ void DemSystem::releaseRebuildWorkspace()
     wallMovedActive_ = {};
 }
 
+// A bed of one radius, mass and material (checked exactly: the fused loop then takes
+// R*, m* and the coefficients as constants, which must equal every pair's). Known
+// again after a restart before the first force pass, so that a resumed run takes the
+// same loop as the uninterrupted one (the two round differently).
+void DemSystem::detectUniformBed()
+{
+    const std::size_t n = p.size();
+    uniform_ = n > 0;
+    for (std::size_t i = 1; i < n && uniform_; ++i)
+        uniform_ = p.radius[i] == p.radius[0] && p.mass[i] == p.mass[0] && p.material[i] == p.material[0];
+    if (uniform_) {
+        uniformRadius_ = p.radius[0];
+        uniformMass_ = p.mass[0];
+        uniformInteraction_ = ppInteraction_[p.material[0] * materials.size() + p.material[0]];
+        uniform_ = uniformInteraction_ != kNoInteraction;
+    }
+    uniformKnown_ = true;
+}
+
 void DemSystem::rebuildNeighbors()
 {
     prepare();
@@ -91,17 +110,7 @@ void DemSystem::rebuildNeighbors()
         grid_.build(p, domainLo, domainHi, extra_, team); // bins in the new order
     }
 
-    // A bed of one radius, mass and material (checked exactly: the fused loop then takes
-    // R*, m* and the coefficients as constants, which must equal every pair's).
-    uniform_ = n > 0;
-    for (std::size_t i = 1; i < n && uniform_; ++i)
-        uniform_ = p.radius[i] == p.radius[0] && p.mass[i] == p.mass[0] && p.material[i] == p.material[0];
-    if (uniform_) {
-        uniformRadius_ = p.radius[0];
-        uniformMass_ = p.mass[0];
-        uniformInteraction_ = ppInteraction_[p.material[0] * materials.size() + p.material[0]];
-        uniform_ = uniformInteraction_ != kNoInteraction;
-    }
+    detectUniformBed();
     NeighborList old = std::move(nl);
     const std::size_t oldRows = listRows_;
     nl = std::move(spareList_); // every array is refilled below, into the memory it has

@@ -553,6 +553,7 @@ double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, 
         if (!rs) throw DemError("random generator state is unreadable");
         sys.needRebuild_ = rebuildPending;
         sys.forcesValid_ = true;
+        sys.uniformKnown_ = false;
         return wallTime.value_or(0.0);
     } catch (const DemError& e) {
         throw DemError(fmt::format("refusing checkpoint {}: {}", path, e.what()));

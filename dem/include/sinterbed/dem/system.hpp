@@ -161,6 +161,8 @@ private:
     /// At the last list build: every particle of one radius, mass and material (a
     /// monodisperse bead bed), so the fused loop takes R*, m* and the coefficients as constants.
     bool uniform_ = false;
+    bool uniformKnown_ = false; ///< uniform_ holds for the particles as they are
+    void detectUniformBed();
     double uniformRadius_ = 0, uniformMass_ = 0;
     std::uint16_t uniformInteraction_ = 0;
     /// Distance and direction to wall w, without virtual dispatch for planes and cylinders.
