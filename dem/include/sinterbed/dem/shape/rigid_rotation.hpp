@@ -1,0 +1,59 @@
+// Rotation of a rigid body with a full inertia tensor: orientation as a unit
+// quaternion (body to world), angular momentum kept in the body's principal
+// frame. One step is the symmetric splitting of the free rotation into exact
+// rotations about the principal axes, x(h/2) y(h/2) z(h) y(h/2) x(h/2)
+// (Dullweber, Leimkuhler & McLachlan, J. Chem. Phys. 107, 1997): each sub-flow
+// turns the body about one principal axis and its body-frame momentum the other
+// way, so the world-frame angular momentum is kept to rounding, the scheme is
+// symplectic and time-reversible, and the kinetic energy error stays bounded at
+// O(h^2) instead of drifting. An external torque enters as half kicks of the
+// momentum around that free flight, in velocity-Verlet fashion.
+#pragma once
+#include "sinterbed/dem/types.hpp"
+
+namespace sinterbed::dem {
+
+struct RigidRotation {
+    Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity(); ///< body (principal) frame to world
+    Vec3 momentum = Vec3::Zero(); ///< angular momentum in the principal frame (kg m^2/s)
+    Vec3 inertia = Vec3::Ones();  ///< principal moments (kg m^2), > 0
+
+    /// Angular velocity in the body frame and in the world frame (rad/s).
+    Vec3 bodyAngularVelocity() const { return momentum.cwiseQuotient(inertia); }
+    Vec3 angularVelocity() const { return orientation * bodyAngularVelocity(); }
+    /// Angular momentum in the world frame.
+    Vec3 worldMomentum() const { return orientation * momentum; }
+    /// Rotational kinetic energy (J).
+    double kineticEnergy() const { return 0.5 * momentum.dot(bodyAngularVelocity()); }
+
+    /// Half kick: the world torque over time h/2 (velocity-Verlet's first or last part).
+    void kick(const Vec3& worldTorque, double halfStep)
+    {
+        momentum += orientation.conjugate() * (worldTorque * halfStep);
+    }
+
+    /// Free flight over time h (no torque).
+    void drift(double h)
+    {
+        turnAbout(0, 0.5 * h);
+        turnAbout(1, 0.5 * h);
+        turnAbout(2, h);
+        turnAbout(1, 0.5 * h);
+        turnAbout(0, 0.5 * h);
+        orientation.normalize();
+    }
+
+private:
+    // The exact flow of the kinetic energy's part momentum_k^2 / (2 I_k) over time t: the
+    // body turns by phi = t momentum_k / I_k about its axis k, its body-frame momentum by -phi.
+    void turnAbout(int k, double t)
+    {
+        const double phi = t * momentum[k] / inertia[k];
+        const Vec3 axis = Vec3::Unit(k);
+        const Eigen::AngleAxisd turn(phi, axis);
+        momentum = Eigen::AngleAxisd(-phi, axis) * momentum;
+        orientation = orientation * Eigen::Quaterniond(turn);
+    }
+};
+
+} // namespace sinterbed::dem
