@@ -33,6 +33,7 @@ add_library(sinterbed_dem
   src/moving_particles.cpp
   src/io/hdf5_file.cpp
   src/io/bed_file.cpp
+  src/io/checkpoint_file.cpp
   src/io/bed_xdmf.cpp
   src/io/vtp_writer.cpp
   src/io/pour_snapshots.cpp
