@@ -219,22 +219,9 @@ void requireReachablePour(const Recipe& r, double dmin)
                                       P.massRate, leastMass, leastMass / P.massRate, kMaxSimulatedTime));
 }
 
-Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
+// [[materials]]: each material's name (unique), density, stiffness and liquid.
+void readMaterials(Section& top, Recipe& r)
 {
-    Recipe r;
-    r.text = tomlText;
-    r.source = source;
-    toml::table root;
-    try {
-        root = toml::parse(tomlText, source);
-    } catch (const toml::parse_error& e) {
-        throw RecipeError(fmt::format("TOML syntax error at line {}: {}", e.source().begin.line,
-                                      e.description()));
-    }
-    Section top(&root, "");
-    r.seed = top.integer("seed", 0, std::numeric_limits<std::int64_t>::max(), 1);
-
-    // ---- materials
     const toml::array* mats = top.array("materials");
     if (!mats || mats->empty()) throw RecipeError("materials is missing: required, an array of tables [[materials]]");
     std::set<std::string> seen;
@@ -259,8 +246,11 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
         s.finish();
         r.materials.push_back(m);
     }
+}
 
-    // ---- pot, particles (needed for defaults below)
+// [pot]: the cylinder, its grid and lid, and their materials.
+void readPot(Section& top, Recipe& r)
+{
     Section pot = top.sub("pot", true);
     r.potDiameter = pot.number("diameter", kMinPotDiameter, kMaxPotDiameter, std::nullopt, "m");
     r.potHeight = pot.number("height", kMinPotHeight, kMaxPotHeight, std::nullopt, "m");
@@ -269,7 +259,11 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
     r.topPlane = pot.boolean("top_plane", false);
     r.topMaterial = materialIndex(r, pot, "top_material", r.materials[0].name);
     pot.finish();
+}
 
+// [particles]: one diameter or a sieve table, and the particles' material.
+void readParticles(Section& top, Recipe& r)
+{
     Section part = top.sub("particles", true);
     r.particleMaterial = materialIndex(r, part, "material", r.materials[0].name);
     const toml::array* sieve = part.array("sieve");
@@ -298,7 +292,11 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
                                                   : SieveSampler::WithinClass::NumberLogUniform;
     }
     part.finish();
-    const double dmax = r.sampler()->maxDiameter(), dmin = r.sampler()->minDiameter();
+}
+
+// The film of each surface-split material, from the size distribution.
+void setLiquidFilms(Recipe& r)
+{
     // Surface split: one film thickness h on every particle, chosen so that the pour's liquid,
     // h x (its surface), is liquid_fraction x (its volume) in expectation over the size
     // distribution: h = liquid_fraction E[d^3] / (6 E[d^2]) (liquid_fraction d32 / 6).
@@ -308,8 +306,11 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
         for (Material& m : r.materials)
             if (m.liquidSplit == LiquidSplit::Surface) m.liquidFilm = m.liquidFraction * volumeOverSurface;
     }
+}
 
-    // ---- walls from STL files
+// [[walls]]: STL meshes, resolved beside the recipe file.
+void readMeshWalls(Section& top, Recipe& r, const std::string& source)
+{
     if (const toml::array* ws = top.array("walls")) {
         const std::filesystem::path sourcePath(source);
         const std::filesystem::path base =
@@ -353,8 +354,12 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
             r.meshWalls.push_back(std::move(e));
         }
     }
+}
 
-    // ---- interactions
+// [[interactions]]: the contact model of each material pair and kind.
+void readInteractions(Section& top, Recipe& r)
+{
+    const double dmax = r.sampler()->maxDiameter();
     const toml::array* its = top.array("interactions");
     if (!its || its->empty()) throw RecipeError("interactions is missing: required, an array of tables [[interactions]]");
     registerBuiltinLaws();
@@ -415,8 +420,12 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
             r.interactions.push_back({ab[0], ab[1], spec});
         }
     }
+}
 
-    // ---- pour
+// [pour]: the insertion zone, the rate and the targets that end it.
+void readPour(Section& top, Recipe& r)
+{
+    const double dmax = r.sampler()->maxDiameter(), dmin = r.sampler()->minDiameter();
     Section pour = top.sub("pour", true);
     PourSpec& P = r.pour;
     P.material = static_cast<std::uint16_t>(r.particleMaterial);
@@ -440,7 +449,11 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
         throw RecipeError("pour: give at least one of pour.target_count, pour.target_mass (kg), pour.target_height (m)");
     pour.finish();
     requireReachablePour(r, dmin);
+}
 
+// [settle], [time_step], [neighbor], [output], [embedding] and [checks].
+void readRunControls(Section& top, Recipe& r)
+{
     Section settle = top.sub("settle", false);
     SettleSpec& S = r.settle;
     S.minTime = settle.number("min_time", 0.0, kMaxSimulatedTime, 0.0, "s");
@@ -456,7 +469,7 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
     r.safetyRayleigh = ts.number("safety_rayleigh", 1e-3, 1.0, 0.15);
     r.safetyContact = ts.number("safety_contact", 1e-3, 1.0, 0.1);
     r.fixedTimeStep = ts.zeroOrNumber("fixed", kMinFixedTimeStep, 1.0, "s (0 = from the criteria)");
-    r.impactSpeed = ts.number("impact_speed", 0.0, 1000.0, std::sqrt(2 * 9.81 * r.potHeight) - P.initialVelocity.z(), "m/s");
+    r.impactSpeed = ts.number("impact_speed", 0.0, 1000.0, std::sqrt(2 * 9.81 * r.potHeight) - r.pour.initialVelocity.z(), "m/s");
     ts.finish();
 
     Section nb = top.sub("neighbor", false);
@@ -485,6 +498,31 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
         throw RecipeError(fmt::format("embedding.overlap_of_radius = {}: must be below checks.max_overlap_ratio = {} "
                                       "(the overlap check would stop the run before a fine is embedded)",
                                       r.embedding.overlapOfRadius, r.maxOverlapRatio));
+}
+
+Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
+{
+    Recipe r;
+    r.text = tomlText;
+    r.source = source;
+    toml::table root;
+    try {
+        root = toml::parse(tomlText, source);
+    } catch (const toml::parse_error& e) {
+        throw RecipeError(fmt::format("TOML syntax error at line {}: {}", e.source().begin.line,
+                                      e.description()));
+    }
+    Section top(&root, "");
+    r.seed = top.integer("seed", 0, std::numeric_limits<std::int64_t>::max(), 1);
+    // In this order: the pot and the particles give the defaults of what follows.
+    readMaterials(top, r);
+    readPot(top, r);
+    readParticles(top, r);
+    setLiquidFilms(r);
+    readMeshWalls(top, r, source);
+    readInteractions(top, r);
+    readPour(top, r);
+    readRunControls(top, r);
     top.finish();
     return r;
 }
