@@ -82,9 +82,10 @@ void DemSystem::prepare()
                        : normal == "linear-hysteretic" ? FamilyNormal::Hysteretic
                                                        : FamilyNormal::LinearSize;
             if (c.normal == FamilyNormal::Hertz) c.hertzC = HertzHistoryCoefficients::of(sp.props);
-            else c.linear = LinearCoefficients::of(sp.props, sp.normal.params, true);
-            if (c.normal == FamilyNormal::Hysteretic) {
-                c.linear.beta = 0.0; // no dashpot
+            else if (c.normal == FamilyNormal::LinearSize)
+                c.linear = LinearCoefficients::of(sp.props, sp.normal.params, true);
+            else {
+                c.linear = hystereticLoadingSpring(sp.props, sp.normal.params);
                 c.stiffening = hystereticStiffening(sp.props.restitution, sp.normal.params.path());
             }
             c.mu = sp.props.friction;

@@ -31,9 +31,8 @@ namespace {
 class LinearHysteretic final : public NormalLaw {
 public:
     LinearHysteretic(const PairProperties& p, const LawParams& q)
-        : stiffening_(hystereticStiffening(p.restitution, q.path())), c_(LinearCoefficients::of(p, q, true))
+        : stiffening_(hystereticStiffening(p.restitution, q.path())), c_(hystereticLoadingSpring(p, q))
     {
-        c_.beta = 0.0; // no dashpot: the loop is the damping
         q.rejectUnused();
     }
 

@@ -77,6 +77,15 @@ inline double hystereticStiffening(double restitution, const std::string& path)
     return 1.0 / (restitution * restitution);
 }
 
+/// The hysteretic law's loading spring K1: linear-size's, without its dashpot (the
+/// loading-unloading loop is the damping).
+inline LinearCoefficients hystereticLoadingSpring(const PairProperties& p, const LawParams& q)
+{
+    LinearCoefficients c = LinearCoefficients::of(p, q, true);
+    c.beta = 0.0;
+    return c;
+}
+
 /// The hysteretic (Walton-Braun) normal force of an overlapping contact (delta > 0)
 /// of loading stiffness k1: K1 delta while loading (the deepest overlap dMax follows),
 /// else K2 (delta - d_p) >= 0 with K2 = stiffening K1 and the dent
