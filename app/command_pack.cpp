@@ -5,6 +5,7 @@
 // closed session) writes a checkpoint and exits cleanly; --resume continues
 // from OUTDIR's checkpoint when it was written from the same recipe, and
 // refuses a damaged one or one of another recipe unless --fresh is given.
+#include "lammps_pack.hpp"
 #include "output_lock.hpp"
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
@@ -98,6 +99,13 @@ void runPack(const PackOptions& o)
     const sinterbed::app::OutputLock lock(o.output);
     if (o.threads > 0) omp_set_num_threads(o.threads);
     const Recipe recipe = loadRecipe(o.recipe);
+    if (recipe.engine.kind == "lammps") {
+        if (!o.restart.empty())
+            throw DemError("--restart is for this engine's checkpoints; a recipe with engine.kind = \"lammps\" packs "
+                           "afresh (--fresh) in OUTDIR/lammps/");
+        sinterbed::app::runLammpsPack(recipe, {o.recipe, o.output, o.quiet, o.fresh});
+        return;
+    }
     const std::string ckpt = (std::filesystem::path(o.output) / "checkpoint.h5").string();
     std::unique_ptr<DemSystem> sysp;
     std::unique_ptr<PourSettle> pourp;

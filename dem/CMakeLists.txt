@@ -38,6 +38,9 @@ add_library(sinterbed_dem
   src/io/vtp_writer.cpp
   src/io/pour_snapshots.cpp
   src/recipe/recipe.cpp
+  src/lammps/lammps_mapping.cpp
+  src/lammps/lammps_deck.cpp
+  src/lammps/lammps_dump.cpp
 )
 target_include_directories(sinterbed_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Mesh walls use CGAL (header-only: the AABB tree and the STL reader). CGAL's

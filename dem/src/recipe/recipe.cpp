@@ -337,6 +337,15 @@ void readRunControls(Section& top, Recipe& r)
     r.maxOverlapRatio = chk.number("max_overlap_ratio", 1e-3, 10.0, 0.3, "(overlap / smaller radius)");
     r.maxSpeed = chk.number("max_speed", 0.0, 1e4, 0.0, "m/s (0 = automatic)");
     chk.finish();
+
+    Section eng = top.sub("engine", false);
+    r.engine.kind = eng.text("kind", {"sinterbed", "lammps"}, std::string("sinterbed"));
+    r.engine.ranks = static_cast<int>(eng.integer("ranks", 1, 4096, 1));
+    eng.finish();
+    if (r.engine.kind == "sinterbed" && r.engine.ranks != 1)
+        throw RecipeError(fmt::format("engine.ranks = {}: MPI ranks are for engine.kind = \"lammps\"; this engine "
+                                      "runs on threads (sinterbed pack --threads N)",
+                                      r.engine.ranks));
     if (r.embedding.enabled && r.embedding.overlapOfRadius >= r.maxOverlapRatio)
         throw RecipeError(fmt::format("embedding.overlap_of_radius = {}: must be below checks.max_overlap_ratio = {} "
                                       "(the overlap check would stop the run before a fine is embedded)",

@@ -81,6 +81,12 @@ struct Recipe {
     double maxOverlapRatio = 0.3, maxSpeed = 0;
     // fines engulfed by much larger granules join them
     DemSystem::Embedding embedding;
+    /// [engine]: which engine packs the bed. "lammps" writes the recipe as a LAMMPS deck and
+    /// runs it on `ranks` MPI ranks (dem/lammps/), for laws both engines have.
+    struct Engine {
+        std::string kind = "sinterbed";
+        int ranks = 1;
+    } engine;
 
     std::shared_ptr<const SizeSampler> sampler() const;
 };

@@ -1,0 +1,204 @@
+#include "lammps_pack.hpp"
+
+#include "child_process.hpp"
+#include "sinterbed/dem/bed_analysis.hpp"
+#include "sinterbed/dem/io/bed_file.hpp"
+#include "sinterbed/dem/io/vtp_writer.hpp"
+#include "sinterbed/dem/lammps/lammps_deck.hpp"
+#include "sinterbed/dem/lammps/lammps_dump.hpp"
+#include "sinterbed/dem/lammps/lammps_mapping.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+namespace sinterbed::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace sinterbed::dem;
+
+// The LAMMPS output as it is written: the deck's "SINTERBED ..." lines become the progress
+// line, and the time-stepping wall time ("Loop time of") and particle-steps are summed.
+class LammpsOutput {
+public:
+    explicit LammpsOutput(fs::path file) : file_(std::move(file)) {}
+    void poll(bool quiet)
+    {
+        std::ifstream in(file_);
+        if (!in) return;
+        in.seekg(offset_);
+        std::string line;
+        while (std::getline(in, line)) {
+            if (in.eof()) break; // a line still being written: read it whole next time
+            offset_ += static_cast<std::streamoff>(line.size() + 1);
+            take(line, quiet);
+        }
+    }
+    double loopSeconds() const { return loopSeconds_; }
+    double particleSteps() const { return particleSteps_; }
+    bool reachedMaxTime() const { return maxTime_; }
+    bool ranOutOfBatches() const { return outOfBatches_; }
+
+private:
+    void take(const std::string& line, bool quiet)
+    {
+        // "Loop time of 1.2 on 2 procs for 300 steps with 1234 atoms"
+        double t = 0, steps = 0, atoms = 0;
+        int procs = 0;
+        if (std::sscanf(line.c_str(), "Loop time of %lf on %d procs for %lf steps with %lf atoms", &t, &procs, &steps,
+                        &atoms) == 4) {
+            loopSeconds_ += t;
+            particleSteps_ += steps * atoms;
+        }
+        if (line.rfind("SINTERBED settle reached max_time", 0) == 0) maxTime_ = true;
+        if (line.rfind("SINTERBED pour ran out of batches", 0) == 0) outOfBatches_ = true;
+        if (!quiet && line.rfind("SINTERBED ", 0) == 0) {
+            std::fprintf(stderr, "\r[lammps] %-110s", line.substr(10).c_str());
+            std::fflush(stderr);
+        }
+    }
+    fs::path file_;
+    std::streamoff offset_ = 0;
+    double loopSeconds_ = 0, particleSteps_ = 0;
+    bool maxTime_ = false, outOfBatches_ = false;
+};
+
+std::string lastLines(const fs::path& file, std::size_t n)
+{
+    std::ifstream in(file);
+    std::vector<std::string> lines;
+    for (std::string l; std::getline(in, l);) lines.push_back(l);
+    std::string out;
+    for (std::size_t k = lines.size() > n ? lines.size() - n : 0; k < lines.size(); ++k) out += "  " + lines[k] + "\n";
+    return out;
+}
+
+std::vector<std::string> lammpsCommand(int ranks)
+{
+    std::vector<std::string> argv;
+    if (ranks > 1) {
+        argv = {"mpirun", "-np", std::to_string(ranks)};
+        // Open MPI refuses root without these; a container or CI runner is often root.
+        if (geteuid() == 0) argv.push_back("--allow-run-as-root");
+        if (static_cast<unsigned>(ranks) > std::thread::hardware_concurrency()) argv.push_back("--oversubscribe");
+    }
+    argv.insert(argv.end(), {"lmp", "-in", "in.pack", "-log", "log.lammps"});
+    return argv;
+}
+
+} // namespace
+
+void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
+{
+    lammps::requireLammpsSupport(r); // before any work: every refusal, by name
+    DemSystem sys;
+    const std::string dtInfo = buildSystem(r, sys);
+    const fs::path dir = fs::absolute(o.output / "lammps");
+    if (fs::exists(dir)) {
+        if (!o.fresh)
+            throw DemError(fmt::format("{} holds an earlier LAMMPS pack; resuming one is not available: add --fresh to "
+                                       "pack afresh, or choose another output folder",
+                                       dir.string()));
+        fs::remove_all(dir);
+    }
+    fs::create_directories(dir);
+    const auto deck = lammps::writeLammpsDeck(r, sys.dt, dir);
+    fmt::print("sinterbed pack: {} -> {}/ with LAMMPS on {} MPI rank(s); {}\n", o.recipePath, o.output.string(),
+               r.engine.ranks, dtInfo);
+    fmt::print("LAMMPS deck {}: {} batches of the pour ({} particles, {:.4g} kg prepared), a batch every {:.4g} s "
+               "({} steps)\n",
+               deck.input.string(), deck.batches, deck.particlesPrepared, deck.massPrepared, deck.batchInterval,
+               deck.stepsPerBatch);
+    const auto argv = lammpsCommand(r.engine.ranks);
+    fmt::print("running {} in {}\n", displayCommand(argv), dir.string());
+    std::fflush(stdout);
+
+    const fs::path screen = dir / "lmp.out";
+    LammpsOutput output(screen);
+    std::atomic<bool> running{true};
+    std::thread watcher([&] {
+        while (running.load()) {
+            output.poll(o.quiet);
+            std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        }
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    ChildResult res;
+    try {
+        res = runChild(argv, ChildOptions{dir, screen});
+    } catch (const std::runtime_error& e) {
+        running = false;
+        watcher.join();
+        throw std::runtime_error(fmt::format("{}; LAMMPS comes from Debian's lammps package (scripts/bootstrap.sh "
+                                             "installs it) and MPI runs from openmpi-bin",
+                                             e.what()));
+    }
+    running = false;
+    watcher.join();
+    output.poll(true);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    if (!res.ok())
+        throw DemError(fmt::format("LAMMPS ({}) {} in {}; the end of {}:\n{}", displayCommand(argv),
+                                   res.signal ? fmt::format("was ended by signal {}", res.signal)
+                                              : res.stopSignal ? "was stopped"
+                                                               : fmt::format("exited with code {}", res.exitCode),
+                                   dir.string(), screen.string(), lastLines(screen, 15)));
+    if (output.ranOutOfBatches())
+        throw DemError(fmt::format("the LAMMPS pour used all {} batches ({:.4g} kg) without reaching its target: "
+                                   "raise pour.mass_rate or lower the target",
+                                   deck.batches, deck.massPrepared));
+
+    const lammps::Dump dump = lammps::readDump(dir / "bed.dump");
+    const auto mat = static_cast<std::uint16_t>(r.particleMaterial);
+    for (const auto& a : dump.atoms) {
+        const std::uint32_t i = sys.addParticle(mat, a.radius, a.x, a.v);
+        sys.p.w[i] = a.omega;
+        // Both engines give a sphere its mass from the material's density: a mismatch means the
+        // dump is not this recipe's.
+        if (std::abs(sys.p.mass[i] / a.mass - 1) > 1e-9)
+            throw DemError(fmt::format("{}: atom {} has mass {:.9g} kg, but a sphere of radius {:.9g} m of \"{}\" has "
+                                       "{:.9g} kg: the dump is not of this recipe",
+                                       (dir / "bed.dump").string(), a.id, a.mass, a.radius, r.materials[mat].name,
+                                       sys.p.mass[i]));
+    }
+    sys.stepCount = dump.timestep;
+    sys.time = dump.timestep * sys.dt;
+    sys.particleSteps = static_cast<std::uint64_t>(output.particleSteps());
+    sys.rebuildNeighbors();
+
+    RunMetadata meta{r.text, o.recipePath, r.seed, wall, r.engine.ranks};
+    meta.settled = !output.reachedMaxTime();
+    const BedReport rep = analyseBed(sys.p, 0.0, 0.0, 0.5 * r.potDiameter, 0.0);
+    const ContactStats cs = sys.contactStats();
+    writeBedHdf5((o.output / "bed.h5").string(), sys, rep, cs, meta);
+    if (r.writeVtp) writeParticleVtp((o.output / "bed.vtp").string(), sys);
+    if (!meta.settled)
+        fmt::print(stderr, "warning: the LAMMPS settle did not get below its thresholds within settle.max_time = {:g} s; "
+                           "bed.h5 marks the bed unsettled\n",
+                   r.settle.maxTime);
+    const double d = rep.meanDiameter;
+    fmt::print("engine                 LAMMPS ({} MPI rank(s)), deck {}\n", r.engine.ranks, deck.input.string());
+    fmt::print("particles              {}\n", sys.p.size());
+    fmt::print("bed height             {:.2f} mm\n", 1e3 * rep.bedHeight);
+    fmt::print("porosity (whole bed)   {:.4f}\n", rep.porosityOverall);
+    fmt::print("porosity (core)        {:.4f}\n", rep.porosityCore);
+    fmt::print("coordination number    {:.3f}\n", cs.coordination);
+    fmt::print("overlap mean / max     {:.4f} / {:.4f} % of the number-mean d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
+               d > 0 ? 100 * cs.maxOverlap / d : 0.0);
+    fmt::print("kinetic energy         {:.4g} J\n", sys.kineticEnergy());
+    fmt::print("simulated time         {:.6g} s in {} steps of {:.5g} s\n", sys.time, sys.stepCount, sys.dt);
+    fmt::print("wall time              {:.2f} s (LAMMPS' time stepping {:.2f} s)\n", wall, output.loopSeconds());
+    fmt::print("settled                {}\n", meta.settled ? "yes (below the settle thresholds)" : "NO (stopped at settle.max_time)");
+    fmt::print("particle-steps/s       {:.4g}\n", output.particleSteps() / std::max(output.loopSeconds(), 1e-9));
+}
+
+}  // namespace sinterbed::app

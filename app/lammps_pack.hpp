@@ -1,0 +1,22 @@
+// `sinterbed pack` of a recipe with engine.kind = "lammps": the recipe becomes a LAMMPS deck in
+// OUTDIR/lammps/, LAMMPS runs it (on engine.ranks MPI ranks), and its final bed is read back
+// into the same bed.h5, bed.vtp and summary as this engine's pack writes.
+#pragma once
+
+#include "sinterbed/dem/recipe.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace sinterbed::app {
+
+struct LammpsPackOptions {
+    std::string recipePath;
+    std::filesystem::path output;
+    bool quiet = false;
+    bool fresh = false; ///< discard an earlier LAMMPS pack in OUTDIR/lammps/
+};
+
+void runLammpsPack(const dem::Recipe& recipe, const LammpsPackOptions& o);
+
+}  // namespace sinterbed::app

@@ -1,0 +1,34 @@
+// A pack recipe as a LAMMPS input deck: the same materials, contact coefficients, pot, time
+// step, pour and settle, written into a folder that `lmp -in in.pack` (or `mpirun -np N lmp
+// -in in.pack`) runs by hand as well as from `sinterbed pack`.
+#pragma once
+#include "sinterbed/dem/recipe.hpp"
+
+#include <cstdint>
+#include <filesystem>
+
+namespace sinterbed::dem::lammps {
+
+/// What the deck does, for the pack's log and its checks of the result.
+struct DeckSummary {
+    std::filesystem::path input;     ///< in.pack
+    std::size_t batches = 0;         ///< data files batches/batch_K.data, K = 1..batches
+    std::size_t particlesPrepared = 0;
+    double massPrepared = 0;         ///< kg over all batches
+    double batchInterval = 0;        ///< s between batches (at least the fall time through the zone)
+    std::uint64_t stepsPerBatch = 0;
+    double timeStep = 0;             ///< s
+    std::uint64_t checkpointSteps = 0; ///< between restart files, 0 = none
+};
+
+/// The time a particle released at the top of the pour zone at the recipe's initial velocity
+/// takes to fall through it (s).
+double zoneFallTime(const PourSpec& p, double gravity);
+
+/// Writes DIR/in.pack and DIR/batches/. timeStep is the step the engine chose for the recipe
+/// (buildSystem), so that both engines integrate with the same one. The sizes are drawn by
+/// the recipe's own sampler and seed, in the order this engine draws them.
+/// requireLammpsSupport(r) must hold.
+DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesystem::path& dir);
+
+} // namespace sinterbed::dem::lammps

@@ -1,0 +1,252 @@
+#include "sinterbed/dem/lammps/lammps_deck.hpp"
+
+#include "sinterbed/dem/lammps/lammps_mapping.hpp"
+
+#include <fmt/format.h>
+#include <fmt/os.h>
+
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+namespace sinterbed::dem::lammps {
+namespace {
+
+constexpr double kGravity = 9.81;
+// The most solid a poured bed holds (a wide size distribution packs to about 0.7): a pour
+// ended by its height is given batches for this much, and stops when the bed reaches it.
+constexpr double kMostSolidFraction = 0.75;
+
+struct Placed {
+    double x, y, z, r;
+};
+
+// One batch's centres, whole spheres inside the zone, none overlapping another of the batch.
+class BatchPlacer {
+public:
+    BatchPlacer(const PourSpec& p, double dmax) : p_(p), cell_(dmax) {}
+    bool tryPlace(double r, Rng& rng, Placed& out)
+    {
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        const double rr = p_.zoneRadius - r, zlo = p_.zoneBottom + r, zhi = p_.zoneTop - r;
+        for (int a = 0; a < p_.maxAttempts && rr > 0 && zhi > zlo; ++a) {
+            const double rho = rr * std::sqrt(u(rng)), th = 2 * M_PI * u(rng);
+            const Placed c{rho * std::cos(th), rho * std::sin(th), zlo + (zhi - zlo) * u(rng), r};
+            if (fits(c)) {
+                cells_[key(c.x, c.y, c.z)].push_back(c);
+                out = c;
+                return true;
+            }
+        }
+        return false;
+    }
+
+private:
+    std::uint64_t key(double x, double y, double z) const
+    {
+        auto k = [&](double v) { return static_cast<std::uint64_t>(std::floor(v / cell_) + (1 << 20)) & 0x1FFFFF; };
+        return (k(z) << 42) | (k(y) << 21) | k(x);
+    }
+    bool fits(const Placed& c) const
+    {
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    auto it = cells_.find(key(c.x + dx * cell_, c.y + dy * cell_, c.z + dz * cell_));
+                    if (it == cells_.end()) continue;
+                    for (const auto& o : it->second) {
+                        const double ex = o.x - c.x, ey = o.y - c.y, ez = o.z - c.z, s = o.r + c.r;
+                        if (ex * ex + ey * ey + ez * ez < s * s) return false;
+                    }
+                }
+        return true;
+    }
+    const PourSpec& p_;
+    double cell_;
+    std::unordered_map<std::uint64_t, std::vector<Placed>> cells_;
+};
+
+void writeBatchFile(const std::filesystem::path& path, std::size_t k, const std::vector<Placed>& b, double density,
+                    const Recipe& r, double dmax, double vz)
+{
+    auto f = fmt::output_file(path.string());
+    const double bx = 0.5 * r.potDiameter + dmax, bz = r.potHeight + dmax;
+    f.print("batch {} of the pour (written by sinterbed pack)\n\n{} atoms\n1 atom types\n\n", k, b.size());
+    f.print("{:.9g} {:.9g} xlo xhi\n{:.9g} {:.9g} ylo yhi\n{:.9g} {:.9g} zlo zhi\n\nAtoms # sphere\n\n", -bx, bx, -bx,
+            bx, -dmax, bz);
+    for (std::size_t i = 0; i < b.size(); ++i)
+        f.print("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2 * b[i].r, density, b[i].x, b[i].y, b[i].z);
+    f.print("\nVelocities\n\n");
+    for (std::size_t i = 0; i < b.size(); ++i) f.print("{} 0 0 {:.17g} 0 0 0\n", i + 1, vz);
+}
+
+// The pour's batches: the same mass rate as this engine's pour, a batch every interval, each
+// particle placed at random in the zone or, when the zone has no room for it, first in the
+// next batch (as this engine delays a coarse particle, never drops it).
+DeckSummary writeBatches(const Recipe& r, double interval, const std::filesystem::path& dir)
+{
+    const PourSpec& P = r.pour;
+    const auto sampler = r.sampler();
+    const double dmax = sampler->maxDiameter();
+    const double density = r.materials[r.particleMaterial].density;
+    const double R = 0.5 * r.potDiameter;
+    const double heightMass =
+        P.targetHeight > 0 ? kMostSolidFraction * density * M_PI * R * R * P.targetHeight : INFINITY;
+    const double massLimit = std::min(P.targetMass > 0 ? P.targetMass : INFINITY, heightMass);
+    const std::uint64_t countLimit = P.targetCount > 0 ? P.targetCount : ~std::uint64_t(0);
+    std::filesystem::create_directories(dir / "batches");
+    Rng rng(r.seed);
+    DeckSummary s;
+    double owed = 0;
+    bool havePending = false;
+    double pending = 0;
+    while (s.massPrepared < massLimit && s.particlesPrepared < countLimit) {
+        owed += P.massRate * interval;
+        BatchPlacer placer(P, dmax);
+        std::vector<Placed> batch;
+        while (s.massPrepared < massLimit && s.particlesPrepared < countLimit) {
+            const double d = havePending ? pending : sampler->sampleDiameter(rng);
+            const double m = density * M_PI / 6 * d * d * d;
+            if (m > owed * (1 + 1e-9)) {
+                havePending = true, pending = d;
+                break;
+            }
+            Placed c{};
+            if (!placer.tryPlace(0.5 * d, rng, c)) {
+                havePending = true, pending = d;
+                break;
+            }
+            havePending = false;
+            batch.push_back(c);
+            owed -= m;
+            s.massPrepared += m;
+            ++s.particlesPrepared;
+        }
+        if (batch.empty() && s.batches > 0 && owed > 1e3 * P.massRate * interval)
+            throw RecipeError(fmt::format("{}: pour: a particle of {:g} mm finds no room in the pour zone (pour.zone_radius "
+                                          "{:g} m, {:g} to {:g} m high) after pour.max_attempts = {} tries",
+                                          r.source, 1e3 * pending, P.zoneRadius, P.zoneBottom, P.zoneTop, P.maxAttempts));
+        if (batch.empty()) continue;
+        ++s.batches;
+        writeBatchFile(dir / "batches" / fmt::format("batch_{}.data", s.batches), s.batches, batch, density, r, dmax,
+                       P.initialVelocity.z());
+    }
+    return s;
+}
+
+} // namespace
+
+double zoneFallTime(const PourSpec& p, double gravity)
+{
+    const double v0 = std::abs(p.initialVelocity.z()), h = p.zoneTop - p.zoneBottom;
+    return (std::sqrt(v0 * v0 + 2 * gravity * h) - v0) / gravity;
+}
+
+DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesystem::path& dir)
+{
+    requireLammpsSupport(r);
+    const PourSpec& P = r.pour;
+    const SettleSpec& S = r.settle;
+    const auto sampler = r.sampler();
+    const double dmax = sampler->maxDiameter(), dmin = sampler->minDiameter();
+    // LAMMPS reads a batch without checking it against the particles already there, so a batch
+    // comes only once the one before has fallen out of the zone.
+    const std::uint64_t stepsPerBatch = static_cast<std::uint64_t>(
+        std::ceil(std::max(P.batchInterval, zoneFallTime(P, kGravity)) / timeStep - 1e-9));
+    const double interval = stepsPerBatch * timeStep;
+    DeckSummary s = writeBatches(r, interval, dir);
+    s.input = dir / "in.pack";
+    s.batchInterval = interval;
+    s.stepsPerBatch = stepsPerBatch;
+    s.timeStep = timeStep;
+    s.checkpointSteps = r.checkpointInterval > 0
+                            ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(r.checkpointInterval / timeStep)))
+                            : 0;
+    const std::uint64_t settleChunk =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(S.checkInterval / timeStep)));
+    const double R = 0.5 * r.potDiameter;
+    const double bx = R + dmax, bz = r.potHeight + dmax;
+    const auto pp = coefficientsOf(interactionWith(r, r.particleMaterial, PairKind::ParticleParticle));
+    const auto grid = coefficientsOf(interactionWith(r, r.gridMaterial, PairKind::ParticleWall));
+    const auto wall = coefficientsOf(interactionWith(r, r.wallMaterial, PairKind::ParticleWall));
+    const std::string gap = fmt::format("{:.17g}", P.followGap);
+
+    auto f = fmt::output_file(s.input.string());
+    f.print("# LAMMPS deck of the pack recipe {} (written by sinterbed pack; rerun by hand with\n"
+            "#   lmp -in in.pack   or   mpirun -np N lmp -in in.pack\n"
+            "# in this folder). SI units. Contact laws: Hertz with Mindlin's tangential spring, explicit\n"
+            "# coefficients per pair (k_n = 4/3 E*, k_t = 8 G*, x_gamma = sqrt(4 G*/E*)) and Tsuji's damping\n"
+            "# with the coefficient whose alpha equals the recipe's restitution-derived one, sqrt(5)|beta|.\n",
+            r.source);
+    f.print("units           si\natom_style      sphere\natom_modify     map array\nboundary        f f f\n"
+            "newton          off\ncomm_modify     vel yes\n");
+    f.print("region          box block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box\n", -bx, bx, -bx, bx,
+            -dmax, bz);
+    f.print("create_box      1 box\n");
+    f.print("neighbor        {:.17g} bin\nneigh_modify    delay 0 every 1 check yes\n", r.skinFraction * dmin);
+    f.print("pair_style      granular\n# granule-granule: e = {:g}, mu = {:g}\npair_coeff      * * {}\n", pp.restitution,
+            pp.friction, pp.lammpsArgs());
+    f.print("timestep        {:.17g}\nfix gravity all gravity {:.17g} vector 0.0 0.0 -1.0\n", timeStep, kGravity);
+    f.print("# grid (e = {:g}, mu = {:g}), cylinder (e = {:g}, mu = {:g})\n", grid.restitution, grid.friction,
+            wall.restitution, wall.friction);
+    f.print("fix grid all wall/gran granular {} zplane 0.0 NULL\n", grid.lammpsArgs());
+    f.print("fix cylinder all wall/gran granular {} zcylinder {:.17g}\n", wall.lammpsArgs(), R);
+    if (r.topPlane) {
+        const auto top = coefficientsOf(interactionWith(r, r.topMaterial, PairKind::ParticleWall));
+        f.print("fix lid all wall/gran granular {} zplane NULL {:.17g}\n", top.lammpsArgs(), r.potHeight);
+    }
+    f.print("fix integrate all nve/sphere\n");
+    if (s.checkpointSteps) f.print("restart         {} restart.a restart.b\n", s.checkpointSteps);
+    // The bed top: the highest top of a particle at rest below the zone (slower than 0.5 m/s,
+    // 0.2 m/s within 1 cm of the zone, so that a particle just released is not taken for it).
+    f.print("variable        zbelow equal {:.17g}\n", P.zoneBottom - 0.01);
+    f.print("variable        dz equal {:.17g}\n",
+            P.followGap > 0 ? -std::max(0.0, P.zoneBottom - P.followGap) : 0.0);
+    f.print("compute         radius all property/atom radius\n");
+    f.print("variable        rest atom \"(z<v_zbelow)*((vx*vx+vy*vy+vz*vz)<(0.25-0.21*(z>=v_zbelow-0.01)))"
+            "*(z+c_radius)\"\n");
+    f.print("compute         top all reduce max v_rest\n");
+    f.print("variable        speed atom \"sqrt(vx*vx+vy*vy+vz*vz)\"\ncompute         vmax all reduce max v_speed\n");
+    f.print("compute         rke all erotate/sphere\n");
+    f.print("thermo_style    custom step time atoms ke c_rke c_top c_vmax cpu\nthermo          {}\n"
+            "thermo_modify   lost warn norm no flush yes\n",
+            stepsPerBatch);
+    // The pour: a batch, then the zone follows the bed (never downwards).
+    f.print("variable        b loop {}\nlabel           pour\n", s.batches);
+    f.print("read_data       batches/batch_${{b}}.data add append shift 0.0 0.0 ${{dz}}\n");
+    f.print("run             {} post no\n", stepsPerBatch);
+    if (P.followGap > 0)
+        f.print("variable        dz equal $(max(v_dz,-max(0.0,{:.17g}-(c_top+{}))))\n", P.zoneBottom, gap);
+    f.print("print           \"SINTERBED pour batch ${{b}} of {} atoms $(atoms) mass $(mass(all):%.9g) bed_top "
+            "$(c_top:%.9g) time $(time:%.9g) step $(step)\"\n",
+            s.batches);
+    std::vector<std::string> ends;
+    if (P.targetHeight > 0) ends.push_back(fmt::format("$(c_top) >= {:.17g}", P.targetHeight));
+    if (P.targetMass > 0) ends.push_back(fmt::format("$(mass(all)) >= {:.17g}", P.targetMass * (1 - 1e-9)));
+    if (P.targetCount > 0) ends.push_back(fmt::format("$(atoms) >= {}", P.targetCount));
+    std::string cond;
+    for (const auto& e : ends) cond += (cond.empty() ? "" : " || ") + e;
+    f.print("if \"{}\" then \"jump SELF settle\"\nnext            b\njump            SELF pour\n", cond);
+    f.print("print           \"SINTERBED pour ran out of batches\"\n");
+    // The settle: after min_time, until the kinetic energy per particle and the fastest
+    // particle are below the recipe's thresholds, or max_time.
+    const std::uint64_t minChunks = static_cast<std::uint64_t>(std::ceil(S.minTime / (settleChunk * timeStep) - 1e-9));
+    const std::uint64_t maxChunks =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(S.maxTime / (settleChunk * timeStep) - 1e-9)));
+    f.print("label           settle\nvariable        s loop {}\nlabel           settling\n", maxChunks);
+    f.print("run             {} post no\n", settleChunk);
+    f.print("print           \"SINTERBED settle chunk ${{s}} of {} atoms $(atoms) ke $((ke+c_rke)/atoms:%.6g) vmax "
+            "$(c_vmax:%.6g) time $(time:%.9g) step $(step)\"\n",
+            maxChunks);
+    f.print("if \"${{s}} >= {} && $((ke+c_rke)/atoms) < {:.17g} && $(c_vmax) < {:.17g}\" then \"jump SELF done\"\n",
+            std::max<std::uint64_t>(1, minChunks), S.kineticEnergyPerParticle, S.maxSpeed);
+    f.print("next            s\njump            SELF settling\n");
+    f.print("print           \"SINTERBED settle reached max_time\"\nlabel           done\n");
+    f.print("print           \"SINTERBED done atoms $(atoms) time $(time:%.9g) step $(step)\"\n");
+    f.print("write_dump      all custom bed.dump id type radius mass x y z vx vy vz omegax omegay omegaz modify sort id "
+            "format float %.17g\n");
+    f.print("write_restart   final.restart\n");
+    return s;
+}
+
+} // namespace sinterbed::dem::lammps
