@@ -103,7 +103,7 @@ void runPack(const PackOptions& o)
         if (!o.restart.empty())
             throw DemError("--restart is for this engine's checkpoints; a recipe with engine.kind = \"lammps\" packs "
                            "afresh (--fresh) in OUTDIR/lammps/");
-        sinterbed::app::runLammpsPack(recipe, {o.recipe, o.output, o.quiet, o.fresh});
+        sinterbed::app::runLammpsPack(recipe, {o.recipe, o.output, o.quiet, o.fresh, o.resume});
         return;
     }
     const std::string ckpt = (std::filesystem::path(o.output) / "checkpoint.h5").string();

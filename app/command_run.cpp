@@ -12,6 +12,7 @@
 #include "run_inputs.hpp"
 #include "run_recipe.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
+#include "sinterbed/dem/lammps/lammps_mapping.hpp"
 #include "sinterbed/dem/recipe.hpp"
 #include "sinterbed/foamcase/pot_grate_case.hpp"
 
@@ -154,6 +155,18 @@ void runOne(const RunOptions& o, const fs::path& out, std::optional<std::uint64_
     runJson["velocity_m_s"] = suction ? 0.0 : velocity;
     runJson["suction"] = suction;
     const auto recipe = sinterbed::dem::loadRecipe(packRecipe);  // validates, names bad fields
+    if (recipe.engine.kind == "lammps") {
+        // Refused before the pack, in the run recipe's own terms as well as the pack recipe's.
+        try {
+            sinterbed::dem::lammps::requireLammpsSupport(recipe);
+        } catch (const sinterbed::dem::RecipeError& e) {
+            throw std::invalid_argument(fmt::format(
+                "{}: dem.engine = \"lammps\" runs only the laws both engines have (in a run recipe: dem.normal_law = "
+                "\"hertz\", dem.adhesion = \"none\", dem.rolling_friction = 0, dem.embed_fines = false, no moisture "
+                "bridges); {}",
+                o.recipe, e.what()));
+        }
+    }
     runJson["pot_diameter_m"] = recipe.potDiameter;
     const std::string self = (sinterbed::app::toolDir() / "bin/sinterbed").string();
 

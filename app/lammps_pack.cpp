@@ -94,6 +94,58 @@ std::vector<std::string> lammpsCommand(int ranks)
     return argv;
 }
 
+// The bed LAMMPS left in DIR/bed.dump as this engine's bed.h5, bed.vtp and summary.
+void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir,
+               const LammpsOutput& output, double wall)
+{
+    if (output.ranOutOfBatches())
+        throw DemError(fmt::format("the LAMMPS pour in {} used all its batches without reaching its target: raise "
+                                   "pour.mass_rate or lower the target",
+                                   dir.string()));
+    const lammps::Dump dump = lammps::readDump(dir / "bed.dump");
+    const auto mat = static_cast<std::uint16_t>(r.particleMaterial);
+    for (const auto& a : dump.atoms) {
+        const std::uint32_t i = sys.addParticle(mat, a.radius, a.x, a.v);
+        sys.p.w[i] = a.omega;
+        // Both engines give a sphere its mass from the material's density: a mismatch means the
+        // dump is not this recipe's.
+        if (std::abs(sys.p.mass[i] / a.mass - 1) > 1e-9)
+            throw DemError(fmt::format("{}: atom {} has mass {:.9g} kg, but a sphere of radius {:.9g} m of \"{}\" has "
+                                       "{:.9g} kg: the dump is not of this recipe",
+                                       (dir / "bed.dump").string(), a.id, a.mass, a.radius, r.materials[mat].name,
+                                       sys.p.mass[i]));
+    }
+    sys.stepCount = dump.timestep;
+    sys.time = dump.timestep * sys.dt;
+    sys.particleSteps = static_cast<std::uint64_t>(output.particleSteps());
+    sys.rebuildNeighbors();
+
+    RunMetadata meta{r.text, o.recipePath, r.seed, wall, r.engine.ranks};
+    meta.settled = !output.reachedMaxTime();
+    const BedReport rep = analyseBed(sys.p, 0.0, 0.0, 0.5 * r.potDiameter, 0.0);
+    const ContactStats cs = sys.contactStats();
+    writeBedHdf5((o.output / "bed.h5").string(), sys, rep, cs, meta);
+    if (r.writeVtp) writeParticleVtp((o.output / "bed.vtp").string(), sys);
+    if (!meta.settled)
+        fmt::print(stderr, "warning: the LAMMPS settle did not get below its thresholds within settle.max_time = {:g} s; "
+                           "bed.h5 marks the bed unsettled\n",
+                   r.settle.maxTime);
+    const double d = rep.meanDiameter;
+    fmt::print("engine                 LAMMPS ({} MPI rank(s)), deck {}\n", r.engine.ranks, (dir / "in.pack").string());
+    fmt::print("particles              {}\n", sys.p.size());
+    fmt::print("bed height             {:.2f} mm\n", 1e3 * rep.bedHeight);
+    fmt::print("porosity (whole bed)   {:.4f}\n", rep.porosityOverall);
+    fmt::print("porosity (core)        {:.4f}\n", rep.porosityCore);
+    fmt::print("coordination number    {:.3f}\n", cs.coordination);
+    fmt::print("overlap mean / max     {:.4f} / {:.4f} % of the number-mean d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
+               d > 0 ? 100 * cs.maxOverlap / d : 0.0);
+    fmt::print("kinetic energy         {:.4g} J\n", sys.kineticEnergy());
+    fmt::print("simulated time         {:.6g} s in {} steps of {:.5g} s\n", sys.time, sys.stepCount, sys.dt);
+    fmt::print("wall time              {:.2f} s (LAMMPS' time stepping {:.2f} s)\n", wall, output.loopSeconds());
+    fmt::print("settled                {}\n", meta.settled ? "yes (below the settle thresholds)" : "NO (stopped at settle.max_time)");
+    fmt::print("particle-steps/s       {:.4g}\n", output.particleSteps() / std::max(output.loopSeconds(), 1e-9));
+}
+
 } // namespace
 
 void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
@@ -102,14 +154,34 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
     DemSystem sys;
     const std::string dtInfo = buildSystem(r, sys);
     const fs::path dir = fs::absolute(o.output / "lammps");
+    const fs::path recipeCopy = dir / "recipe.toml", screen = dir / "lmp.out", wallFile = dir / "wall_seconds.txt";
     if (fs::exists(dir)) {
-        if (!o.fresh)
-            throw DemError(fmt::format("{} holds an earlier LAMMPS pack; resuming one is not available: add --fresh to "
-                                       "pack afresh, or choose another output folder",
+        std::ifstream in(recipeCopy);
+        std::stringstream earlier;
+        earlier << in.rdbuf();
+        const bool same = in && sameRecipeInputs(earlier.str(), r.text);
+        if (!o.resume && !o.fresh)
+            throw DemError(fmt::format("{} holds an earlier LAMMPS pack: add --resume to read a finished one back, or "
+                                       "--fresh to pack afresh",
                                        dir.string()));
+        if (!same && !o.fresh)
+            throw DemError(fmt::format("{} holds a LAMMPS pack of another recipe: add --fresh to pack afresh, or choose "
+                                       "another output folder",
+                                       dir.string()));
+        if (!o.fresh && fs::exists(dir / "bed.dump") && fs::exists(wallFile)) {
+            fmt::print("reading back the finished LAMMPS pack in {}\n", dir.string());
+            LammpsOutput output(screen);
+            output.poll(true);
+            double wall = 0;
+            std::ifstream(wallFile) >> wall;
+            importBed(r, o, sys, dir, output, wall);
+            return;
+        }
+        if (!o.fresh) fmt::print("the LAMMPS pack in {} did not finish; it is packed again from the start\n", dir.string());
         fs::remove_all(dir);
     }
     fs::create_directories(dir);
+    std::ofstream(recipeCopy) << r.text;
     const auto deck = lammps::writeLammpsDeck(r, sys.dt, dir);
     fmt::print("sinterbed pack: {} -> {}/ with LAMMPS on {} MPI rank(s); {}\n", o.recipePath, o.output.string(),
                r.engine.ranks, dtInfo);
@@ -121,7 +193,6 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
     fmt::print("running {} in {}\n", displayCommand(argv), dir.string());
     std::fflush(stdout);
 
-    const fs::path screen = dir / "lmp.out";
     LammpsOutput output(screen);
     std::atomic<bool> running{true};
     std::thread watcher([&] {
@@ -152,53 +223,8 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
                                               : res.stopSignal ? "was stopped"
                                                                : fmt::format("exited with code {}", res.exitCode),
                                    dir.string(), screen.string(), lastLines(screen, 15)));
-    if (output.ranOutOfBatches())
-        throw DemError(fmt::format("the LAMMPS pour used all {} batches ({:.4g} kg) without reaching its target: "
-                                   "raise pour.mass_rate or lower the target",
-                                   deck.batches, deck.massPrepared));
-
-    const lammps::Dump dump = lammps::readDump(dir / "bed.dump");
-    const auto mat = static_cast<std::uint16_t>(r.particleMaterial);
-    for (const auto& a : dump.atoms) {
-        const std::uint32_t i = sys.addParticle(mat, a.radius, a.x, a.v);
-        sys.p.w[i] = a.omega;
-        // Both engines give a sphere its mass from the material's density: a mismatch means the
-        // dump is not this recipe's.
-        if (std::abs(sys.p.mass[i] / a.mass - 1) > 1e-9)
-            throw DemError(fmt::format("{}: atom {} has mass {:.9g} kg, but a sphere of radius {:.9g} m of \"{}\" has "
-                                       "{:.9g} kg: the dump is not of this recipe",
-                                       (dir / "bed.dump").string(), a.id, a.mass, a.radius, r.materials[mat].name,
-                                       sys.p.mass[i]));
-    }
-    sys.stepCount = dump.timestep;
-    sys.time = dump.timestep * sys.dt;
-    sys.particleSteps = static_cast<std::uint64_t>(output.particleSteps());
-    sys.rebuildNeighbors();
-
-    RunMetadata meta{r.text, o.recipePath, r.seed, wall, r.engine.ranks};
-    meta.settled = !output.reachedMaxTime();
-    const BedReport rep = analyseBed(sys.p, 0.0, 0.0, 0.5 * r.potDiameter, 0.0);
-    const ContactStats cs = sys.contactStats();
-    writeBedHdf5((o.output / "bed.h5").string(), sys, rep, cs, meta);
-    if (r.writeVtp) writeParticleVtp((o.output / "bed.vtp").string(), sys);
-    if (!meta.settled)
-        fmt::print(stderr, "warning: the LAMMPS settle did not get below its thresholds within settle.max_time = {:g} s; "
-                           "bed.h5 marks the bed unsettled\n",
-                   r.settle.maxTime);
-    const double d = rep.meanDiameter;
-    fmt::print("engine                 LAMMPS ({} MPI rank(s)), deck {}\n", r.engine.ranks, deck.input.string());
-    fmt::print("particles              {}\n", sys.p.size());
-    fmt::print("bed height             {:.2f} mm\n", 1e3 * rep.bedHeight);
-    fmt::print("porosity (whole bed)   {:.4f}\n", rep.porosityOverall);
-    fmt::print("porosity (core)        {:.4f}\n", rep.porosityCore);
-    fmt::print("coordination number    {:.3f}\n", cs.coordination);
-    fmt::print("overlap mean / max     {:.4f} / {:.4f} % of the number-mean d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
-               d > 0 ? 100 * cs.maxOverlap / d : 0.0);
-    fmt::print("kinetic energy         {:.4g} J\n", sys.kineticEnergy());
-    fmt::print("simulated time         {:.6g} s in {} steps of {:.5g} s\n", sys.time, sys.stepCount, sys.dt);
-    fmt::print("wall time              {:.2f} s (LAMMPS' time stepping {:.2f} s)\n", wall, output.loopSeconds());
-    fmt::print("settled                {}\n", meta.settled ? "yes (below the settle thresholds)" : "NO (stopped at settle.max_time)");
-    fmt::print("particle-steps/s       {:.4g}\n", output.particleSteps() / std::max(output.loopSeconds(), 1e-9));
+    std::ofstream(wallFile) << fmt::format("{:.17g}\n", wall);
+    importBed(r, o, sys, dir, output, wall);
 }
 
 }  // namespace sinterbed::app

@@ -14,7 +14,10 @@ struct LammpsPackOptions {
     std::string recipePath;
     std::filesystem::path output;
     bool quiet = false;
-    bool fresh = false; ///< discard an earlier LAMMPS pack in OUTDIR/lammps/
+    bool fresh = false;  ///< discard an earlier LAMMPS pack in OUTDIR/lammps/
+    /// An earlier LAMMPS pack of the same recipe in OUTDIR/lammps/: a finished one is read back
+    /// without running again; an unfinished one is packed again from the start.
+    bool resume = false;
 };
 
 void runLammpsPack(const dem::Recipe& recipe, const LammpsPackOptions& o);

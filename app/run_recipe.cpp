@@ -154,17 +154,28 @@ RunRecipe parseRunRecipe(const std::string& tomlText, const std::string& source)
                    "elastic-plastic: unloading stiffness K/e^2), \"linear\", \"hertz\"");
         r.normalLaw = *v;
     }
+    if (auto v = d.text("engine")) {
+        if (*v != "sinterbed" && *v != "lammps")
+            d.fail("engine", Table::quoted(*v), "\"sinterbed\" (default), \"lammps\" (a LAMMPS deck on dem.ranks MPI ranks)");
+        r.engine = *v;
+    }
+    if (auto v = d.number("ranks", 1.0, 4096.0, "(MPI ranks, a whole number)")) {
+        if (*v != std::floor(*v)) d.fail("ranks", fmt::format("{:g}", *v), "a whole number");
+        if (r.engine != "lammps") d.fail("ranks", fmt::format("{:g}", *v), "only with engine = \"lammps\"");
+        r.ranks = static_cast<int>(*v);
+    }
     if (auto v = d.text("adhesion")) {
-        if (*v != "capillary" && *v != "force-fraction")
+        if (*v != "capillary" && *v != "force-fraction" && *v != "none")
             d.fail("adhesion", Table::quoted(*v),
                    "\"capillary\" (water bridges from the material's moisture), \"force-fraction\" (the pot-grate "
-                   "study's F = f m g); without the key, the material's own law");
+                   "study's F = f m g), \"none\"; without the key, the material's own law");
         r.adhesion = *v;
     }
     r.youngModulus = d.number("young_modulus_pa", 1e3, 1e13, "Pa");
     r.forceFraction = d.number("force_fraction", 0.0, 100.0, "(adhesion force / weight of the smaller particle)");
     if (auto v = d.number("adhesion_range_mm", 0.0, 100.0, "mm")) r.adhesionRange = *v * kMm;
     r.wallFriction = d.number("wall_friction", 0.0, 10.0, "(Coulomb coefficient)");
+    r.rollingFriction = d.number("rolling_friction", 0.0, 10.0, "(rolling resistance coefficient; 0 = none)");
     if (auto v = d.number("pour_rate_kg_s", 1e-6, 1e3, "kg/s")) r.pourRate = *v;
     if (auto v = d.number("drop_height_mm", 1.0, 5000.0, "mm")) r.dropHeight = *v * kMm;
     if (auto v = d.number("settle_time_s", 0.0, 100.0, "s")) r.settleTime = *v;
@@ -270,6 +281,7 @@ PreparedGranules prepareGranules(const RunRecipe& r)
     const gran::SieveTable table = blendFile ? gran::loadBlendFile(*blendFile) : gran::loadBlendByName(r.blend);
     gran::MaterialSet m = materialFile ? gran::loadMaterialFile(*materialFile) : gran::loadMaterialByName(r.material);
     if (r.youngModulus) m.young_modulus_pa = *r.youngModulus;
+    if (r.rollingFriction) m.rolling_resistance = *r.rollingFriction;
     if (r.adhesion == "capillary") {
         // The bridges' water is the moisture's free share: a material without moisture has none.
         if (!m.moisture)
@@ -283,6 +295,12 @@ PreparedGranules prepareGranules(const RunRecipe& r)
             throw RunRecipeError(fmt::format("{}: dem.force_fraction / dem.adhesion_range_mm are for a force-fraction "
                                              "adhesion, not with dem.adhesion = \"capillary\"",
                                              r.source));
+    } else if (r.adhesion == "none") {
+        if (r.forceFraction || r.adhesionRange)
+            throw RunRecipeError(fmt::format("{}: dem.force_fraction / dem.adhesion_range_mm are for a force-fraction "
+                                             "adhesion, not with dem.adhesion = \"none\"",
+                                             r.source));
+        m.adhesion = gran::NoAdhesion{};
     } else if (r.adhesion == "force-fraction" && !std::holds_alternative<gran::ConstantForceFraction>(m.adhesion)) {
         if (!r.forceFraction || !r.adhesionRange)
             throw RunRecipeError(fmt::format("{}: dem.adhesion = \"force-fraction\": material '{}' has '{}', so "
@@ -483,7 +501,7 @@ max_speed = 0.5
 max_overlap_ratio = {overlapLimit:g}
 {speedLimit}
 {embedding}
-[neighbor]
+{engine}[neighbor]
 # Verlet skin in smallest diameters: 1.5 mm for the 0.5 mm cut. The list is rebuilt when a
 # particle has moved half of it; 0.25 d_min would rebuild it almost every step of the pour.
 skin = {skin:.4g}
@@ -512,6 +530,9 @@ snapshot_interval = {snapshot}
         // A squeezed fine granule (size ratio 80 in the full distribution) is shot out fast
         // when the coarse ones around it shift: allow it rather than stop the pour.
         fmt::arg("speedLimit", dmax / smallestSizeWithMass(g.distribution) > 25 ? "max_speed = 60.0\n" : ""), fmt::arg("skin", std::clamp(1.5e-3 / smallestSizeWithMass(g.distribution), 0.25, 10.0)), fmt::arg("tmax", std::max(1.0, 4 * r.settleTime)),
+        fmt::arg("engine", r.engine == "lammps" ? fmt::format("[engine]\n# dem.engine: the pack runs as a LAMMPS deck (lammps/in.pack beside the bed)\n"
+                                                        "kind = \"lammps\"\nranks = {}\n\n", r.ranks)
+                                            : std::string()),
         fmt::arg("embedding", r.embedFines ? "[embedding]\n"
                                              "# A fine whose centre a granule 4x its size or more has reached joins it (the\n"
                                              "# moist adhering layer; dem/README.md \"Embedded fines\"): a spring E d cannot\n"

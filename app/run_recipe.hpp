@@ -6,8 +6,8 @@
 // Format (lengths in mm, as a plant engineer writes them; SI inside):
 //   [granulation] blend, material, cut_mm, coarse_graining, within_class, seed
 //   [pot]         diameter_mm, bed_height_mm, freeboard_mm
-//   [dem]         normal_law, adhesion, young_modulus_pa, force_fraction, adhesion_range_mm,
-//                 wall_friction, pour_rate_kg_s, drop_height_mm, settle_time_s, embed_fines,
+//   [dem]         engine, ranks, normal_law, adhesion, young_modulus_pa, force_fraction, adhesion_range_mm,
+//                 wall_friction, rolling_friction, pour_rate_kg_s, drop_height_mm, settle_time_s, embed_fines,
 //                 snapshot_interval_s
 //   [flow]        velocity_m_s | drive = "suction" (suction_mm_h2o), cell_size_mm, drag, ergun_preset, sphericity,
 //                 coupling, dem_time_per_exchange_s, max_exchanges
@@ -58,6 +58,11 @@ struct RunRecipe {
     std::optional<double> forceFraction;  // overrides the material's adhesion force fraction
     std::optional<double> adhesionRange;  // m
     std::optional<double> wallFriction;   // default: the granules' own friction
+    std::optional<double> rollingFriction; // overrides the material's rolling resistance; 0 = no rolling law
+    // Which engine packs the bed: "sinterbed", or "lammps" on `ranks` MPI ranks (for the laws
+    // both have: normal_law = "hertz", adhesion = "none", rolling_friction = 0).
+    std::string engine = "sinterbed";
+    int ranks = 1;
     double pourRate = 1.5;       // kg/s
     double dropHeight = 0.080;   // m: height of the pour zone
     double settleTime = 0.3;     // s of settling after the last batch (at least)

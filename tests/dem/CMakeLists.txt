@@ -24,6 +24,7 @@ add_executable(sinterbed_dem_tests
   test_vtp_writer.cpp
   test_pour_snapshots.cpp
   test_bed_file.cpp
+  test_lammps_engine.cpp
 )
 target_link_libraries(sinterbed_dem_tests PRIVATE sinterbed_dem GTest::gtest_main)
 target_include_directories(sinterbed_dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -25,6 +25,8 @@ struct Placed {
 class BatchPlacer {
 public:
     BatchPlacer(const PourSpec& p, double dmax) : p_(p), cell_(dmax) {}
+    /// A particle already in the zone, which new ones must not overlap.
+    void occupy(const Placed& c) { cells_[key(c.x, c.y, c.z)].push_back(c); }
     bool tryPlace(double r, Rng& rng, Placed& out)
     {
         std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -80,10 +82,13 @@ void writeBatchFile(const std::filesystem::path& path, std::size_t k, const std:
     for (std::size_t i = 0; i < b.size(); ++i) f.print("{} 0 0 {:.17g} 0 0 0\n", i + 1, vz);
 }
 
-// The pour's batches: the same mass rate as this engine's pour, a batch every interval, each
-// particle placed at random in the zone or, when the zone has no room for it, first in the
-// next batch (as this engine delays a coarse particle, never drops it).
-DeckSummary writeBatches(const Recipe& r, double interval, const std::filesystem::path& dir)
+// The pour's batches: this engine's mass rate and batch interval, each particle placed at
+// random in the zone clear of the batch's others and of the earlier batches still falling
+// through the zone, or, when the zone has no room for it, first in the next batch (as this
+// engine delays a coarse particle, never drops it). Within a block of batches as long as the
+// fall through the zone, the zone stays where it is, so the earlier batches are exactly where
+// free fall puts them; the deck moves the zone after the bed only between blocks.
+DeckSummary writeBatches(const Recipe& r, double interval, std::uint64_t blockBatches, const std::filesystem::path& dir)
 {
     const PourSpec& P = r.pour;
     const auto sampler = r.sampler();
@@ -94,15 +99,24 @@ DeckSummary writeBatches(const Recipe& r, double interval, const std::filesystem
         P.targetHeight > 0 ? kMostSolidFraction * density * M_PI * R * R * P.targetHeight : INFINITY;
     const double massLimit = std::min(P.targetMass > 0 ? P.targetMass : INFINITY, heightMass);
     const std::uint64_t countLimit = P.targetCount > 0 ? P.targetCount : ~std::uint64_t(0);
+    const double vz = P.initialVelocity.z();
     std::filesystem::create_directories(dir / "batches");
     Rng rng(r.seed);
     DeckSummary s;
     double owed = 0;
     bool havePending = false;
     double pending = 0;
+    std::vector<std::pair<Placed, std::uint64_t>> falling; // released in this block, and in which batch
+    std::uint64_t emptyRun = 0;
     while (s.massPrepared < massLimit && s.particlesPrepared < countLimit) {
+        if (s.batches % blockBatches == 0) falling.clear();
         owed += P.massRate * interval;
         BatchPlacer placer(P, dmax);
+        for (const auto& [c, k] : falling) {
+            const double t = static_cast<double>(s.batches - k) * interval;
+            const Placed now{c.x, c.y, c.z + vz * t - 0.5 * kGravity * t * t, c.r};
+            if (now.z + now.r > P.zoneBottom - dmax) placer.occupy(now);
+        }
         std::vector<Placed> batch;
         while (s.massPrepared < massLimit && s.particlesPrepared < countLimit) {
             const double d = havePending ? pending : sampler->sampleDiameter(rng);
@@ -122,14 +136,14 @@ DeckSummary writeBatches(const Recipe& r, double interval, const std::filesystem
             s.massPrepared += m;
             ++s.particlesPrepared;
         }
-        if (batch.empty() && s.batches > 0 && owed > 1e3 * P.massRate * interval)
+        emptyRun = batch.empty() ? emptyRun + 1 : 0;
+        if (emptyRun > 1000)
             throw RecipeError(fmt::format("{}: pour: a particle of {:g} mm finds no room in the pour zone (pour.zone_radius "
-                                          "{:g} m, {:g} to {:g} m high) after pour.max_attempts = {} tries",
+                                          "{:g} m, {:g} to {:g} m high) in 1000 batches of pour.max_attempts = {} tries",
                                           r.source, 1e3 * pending, P.zoneRadius, P.zoneBottom, P.zoneTop, P.maxAttempts));
-        if (batch.empty()) continue;
+        for (const auto& c : batch) falling.emplace_back(c, s.batches);
         ++s.batches;
-        writeBatchFile(dir / "batches" / fmt::format("batch_{}.data", s.batches), s.batches, batch, density, r, dmax,
-                       P.initialVelocity.z());
+        writeBatchFile(dir / "batches" / fmt::format("batch_{}.data", s.batches), s.batches, batch, density, r, dmax, vz);
     }
     return s;
 }
@@ -149,12 +163,14 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
     const SettleSpec& S = r.settle;
     const auto sampler = r.sampler();
     const double dmax = sampler->maxDiameter(), dmin = sampler->minDiameter();
-    // LAMMPS reads a batch without checking it against the particles already there, so a batch
-    // comes only once the one before has fallen out of the zone.
-    const std::uint64_t stepsPerBatch = static_cast<std::uint64_t>(
-        std::ceil(std::max(P.batchInterval, zoneFallTime(P, kGravity)) / timeStep - 1e-9));
+    // The batch interval in whole steps, as this engine's pour takes it.
+    const std::uint64_t stepsPerBatch =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(P.batchInterval / timeStep)));
     const double interval = stepsPerBatch * timeStep;
-    DeckSummary s = writeBatches(r, interval, dir);
+    const std::uint64_t blockBatches =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(zoneFallTime(P, kGravity) / interval - 1e-9)));
+    DeckSummary s = writeBatches(r, interval, blockBatches, dir);
+    s.blockBatches = blockBatches;
     s.input = dir / "in.pack";
     s.batchInterval = interval;
     s.stepsPerBatch = stepsPerBatch;
@@ -197,31 +213,51 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
     }
     f.print("fix integrate all nve/sphere\n");
     if (s.checkpointSteps) f.print("restart         {} restart.a restart.b\n", s.checkpointSteps);
-    // The bed top: the highest top of a particle at rest below the zone (slower than 0.5 m/s,
-    // 0.2 m/s within 1 cm of the zone, so that a particle just released is not taken for it).
+    // The bed top, as this engine's pour finds it: particles at rest below the zone (slower
+    // than 0.5 m/s, 0.2 m/s within 1 cm of it, so that one just released is not taken for the
+    // bed), binned by centre into slabs one largest diameter thick; the top is the highest
+    // particle top in the slabs that such particles fill to 5 % of the zone's cross-section, so
+    // that a lone particle at the top of its bounce is no bed.
+    const double slabThreshold = 0.05 * M_PI * P.zoneRadius * P.zoneRadius * dmax;
     f.print("variable        zbelow equal {:.17g}\n", P.zoneBottom - 0.01);
     f.print("variable        dz equal {:.17g}\n",
             P.followGap > 0 ? -std::max(0.0, P.zoneBottom - P.followGap) : 0.0);
     f.print("compute         radius all property/atom radius\n");
-    f.print("variable        rest atom \"(z<v_zbelow)*((vx*vx+vy*vy+vz*vz)<(0.25-0.21*(z>=v_zbelow-0.01)))"
-            "*(z+c_radius)\"\n");
-    f.print("compute         top all reduce max v_rest\n");
+    f.print("variable        atrest atom \"(z<v_zbelow)*((vx*vx+vy*vy+vz*vz)<(0.25-0.21*(z>=v_zbelow-0.01)))\"\n");
+    f.print("variable        restvolume atom \"v_atrest*4.1887902047863905*c_radius^3\"\n");
+    f.print("variable        resttop atom \"v_atrest*(z+c_radius)\"\n");
+    f.print("compute         slabs all chunk/atom bin/1d z 0.0 {0:.17g} units box bound z 0.0 {1:.17g} discard yes\n",
+            dmax, r.potHeight + dmax);
+    f.print("compute         slabvolume all reduce/chunk slabs sum v_restvolume\n");
+    f.print("compute         slabtop all reduce/chunk slabs max v_resttop\n");
+    f.print("variable        filledtop vector \"(c_slabvolume>={:.17g})*c_slabtop\"\n", slabThreshold);
+    f.print("variable        bedtop equal max(v_filledtop)\n");
     f.print("variable        speed atom \"sqrt(vx*vx+vy*vy+vz*vz)\"\ncompute         vmax all reduce max v_speed\n");
     f.print("compute         rke all erotate/sphere\n");
-    f.print("thermo_style    custom step time atoms ke c_rke c_top c_vmax cpu\nthermo          {}\n"
-            "thermo_modify   lost warn norm no flush yes\n",
+    // The chunk sums come first in the thermo line: a variable of them between runs needs them
+    // computed on the run's last step.
+    f.print("thermo_style    custom step time atoms ke c_rke c_slabvolume[1] c_slabtop[1] v_bedtop c_vmax cpu\n"
+            "thermo          {}\nthermo_modify   lost warn norm no flush yes\n",
             stepsPerBatch);
     // The pour: a batch, then the zone follows the bed (never downwards).
     f.print("variable        b loop {}\nlabel           pour\n", s.batches);
     f.print("read_data       batches/batch_${{b}}.data add append shift 0.0 0.0 ${{dz}}\n");
     f.print("run             {} post no\n", stepsPerBatch);
-    if (P.followGap > 0)
-        f.print("variable        dz equal $(max(v_dz,-max(0.0,{:.17g}-(c_top+{}))))\n", P.zoneBottom, gap);
+    if (P.followGap > 0) {
+        // At the end of a block of batches (the zone is then clear of falling particles) the
+        // zone moves to the bed top plus the gap, never downwards. LAMMPS 2022 has neither
+        // max(a, b) nor ternary(): its comparisons give 0 or 1.
+        f.print("variable        blockend equal $(v_b%{}==0)\n", s.blockBatches);
+        f.print("if \"${{blockend}} == 1\" then &\n"
+                "   \"variable follow equal $((v_bedtop+{1}<{0:.17g})*(v_bedtop+{1}-{0:.17g}))\" &\n"
+                "   \"variable dz equal $(v_dz+(v_follow>v_dz)*(v_follow-v_dz))\"\n",
+                P.zoneBottom, gap);
+    }
     f.print("print           \"SINTERBED pour batch ${{b}} of {} atoms $(atoms) mass $(mass(all):%.9g) bed_top "
-            "$(c_top:%.9g) time $(time:%.9g) step $(step)\"\n",
+            "$(v_bedtop:%.9g) time $(time:%.9g) step $(step)\"\n",
             s.batches);
     std::vector<std::string> ends;
-    if (P.targetHeight > 0) ends.push_back(fmt::format("$(c_top) >= {:.17g}", P.targetHeight));
+    if (P.targetHeight > 0) ends.push_back(fmt::format("$(v_bedtop) >= {:.17g}", P.targetHeight));
     if (P.targetMass > 0) ends.push_back(fmt::format("$(mass(all)) >= {:.17g}", P.targetMass * (1 - 1e-9)));
     if (P.targetCount > 0) ends.push_back(fmt::format("$(atoms) >= {}", P.targetCount));
     std::string cond;

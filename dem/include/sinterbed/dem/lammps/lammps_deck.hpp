@@ -15,8 +15,11 @@ struct DeckSummary {
     std::size_t batches = 0;         ///< data files batches/batch_K.data, K = 1..batches
     std::size_t particlesPrepared = 0;
     double massPrepared = 0;         ///< kg over all batches
-    double batchInterval = 0;        ///< s between batches (at least the fall time through the zone)
+    double batchInterval = 0;        ///< s between batches, in whole steps
     std::uint64_t stepsPerBatch = 0;
+    /// Batches per block: the zone follows the bed only between blocks, which last at least the
+    /// fall through the zone, so that a batch is placed clear of the earlier ones still falling.
+    std::uint64_t blockBatches = 1;
     double timeStep = 0;             ///< s
     std::uint64_t checkpointSteps = 0; ///< between restart files, 0 = none
 };
