@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs everything sinterbed needs on a fresh Debian bookworm machine.
 # Idempotent: it prints nothing and does nothing when all is already present.
-#   1. Debian packages (OpenFOAM v1912 runtime, Eigen, HDF5, GoogleTest, ...).
+#   1. Debian packages (OpenFOAM v1912 runtime, LAMMPS, Eigen, HDF5, GoogleTest, ...).
 #   2. OpenFOAM v1912 headers from Debian's own source package, unpacked once
 #      into .cache/openfoam-src (git-ignored), with lnInclude folders made.
 set -euo pipefail
@@ -14,6 +14,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config
   openfoam libopenfoam openmpi-bin libopenmpi-dev
   libeigen3-dev libhdf5-dev hdf5-tools
+  lammps
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev libfmt-dev libcgal-dev nlohmann-json3-dev
   python3-numpy python3-matplotlib python3-h5py python3-pytest
