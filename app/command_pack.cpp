@@ -56,6 +56,7 @@ struct PackOptions {
     bool quiet = false;
     bool resume = false;
     bool fresh = false;
+    bool deckOnly = false;
 };
 
 std::string duration(double s)
@@ -99,11 +100,14 @@ void runPack(const PackOptions& o)
     const sinterbed::app::OutputLock lock(o.output);
     if (o.threads > 0) omp_set_num_threads(o.threads);
     const Recipe recipe = loadRecipe(o.recipe);
+    if (o.deckOnly && recipe.engine.kind != "lammps")
+        throw DemError(fmt::format("--deck-only writes a LAMMPS deck: {} has engine.kind = \"{}\", allowed \"lammps\"",
+                                   o.recipe, recipe.engine.kind));
     if (recipe.engine.kind == "lammps") {
         if (!o.restart.empty())
             throw DemError("--restart is for this engine's checkpoints; a recipe with engine.kind = \"lammps\" packs "
                            "afresh (--fresh) in OUTDIR/lammps/");
-        sinterbed::app::runLammpsPack(recipe, {o.recipe, o.output, o.quiet, o.fresh, o.resume});
+        sinterbed::app::runLammpsPack(recipe, {o.recipe, o.output, o.quiet, o.fresh, o.resume, o.deckOnly});
         return;
     }
     const std::string ckpt = (std::filesystem::path(o.output) / "checkpoint.h5").string();
@@ -269,5 +273,9 @@ void addPackCommand(CLI::App& app)
                   "pack afresh even where OUTPUT holds a checkpoint (it is kept as checkpoint.h5.discarded)")
         ->excludes(restart);
     cmd->add_flag("-q,--quiet", o->quiet, "no progress bar");
+    cmd->add_flag("--deck-only", o->deckOnly,
+                  "engine.kind = \"lammps\": write OUTPUT/lammps/ (the deck and its batches) and stop, to run it by hand "
+                  "or in a cluster job (mpirun -np N lmp -in in.pack there); the same command with --resume then reads "
+                  "the finished bed back");
     cmd->callback([o] { runPack(*o); });
 }

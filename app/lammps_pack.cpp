@@ -43,6 +43,8 @@ public:
         }
     }
     double loopSeconds() const { return loopSeconds_; }
+    /// LAMMPS' own "Total wall time: h:mm:ss" (0 when absent).
+    double totalWallSeconds() const { return totalWall_; }
     double particleSteps() const { return particleSteps_; }
     bool reachedMaxTime() const { return maxTime_; }
     bool ranOutOfBatches() const { return outOfBatches_; }
@@ -58,6 +60,8 @@ private:
             loopSeconds_ += t;
             particleSteps_ += steps * atoms;
         }
+        int h = 0, m = 0, sec = 0;
+        if (std::sscanf(line.c_str(), "Total wall time: %d:%d:%d", &h, &m, &sec) == 3) totalWall_ = 3600.0 * h + 60.0 * m + sec;
         if (line.rfind("SINTERBED settle reached max_time", 0) == 0) maxTime_ = true;
         if (line.rfind("SINTERBED pour ran out of batches", 0) == 0) outOfBatches_ = true;
         if (!quiet && line.rfind("SINTERBED ", 0) == 0) {
@@ -67,7 +71,7 @@ private:
     }
     fs::path file_;
     std::streamoff offset_ = 0;
-    double loopSeconds_ = 0, particleSteps_ = 0;
+    double loopSeconds_ = 0, particleSteps_ = 0, totalWall_ = 0;
     bool maxTime_ = false, outOfBatches_ = false;
 };
 
@@ -168,16 +172,26 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
             throw DemError(fmt::format("{} holds a LAMMPS pack of another recipe: add --fresh to pack afresh, or choose "
                                        "another output folder",
                                        dir.string()));
-        if (!o.fresh && fs::exists(dir / "bed.dump") && fs::exists(wallFile)) {
+        if (!o.fresh && fs::exists(dir / "bed.dump") && !o.deckOnly) {
+            // Finished here (lmp.out, wall_seconds.txt) or by hand (log.lammps, its own wall time).
             fmt::print("reading back the finished LAMMPS pack in {}\n", dir.string());
-            LammpsOutput output(screen);
+            const bool here = fs::exists(wallFile);
+            LammpsOutput output(here ? screen : dir / "log.lammps");
             output.poll(true);
-            double wall = 0;
-            std::ifstream(wallFile) >> wall;
+            double wall = here ? 0 : output.totalWallSeconds();
+            if (here) std::ifstream(wallFile) >> wall;
             importBed(r, o, sys, dir, output, wall);
             return;
         }
-        if (!o.fresh) fmt::print("the LAMMPS pack in {} did not finish; it is packed again from the start\n", dir.string());
+        if (!o.fresh && fs::exists(dir / "in.pack") && !fs::exists(dir / "lmp.out")) {
+            if (!o.deckOnly)
+                throw DemError(fmt::format("{} holds a LAMMPS deck written by --deck-only without a finished bed.dump: run "
+                                           "it there (lmp -in in.pack, or mpirun -np N lmp -in in.pack) and read it back "
+                                           "with --resume, or add --fresh to pack here",
+                                           dir.string()));
+        } else if (!o.fresh) {
+            fmt::print("the LAMMPS pack in {} did not finish; it is packed again from the start\n", dir.string());
+        }
         fs::remove_all(dir);
     }
     fs::create_directories(dir);
@@ -190,6 +204,12 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
                deck.input.string(), deck.batches, deck.particlesPrepared, deck.massPrepared, deck.batchInterval,
                deck.stepsPerBatch);
     const auto argv = lammpsCommand(r.engine.ranks);
+    if (o.deckOnly) {
+        fmt::print("run it in {} with {} (or under the cluster's MPI launcher), then read the bed back with\n"
+                   "  sinterbed pack {} -o {} --resume\n",
+                   dir.string(), displayCommand(argv), o.recipePath, o.output.string());
+        return;
+    }
     fmt::print("running {} in {}\n", displayCommand(argv), dir.string());
     std::fflush(stdout);
 

@@ -18,6 +18,8 @@ struct LammpsPackOptions {
     /// An earlier LAMMPS pack of the same recipe in OUTDIR/lammps/: a finished one is read back
     /// without running again; an unfinished one is packed again from the start.
     bool resume = false;
+    /// Write the deck and stop: it is run by hand or in a cluster job, and read back with resume.
+    bool deckOnly = false;
 };
 
 void runLammpsPack(const dem::Recipe& recipe, const LammpsPackOptions& o);

@@ -99,6 +99,7 @@ def porosity(text):
 own, own_out = pack("own", "")
 check(own.returncode == 0, "this engine packs the bead pour", own.stderr.strip()[-300:])
 beds = {}
+p_by = {}
 for name, table in [("lammps1", '[engine]\nkind = "lammps"\n'), ("lammps2", '[engine]\nkind = "lammps"\nranks = 2\n')]:
     res, out = pack(name, table)
     check(res.returncode == 0, f"{name}: LAMMPS packs the bead pour", (res.stdout + res.stderr).strip()[-600:])
@@ -106,6 +107,7 @@ for name, table in [("lammps1", '[engine]\nkind = "lammps"\n'), ("lammps2", '[en
         continue
     beds[name] = out
     p_own, p = porosity(own.stdout), porosity(res.stdout)
+    p_by[name] = p
     check(abs(p - p_own) <= 0.015, f"{name}: porosity {p:.4f} within 0.015 of this engine's {p_own:.4f}")
     with h5py.File(os.path.join(out, "bed.h5"), "r") as h:
         r = h["particles/radius"][:]
@@ -116,6 +118,8 @@ for name, table in [("lammps1", '[engine]\nkind = "lammps"\n'), ("lammps2", '[en
               f"{name}: every bead inside the pot, none deeper in a wall than 0.3 radii")
     check(os.path.exists(os.path.join(out, "lammps", "in.pack")), f"{name}: the deck is kept beside the bed")
 
+if "lammps2" in beds:
+    shutil.copytree(beds["lammps2"], os.path.join(a.workdir, "lammps2_first"))
 if "lammps1" in beds:
     # The deck reruns by hand, unchanged, to the same bed.
     src = os.path.join(beds["lammps1"], "lammps")
@@ -132,6 +136,23 @@ if "lammps1" in beds:
     res, _ = pack("lammps1", '[engine]\nkind = "lammps"\n')
     check(res.returncode != 0 and "--resume" in res.stderr and "--fresh" in res.stderr,
           "a second pack into the same folder asks for --resume or --fresh", res.stderr.strip()[-200:])
+
+if "lammps2" in beds:
+    # --deck-only, then the deck run by hand on 2 ranks, then --resume: the bed of `pack` on 2 ranks.
+    res, out = pack("lammps2", '[engine]\nkind = "lammps"\nranks = 2\n', ("--fresh", "--deck-only"))
+    shutil.rmtree(os.path.join(a.workdir, "deck2"), ignore_errors=True)
+    shutil.move(out, os.path.join(a.workdir, "deck2"))
+    lam = os.path.join(a.workdir, "deck2", "lammps")
+    mpi = ["mpirun", "-np", "2"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+    run = subprocess.run(mpi + ["lmp", "-in", "in.pack", "-log", "log.lammps", "-screen", "none"], cwd=lam)
+    same = run.returncode == 0 and filecmp.cmp(os.path.join(lam, "bed.dump"),
+                                               os.path.join(a.workdir, "lammps2_first", "lammps", "bed.dump"),
+                                               shallow=False)
+    check(same, "--deck-only, then mpirun -np 2 lmp -in in.pack by hand: the same bed.dump as pack on 2 ranks")
+    res = subprocess.run([a.sinterbed, "pack", os.path.join(a.workdir, "lammps2.toml"), "-o",
+                          os.path.join(a.workdir, "deck2"), "--resume", "-q"], capture_output=True, text=True)
+    check(res.returncode == 0 and abs(porosity(res.stdout) - p_by["lammps2"]) < 1e-12,
+          "--resume reads the hand-run deck back to the same porosity", (res.stdout + res.stderr)[-400:])
 
 # A run recipe with laws LAMMPS lacks is refused before any packing.
 run_recipe = os.path.join(a.workdir, "run_lammps.toml")
