@@ -9,7 +9,7 @@ from published import PUB
 from runner import inputs_key, mean_sd
 
 
-def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None, law=None, fast_mass=None):
+def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None, law=None, fast_mass=None, flow=()):
     lines_ = ["[granulation]", 'blend = "base_case"', 'material = "base_case_sinter"', f"cut_mm = {cut}", f"seed = {seed}",
               "[pot]", f"diameter_mm = {D * 1e3:g}", f"bed_height_mm = {H * 1e3:g}", "[dem]"]
     if fast_mass is not None:
@@ -20,7 +20,7 @@ def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None, 
         lines_.append(f"young_modulus_pa = {E:g}")
     if ff is not None:
         lines_.append(f"force_fraction = {ff:g}")
-    lines_ += ["[flow]", 'drive = "velocity"', f"velocity_m_s = {PUB['base_case']['velocity_m_s']}"]
+    lines_ += ["[flow]", 'drive = "velocity"', f"velocity_m_s = {PUB['base_case']['velocity_m_s']}", *flow]
     path = os.path.join(R.a.out, "recipes", name + ".toml")
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as f:

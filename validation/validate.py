@@ -27,7 +27,8 @@ studies too slow for CI: the elastic law's E points, full versus truncated size 
 --only runs a part of a suite (to spread the full suite over several calls; runs already
 in DIR are reused, and with --full so are the results recorded in validation/recorded/full
 by record_full_runs.py, unless --no-recorded): bed names 3mm, 6mm, 75/25, 50/50, 25/75, flask, pour and wet for glass-beads;
-young (both laws; young-elastic or young-hysteretic for one), force-fraction, psd, recovery, mechanisms for
+young (both laws; young-elastic or young-hysteretic for one), force-fraction, psd, recovery, green (the
+green bed calibrated in the 535 mm pot, --full only), mechanisms for
 calibration. Checks across beds need all five beds.
 --pour gentle pours the pot's bead beds at a quarter of the peer protocol's intensity (the one
 at which the flask beds reach their measured densities) instead of at the peer's.
@@ -47,9 +48,10 @@ import report  # noqa: E402
 from cli_errors import EXPECTED, describe, run_main  # noqa: E402
 from base_case_studies import calibration  # noqa: E402
 from calibration_recovery import recovery  # noqa: E402
+from green_bed import green_bed  # noqa: E402
 from mechanism_study import mechanism_study  # noqa: E402
 from glass_beads import POURS, glass_beads  # noqa: E402
-from report import say, wanted  # noqa: E402
+from report import named, say, wanted  # noqa: E402
 from runner import Runner  # noqa: E402
 from suite_parts import load_parts  # noqa: E402
 
@@ -95,6 +97,11 @@ def main():
             results["calibration"] = calibration(R, a)
             if a.full and wanted("recovery"):
                 results["recovery"] = recovery(R, a)
+            if a.full and wanted("green"):
+                results["green"] = green_bed(R, a)
+            elif named("green"):
+                say("\nThe green bed's calibration (--only green) runs in the pot's 535 mm height, in the full "
+                    "suite only: add --full (about 2.5 h per seed on 2 cores, or seconds from the records).")
             if wanted("mechanisms"):
                 D, H = (0.070, 0.200) if a.full else (0.050, 0.080)
                 results["mechanisms"] = mechanism_study(R, a.full, D, H)
