@@ -85,9 +85,11 @@ set_tests_properties(app.predict PROPERTIES LABELS "app" TIMEOUT 900
   ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/predict_checks;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 
 # A run recipe's adhesion: a material's moisture as capillary bridges (granule-granule and
-# granule-wall), the force fraction kept available, mismatches refused (app/run_recipe.cpp,
-# compiled in here; the pack recipe it writes is read back by the DEM's parser; milliseconds).
-add_executable(sinterbed_run_recipe_tests test_run_recipe_moisture.cpp ${PROJECT_SOURCE_DIR}/app/run_recipe.cpp)
+# granule-wall), the force fraction kept available, mismatches refused (app/run_recipe.cpp and the
+# two files it hands on to, compiled in here; the pack recipe it writes is read back by the DEM's
+# parser; milliseconds).
+add_executable(sinterbed_run_recipe_tests test_run_recipe_moisture.cpp ${PROJECT_SOURCE_DIR}/app/run_recipe.cpp
+  ${PROJECT_SOURCE_DIR}/app/prepare_granules.cpp ${PROJECT_SOURCE_DIR}/app/pack_recipe_writer.cpp)
 target_include_directories(sinterbed_run_recipe_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(sinterbed_run_recipe_tests
   PRIVATE sinterbed_granulation sinterbed_dem fmt::fmt PkgConfig::TOMLPP GTest::gtest_main)
