@@ -32,6 +32,7 @@ add_library(sinterbed_dem
   src/bed_analysis.cpp
   src/moving_particles.cpp
   src/io/hdf5_file.cpp
+  src/io/hdf5_data.cpp
   src/io/bed_file.cpp
   src/io/checkpoint_file.cpp
   src/io/bed_xdmf.cpp
