@@ -48,6 +48,10 @@ public:
     double particleSteps() const { return particleSteps_; }
     bool reachedMaxTime() const { return maxTime_; }
     bool ranOutOfBatches() const { return outOfBatches_; }
+    /// Atoms LAMMPS reports lost ("Lost atoms: original N current M"), the largest shortfall seen.
+    long lostAtoms() const { return lost_; }
+    /// The deck's line when the bed reached the pour zone (empty if it did not).
+    const std::string& zoneFull() const { return zoneFull_; }
 
 private:
     void take(const std::string& line, bool quiet)
@@ -62,7 +66,12 @@ private:
         }
         int h = 0, m = 0, sec = 0;
         if (std::sscanf(line.c_str(), "Total wall time: %d:%d:%d", &h, &m, &sec) == 3) totalWall_ = 3600.0 * h + 60.0 * m + sec;
+        long was = 0, now = 0;
+        if (const auto at = line.find("Lost atoms: original"); at != std::string::npos &&
+            std::sscanf(line.c_str() + at, "Lost atoms: original %ld current %ld", &was, &now) == 2)
+            lost_ = std::max(lost_, was - now);
         if (line.rfind("SINTERBED settle reached max_time", 0) == 0) maxTime_ = true;
+        if (line.rfind("SINTERBED the bed reached the pour zone", 0) == 0) zoneFull_ = line.substr(10);
         if (line.rfind("SINTERBED pour ran out of batches", 0) == 0) outOfBatches_ = true;
         if (!quiet && line.rfind("SINTERBED ", 0) == 0) {
             std::fprintf(stderr, "\r[lammps] %-110s", line.substr(10).c_str());
@@ -73,6 +82,8 @@ private:
     std::streamoff offset_ = 0;
     double loopSeconds_ = 0, particleSteps_ = 0, totalWall_ = 0;
     bool maxTime_ = false, outOfBatches_ = false;
+    long lost_ = 0;
+    std::string zoneFull_;
 };
 
 std::string lastLines(const fs::path& file, std::size_t n)
@@ -85,7 +96,7 @@ std::string lastLines(const fs::path& file, std::size_t n)
     return out;
 }
 
-std::vector<std::string> lammpsCommand(int ranks)
+std::vector<std::string> lammpsCommand(int ranks, const std::string& deck, const std::string& log)
 {
     std::vector<std::string> argv;
     if (ranks > 1) {
@@ -94,18 +105,89 @@ std::vector<std::string> lammpsCommand(int ranks)
         if (geteuid() == 0) argv.push_back("--allow-run-as-root");
         if (static_cast<unsigned>(ranks) > std::thread::hardware_concurrency()) argv.push_back("--oversubscribe");
     }
-    argv.insert(argv.end(), {"lmp", "-in", "in.pack", "-log", "log.lammps"});
+    argv.insert(argv.end(), {"lmp", "-in", deck, "-log", log});
     return argv;
+}
+
+// The screen outputs of a pack's parts in order: lmp.out, then lmp.1.out, lmp.2.out, ... of the
+// parts resumed from checkpoints.
+std::vector<fs::path> outputParts(const fs::path& dir)
+{
+    std::vector<fs::path> parts;
+    if (fs::exists(dir / "lmp.out")) parts.push_back(dir / "lmp.out");
+    for (int k = 1; fs::exists(dir / fmt::format("lmp.{}.out", k)); ++k) parts.push_back(dir / fmt::format("lmp.{}.out", k));
+    return parts;
+}
+
+// Runs one part of the pack (ARGV in DIR, its screen to SCREEN, progress from it); returns the
+// wall seconds, or throws naming the end of its output.
+double runPart(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& screen, bool quiet,
+               LammpsOutput& output)
+{
+    fmt::print("running {} in {}\n", displayCommand(argv), dir.string());
+    std::fflush(stdout);
+    std::atomic<bool> running{true};
+    std::thread watcher([&] {
+        while (running.load()) {
+            output.poll(quiet);
+            std::this_thread::sleep_for(std::chrono::milliseconds(500));
+        }
+    });
+    const auto t0 = std::chrono::steady_clock::now();
+    ChildResult res;
+    try {
+        res = runChild(argv, ChildOptions{dir, screen});
+    } catch (const std::runtime_error& e) {
+        running = false;
+        watcher.join();
+        throw std::runtime_error(fmt::format("{}; LAMMPS comes from Debian's lammps package (scripts/bootstrap.sh "
+                                             "installs it) and MPI runs from openmpi-bin",
+                                             e.what()));
+    }
+    running = false;
+    watcher.join();
+    output.poll(true);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!quiet) std::fprintf(stderr, "\n");
+    if (!output.zoneFull().empty())
+        throw DemError(fmt::format("LAMMPS stopped: {} (pour.zone_bottom is below the bed the pour builds; this engine's "
+                                   "pour would wait for room there forever): raise the pour zone, lower the target, or "
+                                   "give pour.follow_gap",
+                                   output.zoneFull()));
+    if (res.stopSignal)
+        throw DemError(fmt::format("LAMMPS was stopped (signal {}) in {}; its last checkpoint is there: the same "
+                                   "command with --resume continues from it",
+                                   res.stopSignal, dir.string()));
+    if (!res.ok())
+        throw DemError(fmt::format("LAMMPS ({}) {} in {}; the end of {}:\n{}", displayCommand(argv),
+                                   res.signal ? fmt::format("was ended by signal {}", res.signal)
+                                              : fmt::format("exited with code {}", res.exitCode),
+                                   dir.string(), screen.string(), lastLines(screen, 15)));
+    return wall;
 }
 
 // The bed LAMMPS left in DIR/bed.dump as this engine's bed.h5, bed.vtp and summary.
 void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir,
                const LammpsOutput& output, double wall)
 {
-    if (output.ranOutOfBatches())
-        throw DemError(fmt::format("the LAMMPS pour in {} used all its batches without reaching its target: raise "
-                                   "pour.mass_rate or lower the target",
-                                   dir.string()));
+    // output: the part that wrote bed.dump; every part's time stepping and particle-steps.
+    double loopSeconds = 0, particleSteps = 0;
+    for (const auto& part : outputParts(dir)) {
+        LammpsOutput earlier(part);
+        earlier.poll(true);
+        loopSeconds += earlier.loopSeconds();
+        particleSteps += earlier.particleSteps();
+    }
+    if (loopSeconds == 0) loopSeconds = output.loopSeconds(), particleSteps = output.particleSteps();
+    // The batches hold a count or mass target exactly, so using them all is that target reached
+    // (less any atoms LAMMPS lost); a height target not reached by then is a failure.
+    if (output.ranOutOfBatches() && r.pour.targetCount == 0 && r.pour.targetMass == 0)
+        throw DemError(fmt::format("the LAMMPS pour in {} used all its batches without reaching pour.target_height = "
+                                   "{:g} m: the bed holds more than {:g} of solid per volume",
+                                   dir.string(), r.pour.targetHeight, 0.75));
+    if (output.lostAtoms() > 0)
+        fmt::print(stderr, "warning: LAMMPS lost {} atom(s) out of the box during the pack (through a wall)\n",
+                   output.lostAtoms());
     const lammps::Dump dump = lammps::readDump(dir / "bed.dump");
     const auto mat = static_cast<std::uint16_t>(r.particleMaterial);
     for (const auto& a : dump.atoms) {
@@ -121,7 +203,7 @@ void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, cons
     }
     sys.stepCount = dump.timestep;
     sys.time = dump.timestep * sys.dt;
-    sys.particleSteps = static_cast<std::uint64_t>(output.particleSteps());
+    sys.particleSteps = static_cast<std::uint64_t>(particleSteps);
     sys.rebuildNeighbors();
 
     RunMetadata meta{r.text, o.recipePath, r.seed, wall, r.engine.ranks};
@@ -145,9 +227,9 @@ void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, cons
                d > 0 ? 100 * cs.maxOverlap / d : 0.0);
     fmt::print("kinetic energy         {:.4g} J\n", sys.kineticEnergy());
     fmt::print("simulated time         {:.6g} s in {} steps of {:.5g} s\n", sys.time, sys.stepCount, sys.dt);
-    fmt::print("wall time              {:.2f} s (LAMMPS' time stepping {:.2f} s)\n", wall, output.loopSeconds());
+    fmt::print("wall time              {:.2f} s (LAMMPS' time stepping {:.2f} s)\n", wall, loopSeconds);
     fmt::print("settled                {}\n", meta.settled ? "yes (below the settle thresholds)" : "NO (stopped at settle.max_time)");
-    fmt::print("particle-steps/s       {:.4g}\n", output.particleSteps() / std::max(output.loopSeconds(), 1e-9));
+    fmt::print("particle-steps/s       {:.4g}\n", particleSteps / std::max(loopSeconds, 1e-9));
 }
 
 } // namespace
@@ -158,15 +240,15 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
     DemSystem sys;
     const std::string dtInfo = buildSystem(r, sys);
     const fs::path dir = fs::absolute(o.output / "lammps");
-    const fs::path recipeCopy = dir / "recipe.toml", screen = dir / "lmp.out", wallFile = dir / "wall_seconds.txt";
+    const fs::path recipeCopy = dir / "recipe.toml", wallFile = dir / "wall_seconds.txt";
     if (fs::exists(dir)) {
         std::ifstream in(recipeCopy);
         std::stringstream earlier;
         earlier << in.rdbuf();
         const bool same = in && sameRecipeInputs(earlier.str(), r.text);
         if (!o.resume && !o.fresh)
-            throw DemError(fmt::format("{} holds an earlier LAMMPS pack: add --resume to read a finished one back, or "
-                                       "--fresh to pack afresh",
+            throw DemError(fmt::format("{} holds an earlier LAMMPS pack: add --resume to continue it or read a finished "
+                                       "one back, or --fresh to pack afresh",
                                        dir.string()));
         if (!same && !o.fresh)
             throw DemError(fmt::format("{} holds a LAMMPS pack of another recipe: add --fresh to pack afresh, or choose "
@@ -176,10 +258,34 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
             // Finished here (lmp.out, wall_seconds.txt) or by hand (log.lammps, its own wall time).
             fmt::print("reading back the finished LAMMPS pack in {}\n", dir.string());
             const bool here = fs::exists(wallFile);
-            LammpsOutput output(here ? screen : dir / "log.lammps");
+            const auto parts = outputParts(dir);
+            LammpsOutput output(here && !parts.empty() ? parts.back() : dir / "log.lammps");
             output.poll(true);
             double wall = here ? 0 : output.totalWallSeconds();
             if (here) std::ifstream(wallFile) >> wall;
+            importBed(r, o, sys, dir, output, wall);
+            return;
+        }
+        const auto checkpoint = lammps::readCheckpoint(dir);
+        if (!o.fresh && !o.deckOnly && checkpoint) {
+            // Continue from the last checkpoint; the parts before it count their time stepping.
+            const auto parts = outputParts(dir);
+            double before = 0;
+            for (const auto& part : parts) {
+                LammpsOutput earlier(part);
+                earlier.poll(true);
+                before += earlier.loopSeconds();
+            }
+            const auto deck = lammps::writeLammpsResumeDeck(r, sys.dt, dir, *checkpoint);
+            fmt::print("resuming the LAMMPS pack in {} from {} at {} {}\n", dir.string(), checkpoint->restartFile,
+                       checkpoint->settling ? "settle chunk" : "pour batch",
+                       checkpoint->settling ? checkpoint->nextChunk : checkpoint->nextBatch);
+            const fs::path screen = dir / fmt::format("lmp.{}.out", parts.size());
+            LammpsOutput output(screen);
+            const double wall = before + runPart(lammpsCommand(r.engine.ranks, "in.resume",
+                                                               fmt::format("log.{}.lammps", parts.size())),
+                                                 dir, screen, o.quiet, output);
+            std::ofstream(wallFile) << fmt::format("{:.17g}\n", wall);
             importBed(r, o, sys, dir, output, wall);
             return;
         }
@@ -190,7 +296,8 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
                                            "with --resume, or add --fresh to pack here",
                                            dir.string()));
         } else if (!o.fresh) {
-            fmt::print("the LAMMPS pack in {} did not finish; it is packed again from the start\n", dir.string());
+            fmt::print("the LAMMPS pack in {} stopped before its first checkpoint; it is packed again from the start\n",
+                       dir.string());
         }
         fs::remove_all(dir);
     }
@@ -203,46 +310,16 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
                "({} steps)\n",
                deck.input.string(), deck.batches, deck.particlesPrepared, deck.massPrepared, deck.batchInterval,
                deck.stepsPerBatch);
-    const auto argv = lammpsCommand(r.engine.ranks);
+    const auto argv = lammpsCommand(r.engine.ranks, "in.pack", "log.lammps");
     if (o.deckOnly) {
         fmt::print("run it in {} with {} (or under the cluster's MPI launcher), then read the bed back with\n"
                    "  sinterbed pack {} -o {} --resume\n",
                    dir.string(), displayCommand(argv), o.recipePath, o.output.string());
         return;
     }
-    fmt::print("running {} in {}\n", displayCommand(argv), dir.string());
-    std::fflush(stdout);
-
+    const fs::path screen = dir / "lmp.out";
     LammpsOutput output(screen);
-    std::atomic<bool> running{true};
-    std::thread watcher([&] {
-        while (running.load()) {
-            output.poll(o.quiet);
-            std::this_thread::sleep_for(std::chrono::milliseconds(500));
-        }
-    });
-    const auto t0 = std::chrono::steady_clock::now();
-    ChildResult res;
-    try {
-        res = runChild(argv, ChildOptions{dir, screen});
-    } catch (const std::runtime_error& e) {
-        running = false;
-        watcher.join();
-        throw std::runtime_error(fmt::format("{}; LAMMPS comes from Debian's lammps package (scripts/bootstrap.sh "
-                                             "installs it) and MPI runs from openmpi-bin",
-                                             e.what()));
-    }
-    running = false;
-    watcher.join();
-    output.poll(true);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!o.quiet) std::fprintf(stderr, "\n");
-    if (!res.ok())
-        throw DemError(fmt::format("LAMMPS ({}) {} in {}; the end of {}:\n{}", displayCommand(argv),
-                                   res.signal ? fmt::format("was ended by signal {}", res.signal)
-                                              : res.stopSignal ? "was stopped"
-                                                               : fmt::format("exited with code {}", res.exitCode),
-                                   dir.string(), screen.string(), lastLines(screen, 15)));
+    const double wall = runPart(argv, dir, screen, o.quiet, output);
     std::ofstream(wallFile) << fmt::format("{:.17g}\n", wall);
     importBed(r, o, sys, dir, output, wall);
 }

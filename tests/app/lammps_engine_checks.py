@@ -4,7 +4,7 @@ and Mindlin, no rolling or adhesion: laws both engines have) packed by this engi
 LAMMPS on 1 and 2 MPI ranks gives the same bed: every bead, and the porosity within 0.015 (a
 600-bead pour's seed scatter is about 0.005). The deck that `pack` writes reruns by hand with
 `lmp -in in.pack` to the same bed, bit for bit on one rank; `--resume` reads a finished LAMMPS
-pack back without rerunning it. A run recipe whose laws LAMMPS lacks is refused before any
+pack back without rerunning it, and continues one stopped by SIGTERM from its last checkpoint. A run recipe whose laws LAMMPS lacks is refused before any
 packing, naming the law and what the engine allows.
 
     lammps_engine_checks.py --sinterbed PATH --workdir DIR
@@ -14,8 +14,10 @@ import filecmp
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
+import time
 
 import h5py
 import numpy as np
@@ -153,6 +155,37 @@ if "lammps2" in beds:
                           os.path.join(a.workdir, "deck2"), "--resume", "-q"], capture_output=True, text=True)
     check(res.returncode == 0 and abs(porosity(res.stdout) - p_by["lammps2"]) < 1e-12,
           "--resume reads the hand-run deck back to the same porosity", (res.stdout + res.stderr)[-400:])
+
+# A LAMMPS pack stopped by SIGTERM resumes from its last checkpoint (a restart file every
+# 0.05 s) and ends with every bead, at the porosity of the pack that was not stopped.
+ck = (RECIPE.replace("target_count = 600", "target_count = 1200").replace("height = 0.08", "height = 0.12")
+      .replace("zone_bottom = 0.05", "zone_bottom = 0.09").replace("[output]\n", "[output]\ncheckpoint_interval = 0.05\n")
+      + '[engine]\nkind = "lammps"\n')
+ck_path = os.path.join(a.workdir, "checkpointed.toml")
+with open(ck_path, "w") as f:
+    f.write(ck)
+whole = subprocess.run([a.sinterbed, "pack", ck_path, "-o", os.path.join(a.workdir, "ck_whole"), "-q"],
+                       capture_output=True, text=True)
+check(whole.returncode == 0, "the checkpointed LAMMPS pack runs whole", (whole.stdout + whole.stderr)[-400:])
+stopped_dir = os.path.join(a.workdir, "ck_stopped")
+proc = subprocess.Popen([a.sinterbed, "pack", ck_path, "-o", stopped_dir, "-q"], stdout=subprocess.PIPE,
+                        stderr=subprocess.PIPE, text=True)
+marker = os.path.join(stopped_dir, "lammps", "checkpoint.txt")
+deadline = time.time() + 120
+while time.time() < deadline and not os.path.exists(marker) and proc.poll() is None:
+    time.sleep(0.2)
+time.sleep(0.5)
+proc.send_signal(signal.SIGTERM)
+out, err = proc.communicate(timeout=60)
+check(proc.returncode != 0 and "--resume continues from it" in err, "SIGTERM stops the LAMMPS pack, naming --resume",
+      err[-300:])
+res = subprocess.run([a.sinterbed, "pack", ck_path, "-o", stopped_dir, "--resume", "-q"], capture_output=True, text=True)
+m = re.search(r"particles\s+(\d+)", res.stdout)
+check(res.returncode == 0 and "resuming the LAMMPS pack" in res.stdout and m and int(m.group(1)) == 1200,
+      "--resume continues from the checkpoint to all 1200 beads", (res.stdout + res.stderr)[-600:])
+if whole.returncode == 0 and res.returncode == 0:
+    check(abs(porosity(res.stdout) - porosity(whole.stdout)) <= 0.015,
+          f"the resumed bed's porosity {porosity(res.stdout):.4f} within 0.015 of the whole pack's {porosity(whole.stdout):.4f}")
 
 # A run recipe with laws LAMMPS lacks is refused before any packing.
 run_recipe = os.path.join(a.workdir, "run_lammps.toml")

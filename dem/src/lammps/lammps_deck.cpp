@@ -6,6 +6,7 @@
 #include <fmt/os.h>
 
 #include <cmath>
+#include <fstream>
 #include <unordered_map>
 #include <vector>
 
@@ -156,30 +157,42 @@ double zoneFallTime(const PourSpec& p, double gravity)
     return (std::sqrt(v0 * v0 + 2 * gravity * h) - v0) / gravity;
 }
 
-DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesystem::path& dir)
+namespace {
+
+// The pour's and the settle's cadence in steps, which a resumed deck takes the same as the first.
+struct Cadence {
+    std::uint64_t stepsPerBatch = 0, blockBatches = 0, settleChunk = 0;
+    std::uint64_t batchesPerCheckpoint = 0, chunksPerCheckpoint = 0; ///< 0: no checkpoints
+    double interval = 0;
+};
+
+Cadence cadenceOf(const Recipe& r, double timeStep)
 {
-    requireLammpsSupport(r);
+    const PourSpec& P = r.pour;
+    Cadence c;
+    // The batch interval in whole steps, as this engine's pour takes it.
+    c.stepsPerBatch = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(P.batchInterval / timeStep)));
+    c.interval = c.stepsPerBatch * timeStep;
+    c.blockBatches =
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(zoneFallTime(P, kGravity) / c.interval - 1e-9)));
+    c.settleChunk = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(r.settle.checkInterval / timeStep)));
+    if (r.checkpointInterval > 0) {
+        c.batchesPerCheckpoint = std::max<std::uint64_t>(1, std::llround(r.checkpointInterval / c.interval));
+        c.chunksPerCheckpoint = std::max<std::uint64_t>(1, std::llround(r.checkpointInterval / (c.settleChunk * timeStep)));
+    }
+    return c;
+}
+
+// The deck itself: from scratch (start.resume false) or from a checkpoint's restart file.
+void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, const std::filesystem::path& path,
+                   const DeckStart& start)
+{
     const PourSpec& P = r.pour;
     const SettleSpec& S = r.settle;
     const auto sampler = r.sampler();
     const double dmax = sampler->maxDiameter(), dmin = sampler->minDiameter();
-    // The batch interval in whole steps, as this engine's pour takes it.
-    const std::uint64_t stepsPerBatch =
-        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(P.batchInterval / timeStep)));
-    const double interval = stepsPerBatch * timeStep;
-    const std::uint64_t blockBatches =
-        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(zoneFallTime(P, kGravity) / interval - 1e-9)));
-    DeckSummary s = writeBatches(r, interval, blockBatches, dir);
-    s.blockBatches = blockBatches;
-    s.input = dir / "in.pack";
-    s.batchInterval = interval;
-    s.stepsPerBatch = stepsPerBatch;
-    s.timeStep = timeStep;
-    s.checkpointSteps = r.checkpointInterval > 0
-                            ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(r.checkpointInterval / timeStep)))
-                            : 0;
-    const std::uint64_t settleChunk =
-        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(S.checkInterval / timeStep)));
+    const double timeStep = s.timeStep;
+    const std::uint64_t stepsPerBatch = cad.stepsPerBatch, settleChunk = cad.settleChunk;
     const double R = 0.5 * r.potDiameter;
     const double bx = R + dmax, bz = r.potHeight + dmax;
     const auto pp = coefficientsOf(interactionWith(r, r.particleMaterial, PairKind::ParticleParticle));
@@ -187,19 +200,29 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
     const auto wall = coefficientsOf(interactionWith(r, r.wallMaterial, PairKind::ParticleWall));
     const std::string gap = fmt::format("{:.17g}", P.followGap);
 
-    auto f = fmt::output_file(s.input.string());
+    auto f = fmt::output_file(path.string());
     f.print("# LAMMPS deck of the pack recipe {} (written by sinterbed pack; rerun by hand with\n"
             "#   lmp -in in.pack   or   mpirun -np N lmp -in in.pack\n"
             "# in this folder). SI units. Contact laws: Hertz with Mindlin's tangential spring, explicit\n"
             "# coefficients per pair (k_n = 4/3 E*, k_t = 8 G*, x_gamma = sqrt(4 G*/E*)) and Tsuji's damping\n"
             "# with the coefficient whose alpha equals the recipe's restitution-derived one, sqrt(5)|beta|.\n",
             r.source);
-    f.print("units           si\natom_style      sphere\natom_modify     map array\nboundary        f f f\n"
-            "newton          off\ncomm_modify     vel yes\n");
-    f.print("region          box block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box\n", -bx, bx, -bx, bx,
-            -dmax, bz);
-    f.print("create_box      1 box\n");
+    if (start.resume) {
+        // The box and the atoms come from the restart file; the fixes take their wall histories
+        // back from it under the same IDs.
+        f.print("# resumed from {} ({})\nread_restart    {}\ncomm_modify     vel yes\n", start.restartFile,
+                start.settling ? fmt::format("settle chunk {}", start.nextChunk - 1)
+                               : fmt::format("pour batch {}", start.nextBatch - 1),
+                start.restartFile);
+    } else {
+        f.print("units           si\natom_style      sphere\natom_modify     map array\nboundary        f f f\n"
+                "newton          off\ncomm_modify     vel yes\n");
+        f.print("region          box block {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} {:.17g} units box\n", -bx, bx, -bx, bx,
+                -dmax, bz);
+        f.print("create_box      1 box\n");
+    }
     f.print("neighbor        {:.17g} bin\nneigh_modify    delay 0 every 1 check yes\n", r.skinFraction * dmin);
+    // LAMMPS 2022's restart file does not bring the granular pair style back: it is given again.
     f.print("pair_style      granular\n# granule-granule: e = {:g}, mu = {:g}\npair_coeff      * * {}\n", pp.restitution,
             pp.friction, pp.lammpsArgs());
     f.print("timestep        {:.17g}\nfix gravity all gravity {:.17g} vector 0.0 0.0 -1.0\n", timeStep, kGravity);
@@ -212,7 +235,6 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
         f.print("fix lid all wall/gran granular {} zplane NULL {:.17g}\n", top.lammpsArgs(), r.potHeight);
     }
     f.print("fix integrate all nve/sphere\n");
-    if (s.checkpointSteps) f.print("restart         {} restart.a restart.b\n", s.checkpointSteps);
     // The bed top, as this engine's pour finds it: particles at rest below the zone (slower
     // than 0.5 m/s, 0.2 m/s within 1 cm of it, so that one just released is not taken for the
     // bed), binned by centre into slabs one largest diameter thick; the top is the highest
@@ -221,7 +243,7 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
     const double slabThreshold = 0.05 * M_PI * P.zoneRadius * P.zoneRadius * dmax;
     f.print("variable        zbelow equal {:.17g}\n", P.zoneBottom - 0.01);
     f.print("variable        dz equal {:.17g}\n",
-            P.followGap > 0 ? -std::max(0.0, P.zoneBottom - P.followGap) : 0.0);
+            start.resume ? start.dz : P.followGap > 0 ? -std::max(0.0, P.zoneBottom - P.followGap) : 0.0);
     f.print("compute         radius all property/atom radius\n");
     f.print("variable        atrest atom \"(z<v_zbelow)*((vx*vx+vy*vy+vz*vz)<(0.25-0.21*(z>=v_zbelow-0.01)))\"\n");
     f.print("variable        restvolume atom \"v_atrest*4.1887902047863905*c_radius^3\"\n");
@@ -232,15 +254,25 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
     f.print("compute         slabtop all reduce/chunk slabs max v_resttop\n");
     f.print("variable        filledtop vector \"(c_slabvolume>={:.17g})*c_slabtop\"\n", slabThreshold);
     f.print("variable        bedtop equal max(v_filledtop)\n");
+    // The same rule without the zone's limit: whether the bed at rest has grown into the zone.
+    f.print("variable        still atom \"(vx*vx+vy*vy+vz*vz)<0.04\"\n");
+    f.print("variable        stillvolume atom \"v_still*4.1887902047863905*c_radius^3\"\n");
+    f.print("variable        stillparticletop atom \"v_still*(z+c_radius)\"\n");
+    f.print("compute         stillslabvolume all reduce/chunk slabs sum v_stillvolume\n");
+    f.print("compute         stillslabtop all reduce/chunk slabs max v_stillparticletop\n");
+    f.print("variable        stillfilledtop vector \"(c_stillslabvolume>={:.17g})*c_stillslabtop\"\n", slabThreshold);
+    f.print("variable        stilltop equal max(v_stillfilledtop)\n");
     f.print("variable        speed atom \"sqrt(vx*vx+vy*vy+vz*vz)\"\ncompute         vmax all reduce max v_speed\n");
     f.print("compute         rke all erotate/sphere\n");
     // The chunk sums come first in the thermo line: a variable of them between runs needs them
     // computed on the run's last step.
-    f.print("thermo_style    custom step time atoms ke c_rke c_slabvolume[1] c_slabtop[1] v_bedtop c_vmax cpu\n"
+    f.print("thermo_style    custom step time atoms ke c_rke c_slabvolume[1] c_slabtop[1] c_stillslabvolume[1] "
+            "c_stillslabtop[1] v_bedtop c_vmax cpu\n"
             "thermo          {}\nthermo_modify   lost warn norm no flush yes\n",
             stepsPerBatch);
     // The pour: a batch, then the zone follows the bed (never downwards).
-    f.print("variable        b loop {}\nlabel           pour\n", s.batches);
+    if (start.settling) f.print("jump            SELF settle\n");
+    f.print("variable        b loop {} {}\nlabel           pour\n", start.nextBatch, s.batches);
     f.print("read_data       batches/batch_${{b}}.data add append shift 0.0 0.0 ${{dz}}\n");
     f.print("run             {} post no\n", stepsPerBatch);
     if (P.followGap > 0) {
@@ -253,6 +285,10 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
                 "   \"variable dz equal $(v_dz+(v_follow>v_dz)*(v_follow-v_dz))\"\n",
                 P.zoneBottom, gap);
     }
+    // The next block starts with the zone clear of the bed at rest: LAMMPS would read a batch
+    // into particles already there, where this engine's pour waits for room.
+    f.print("if \"$(v_b%{}) == 0 && $(v_stilltop) > $({:.17g}+v_dz)\" then \"jump SELF zonefull\"\n", s.blockBatches,
+            P.zoneBottom);
     f.print("print           \"SINTERBED pour batch ${{b}} of {} atoms $(atoms) mass $(mass(all):%.9g) bed_top "
             "$(v_bedtop:%.9g) time $(time:%.9g) step $(step)\"\n",
             s.batches);
@@ -262,27 +298,102 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
     if (P.targetCount > 0) ends.push_back(fmt::format("$(atoms) >= {}", P.targetCount));
     std::string cond;
     for (const auto& e : ends) cond += (cond.empty() ? "" : " || ") + e;
-    f.print("if \"{}\" then \"jump SELF settle\"\nnext            b\njump            SELF pour\n", cond);
+    f.print("if \"{}\" then \"jump SELF settle\"\n", cond);
+    // A checkpoint: a restart file (two in turn, so that one is always whole) and, once it is
+    // written, the line that says where to go on from it.
+    if (cad.batchesPerCheckpoint) {
+        f.print("if \"$(v_b%{}) != 0\" then \"jump SELF pourdone\"\n", cad.batchesPerCheckpoint);
+        f.print("write_restart   restart.$(v_b%2)\n");
+        f.print("print           \"pour ${{b}} $(v_dz:%.17g) restart.$(v_b%2)\" file checkpoint.txt screen no\n");
+        f.print("label           pourdone\n");
+    }
+    f.print("next            b\njump            SELF pour\n");
     f.print("print           \"SINTERBED pour ran out of batches\"\n");
     // The settle: after min_time, until the kinetic energy per particle and the fastest
     // particle are below the recipe's thresholds, or max_time.
     const std::uint64_t minChunks = static_cast<std::uint64_t>(std::ceil(S.minTime / (settleChunk * timeStep) - 1e-9));
     const std::uint64_t maxChunks =
         std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(S.maxTime / (settleChunk * timeStep) - 1e-9)));
-    f.print("label           settle\nvariable        s loop {}\nlabel           settling\n", maxChunks);
+    f.print("label           settle\nvariable        s loop {} {}\nlabel           settling\n",
+            start.settling ? start.nextChunk : 1, maxChunks);
     f.print("run             {} post no\n", settleChunk);
     f.print("print           \"SINTERBED settle chunk ${{s}} of {} atoms $(atoms) ke $((ke+c_rke)/atoms:%.6g) vmax "
             "$(c_vmax:%.6g) time $(time:%.9g) step $(step)\"\n",
             maxChunks);
     f.print("if \"${{s}} >= {} && $((ke+c_rke)/atoms) < {:.17g} && $(c_vmax) < {:.17g}\" then \"jump SELF done\"\n",
             std::max<std::uint64_t>(1, minChunks), S.kineticEnergyPerParticle, S.maxSpeed);
+    if (cad.chunksPerCheckpoint) {
+        f.print("if \"$(v_s%{}) != 0\" then \"jump SELF settledone\"\n", cad.chunksPerCheckpoint);
+        f.print("write_restart   restart.$(v_s%2)\n");
+        f.print("print           \"settle ${{s}} $(v_dz:%.17g) restart.$(v_s%2)\" file checkpoint.txt screen no\n");
+        f.print("label           settledone\n");
+    }
     f.print("next            s\njump            SELF settling\n");
     f.print("print           \"SINTERBED settle reached max_time\"\nlabel           done\n");
     f.print("print           \"SINTERBED done atoms $(atoms) time $(time:%.9g) step $(step)\"\n");
     f.print("write_dump      all custom bed.dump id type radius mass x y z vx vy vz omegax omegay omegaz modify sort id "
             "format float %.17g\n");
-    f.print("write_restart   final.restart\n");
+    f.print("write_restart   final.restart\njump            SELF finished\n");
+    f.print("label           zonefull\nprint           \"SINTERBED the bed reached the pour zone at batch ${{b}}\"\n"
+            "quit            3\nlabel           finished\n");
+}
+
+std::size_t countBatchFiles(const std::filesystem::path& dir)
+{
+    std::size_t n = 0;
+    while (std::filesystem::exists(dir / "batches" / fmt::format("batch_{}.data", n + 1))) ++n;
+    return n;
+}
+
+} // namespace
+
+DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesystem::path& dir)
+{
+    requireLammpsSupport(r);
+    const Cadence cad = cadenceOf(r, timeStep);
+    DeckSummary s = writeBatches(r, cad.interval, cad.blockBatches, dir);
+    s.blockBatches = cad.blockBatches;
+    s.input = dir / "in.pack";
+    s.batchInterval = cad.interval;
+    s.stepsPerBatch = cad.stepsPerBatch;
+    s.timeStep = timeStep;
+    writeDeckFile(r, s, cad, s.input, DeckStart{});
     return s;
+}
+
+DeckSummary writeLammpsResumeDeck(const Recipe& r, double timeStep, const std::filesystem::path& dir,
+                                  const DeckStart& start)
+{
+    requireLammpsSupport(r);
+    const Cadence cad = cadenceOf(r, timeStep);
+    DeckSummary s;
+    s.batches = countBatchFiles(dir);
+    s.blockBatches = cad.blockBatches;
+    s.input = dir / "in.resume";
+    s.batchInterval = cad.interval;
+    s.stepsPerBatch = cad.stepsPerBatch;
+    s.timeStep = timeStep;
+    if (s.batches == 0) throw DemError(fmt::format("{}: no batches/batch_1.data to resume the pour from", dir.string()));
+    writeDeckFile(r, s, cad, s.input, start);
+    return s;
+}
+
+std::optional<DeckStart> readCheckpoint(const std::filesystem::path& dir)
+{
+    std::ifstream in(dir / "checkpoint.txt");
+    std::string phase, file;
+    std::uint64_t k = 0;
+    double dz = 0;
+    if (!(in >> phase >> k >> dz >> file) || (phase != "pour" && phase != "settle") ||
+        !std::filesystem::exists(dir / file))
+        return std::nullopt;
+    DeckStart st;
+    st.resume = true;
+    st.restartFile = file;
+    st.dz = dz;
+    st.settling = phase == "settle";
+    (st.settling ? st.nextChunk : st.nextBatch) = k + 1;
+    return st;
 }
 
 } // namespace sinterbed::dem::lammps

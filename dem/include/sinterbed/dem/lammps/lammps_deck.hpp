@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
+#include <string>
 
 namespace sinterbed::dem::lammps {
 
@@ -21,7 +23,16 @@ struct DeckSummary {
     /// fall through the zone, so that a batch is placed clear of the earlier ones still falling.
     std::uint64_t blockBatches = 1;
     double timeStep = 0;             ///< s
-    std::uint64_t checkpointSteps = 0; ///< between restart files, 0 = none
+};
+
+/// Where a deck starts: from scratch, or from a checkpoint's restart file, at the batch or the
+/// settle chunk after the one the checkpoint was written at, with the zone's offset then.
+struct DeckStart {
+    bool resume = false;
+    std::string restartFile;         ///< in the deck's folder
+    bool settling = false;           ///< the pour had ended
+    std::uint64_t nextBatch = 1, nextChunk = 1;
+    double dz = 0;                   ///< the zone's offset (m)
 };
 
 /// The time a particle released at the top of the pour zone at the recipe's initial velocity
@@ -33,5 +44,13 @@ double zoneFallTime(const PourSpec& p, double gravity);
 /// the recipe's own sampler and seed, in the order this engine draws them.
 /// requireLammpsSupport(r) must hold.
 DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesystem::path& dir);
+
+/// The checkpoint the deck in DIR last wrote (DIR/checkpoint.txt and its restart file), if any.
+std::optional<DeckStart> readCheckpoint(const std::filesystem::path& dir);
+
+/// Writes DIR/in.resume: the deck of writeLammpsDeck continued from START, on the batches
+/// already in DIR/batches/.
+DeckSummary writeLammpsResumeDeck(const Recipe& r, double timeStep, const std::filesystem::path& dir,
+                                  const DeckStart& start);
 
 } // namespace sinterbed::dem::lammps
