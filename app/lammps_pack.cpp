@@ -103,7 +103,9 @@ std::vector<std::string> lammpsCommand(int ranks, const std::string& deck, const
         argv = {"mpirun", "-np", std::to_string(ranks)};
         // Open MPI refuses root without these; a container or CI runner is often root.
         if (geteuid() == 0) argv.push_back("--allow-run-as-root");
-        if (static_cast<unsigned>(ranks) > std::thread::hardware_concurrency()) argv.push_back("--oversubscribe");
+        // Open MPI counts physical cores as its slots: a 2-rank pack on one core with two
+        // hardware threads would be refused without this.
+        argv.push_back("--oversubscribe");
     }
     argv.insert(argv.end(), {"lmp", "-in", deck, "-log", log});
     return argv;

@@ -145,7 +145,7 @@ if "lammps2" in beds:
     shutil.rmtree(os.path.join(a.workdir, "deck2"), ignore_errors=True)
     shutil.move(out, os.path.join(a.workdir, "deck2"))
     lam = os.path.join(a.workdir, "deck2", "lammps")
-    mpi = ["mpirun", "-np", "2"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
+    mpi = ["mpirun", "-np", "2", "--oversubscribe"] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
     run = subprocess.run(mpi + ["lmp", "-in", "in.pack", "-log", "log.lammps", "-screen", "none"], cwd=lam)
     same = run.returncode == 0 and filecmp.cmp(os.path.join(lam, "bed.dump"),
                                                os.path.join(a.workdir, "lammps2_first", "lammps", "bed.dump"),
