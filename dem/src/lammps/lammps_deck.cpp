@@ -1,13 +1,13 @@
 #include "sinterbed/dem/lammps/lammps_deck.hpp"
 
 #include "sinterbed/dem/lammps/lammps_mapping.hpp"
+#include "../pour/zone_placer.hpp"
 
 #include <fmt/format.h>
 #include <fmt/os.h>
 
 #include <cmath>
 #include <fstream>
-#include <unordered_map>
 #include <vector>
 
 namespace sinterbed::dem::lammps {
@@ -19,54 +19,8 @@ constexpr double kGravity = 9.81;
 constexpr double kMostSolidFraction = 0.75;
 
 struct Placed {
-    double x, y, z, r;
-};
-
-// One batch's centres, whole spheres inside the zone, none overlapping another of the batch.
-class BatchPlacer {
-public:
-    BatchPlacer(const PourSpec& p, double dmax) : p_(p), cell_(dmax) {}
-    /// A particle already in the zone, which new ones must not overlap.
-    void occupy(const Placed& c) { cells_[key(c.x, c.y, c.z)].push_back(c); }
-    bool tryPlace(double r, Rng& rng, Placed& out)
-    {
-        std::uniform_real_distribution<double> u(0.0, 1.0);
-        const double rr = p_.zoneRadius - r, zlo = p_.zoneBottom + r, zhi = p_.zoneTop - r;
-        for (int a = 0; a < p_.maxAttempts && rr > 0 && zhi > zlo; ++a) {
-            const double rho = rr * std::sqrt(u(rng)), th = 2 * M_PI * u(rng);
-            const Placed c{rho * std::cos(th), rho * std::sin(th), zlo + (zhi - zlo) * u(rng), r};
-            if (fits(c)) {
-                cells_[key(c.x, c.y, c.z)].push_back(c);
-                out = c;
-                return true;
-            }
-        }
-        return false;
-    }
-
-private:
-    std::uint64_t key(double x, double y, double z) const
-    {
-        auto k = [&](double v) { return static_cast<std::uint64_t>(std::floor(v / cell_) + (1 << 20)) & 0x1FFFFF; };
-        return (k(z) << 42) | (k(y) << 21) | k(x);
-    }
-    bool fits(const Placed& c) const
-    {
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    auto it = cells_.find(key(c.x + dx * cell_, c.y + dy * cell_, c.z + dz * cell_));
-                    if (it == cells_.end()) continue;
-                    for (const auto& o : it->second) {
-                        const double ex = o.x - c.x, ey = o.y - c.y, ez = o.z - c.z, s = o.r + c.r;
-                        if (ex * ex + ey * ey + ez * ez < s * s) return false;
-                    }
-                }
-        return true;
-    }
-    const PourSpec& p_;
-    double cell_;
-    std::unordered_map<std::uint64_t, std::vector<Placed>> cells_;
+    Vec3 x;
+    double r;
 };
 
 void writeBatchFile(const std::filesystem::path& path, std::size_t k, const std::vector<Placed>& b, double density,
@@ -78,7 +32,8 @@ void writeBatchFile(const std::filesystem::path& path, std::size_t k, const std:
     f.print("{:.9g} {:.9g} xlo xhi\n{:.9g} {:.9g} ylo yhi\n{:.9g} {:.9g} zlo zhi\n\nAtoms # sphere\n\n", -bx, bx, -bx,
             bx, -dmax, bz);
     for (std::size_t i = 0; i < b.size(); ++i)
-        f.print("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2 * b[i].r, density, b[i].x, b[i].y, b[i].z);
+        f.print("{} 1 {:.17g} {:.17g} {:.17g} {:.17g} {:.17g}\n", i + 1, 2 * b[i].r, density, b[i].x.x(), b[i].x.y(),
+                b[i].x.z());
     f.print("\nVelocities\n\n");
     for (std::size_t i = 0; i < b.size(); ++i) f.print("{} 0 0 {:.17g} 0 0 0\n", i + 1, vz);
 }
@@ -112,11 +67,11 @@ DeckSummary writeBatches(const Recipe& r, double interval, std::uint64_t blockBa
     while (s.massPrepared < massLimit && s.particlesPrepared < countLimit) {
         if (s.batches % blockBatches == 0) falling.clear();
         owed += P.massRate * interval;
-        BatchPlacer placer(P, dmax);
+        ZonePlacer placer(P, dmax, P.zoneBottom, P.zoneTop);
         for (const auto& [c, k] : falling) {
             const double t = static_cast<double>(s.batches - k) * interval;
-            const Placed now{c.x, c.y, c.z + vz * t - 0.5 * kGravity * t * t, c.r};
-            if (now.z + now.r > P.zoneBottom - dmax) placer.occupy(now);
+            const Vec3 now = c.x + Vec3(0, 0, vz * t - 0.5 * kGravity * t * t);
+            if (now.z() + c.r > P.zoneBottom - dmax) placer.occupy(now, c.r);
         }
         std::vector<Placed> batch;
         while (s.massPrepared < massLimit && s.particlesPrepared < countLimit) {
@@ -126,8 +81,8 @@ DeckSummary writeBatches(const Recipe& r, double interval, std::uint64_t blockBa
                 havePending = true, pending = d;
                 break;
             }
-            Placed c{};
-            if (!placer.tryPlace(0.5 * d, rng, c)) {
+            Placed c{Vec3::Zero(), 0.5 * d};
+            if (!placer.place(c.r, rng, c.x)) {
                 havePending = true, pending = d;
                 break;
             }
@@ -181,6 +136,33 @@ Cadence cadenceOf(const Recipe& r, double timeStep)
         c.chunksPerCheckpoint = std::max<std::uint64_t>(1, std::llround(r.checkpointInterval / (c.settleChunk * timeStep)));
     }
     return c;
+}
+
+// The filled-slab top of the particles that the 0/1 atom variable v_SELECTED picks: binned by
+// centre into the slabs, the highest particle top in the slabs they fill to THRESHOLD (m3).
+// Its sums are computes PREFIXslabvolume and PREFIXslabtop; the top is variable TOP.
+void printFilledSlabTop(fmt::ostream& f, const std::string& selected, const std::string& prefix,
+                        const std::string& top, double threshold)
+{
+    f.print("variable        {0}volume atom \"v_{1}*4.1887902047863905*c_radius^3\"\n"
+            "variable        {0}particletop atom \"v_{1}*(z+c_radius)\"\n"
+            "compute         {0}slabvolume all reduce/chunk slabs sum v_{0}volume\n"
+            "compute         {0}slabtop all reduce/chunk slabs max v_{0}particletop\n"
+            "variable        {0}filledtop vector \"(c_{0}slabvolume>={2:.17g})*c_{0}slabtop\"\n"
+            "variable        {3} equal max(v_{0}filledtop)\n",
+            prefix, selected, threshold, top);
+}
+
+// A checkpoint every EVERY passes of loop variable LOOP: a restart file (two in turn, so that
+// one is always whole) and, once it is written, the line of checkpoint.txt that says where to
+// go on from it.
+void printCheckpoint(fmt::ostream& f, const std::string& loop, std::uint64_t every, const std::string& phase)
+{
+    f.print("if \"$(v_{0}%{1}) != 0\" then \"jump SELF {2}done\"\n"
+            "write_restart   restart.$(v_{0}%2)\n"
+            "print           \"{2} ${{{0}}} $(v_dz:%.17g) restart.$(v_{0}%2)\" file checkpoint.txt screen no\n"
+            "label           {2}done\n",
+            loop, every, phase);
 }
 
 // The deck itself: from scratch (start.resume false) or from a checkpoint's restart file.
@@ -246,27 +228,17 @@ void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, co
             start.resume ? start.dz : P.followGap > 0 ? -std::max(0.0, P.zoneBottom - P.followGap) : 0.0);
     f.print("compute         radius all property/atom radius\n");
     f.print("variable        atrest atom \"(z<v_zbelow)*((vx*vx+vy*vy+vz*vz)<(0.25-0.21*(z>=v_zbelow-0.01)))\"\n");
-    f.print("variable        restvolume atom \"v_atrest*4.1887902047863905*c_radius^3\"\n");
-    f.print("variable        resttop atom \"v_atrest*(z+c_radius)\"\n");
     f.print("compute         slabs all chunk/atom bin/1d z 0.0 {0:.17g} units box bound z 0.0 {1:.17g} discard yes\n",
             dmax, r.potHeight + dmax);
-    f.print("compute         slabvolume all reduce/chunk slabs sum v_restvolume\n");
-    f.print("compute         slabtop all reduce/chunk slabs max v_resttop\n");
-    f.print("variable        filledtop vector \"(c_slabvolume>={:.17g})*c_slabtop\"\n", slabThreshold);
-    f.print("variable        bedtop equal max(v_filledtop)\n");
+    printFilledSlabTop(f, "atrest", "rest", "bedtop", slabThreshold);
     // The same rule without the zone's limit: whether the bed at rest has grown into the zone.
     f.print("variable        still atom \"(vx*vx+vy*vy+vz*vz)<0.04\"\n");
-    f.print("variable        stillvolume atom \"v_still*4.1887902047863905*c_radius^3\"\n");
-    f.print("variable        stillparticletop atom \"v_still*(z+c_radius)\"\n");
-    f.print("compute         stillslabvolume all reduce/chunk slabs sum v_stillvolume\n");
-    f.print("compute         stillslabtop all reduce/chunk slabs max v_stillparticletop\n");
-    f.print("variable        stillfilledtop vector \"(c_stillslabvolume>={:.17g})*c_stillslabtop\"\n", slabThreshold);
-    f.print("variable        stilltop equal max(v_stillfilledtop)\n");
+    printFilledSlabTop(f, "still", "still", "stilltop", slabThreshold);
     f.print("variable        speed atom \"sqrt(vx*vx+vy*vy+vz*vz)\"\ncompute         vmax all reduce max v_speed\n");
     f.print("compute         rke all erotate/sphere\n");
     // The chunk sums come first in the thermo line: a variable of them between runs needs them
     // computed on the run's last step.
-    f.print("thermo_style    custom step time atoms ke c_rke c_slabvolume[1] c_slabtop[1] c_stillslabvolume[1] "
+    f.print("thermo_style    custom step time atoms ke c_rke c_restslabvolume[1] c_restslabtop[1] c_stillslabvolume[1] "
             "c_stillslabtop[1] v_bedtop c_vmax cpu\n"
             "thermo          {}\nthermo_modify   lost warn norm no flush yes\n",
             stepsPerBatch);
@@ -299,14 +271,7 @@ void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, co
     std::string cond;
     for (const auto& e : ends) cond += (cond.empty() ? "" : " || ") + e;
     f.print("if \"{}\" then \"jump SELF settle\"\n", cond);
-    // A checkpoint: a restart file (two in turn, so that one is always whole) and, once it is
-    // written, the line that says where to go on from it.
-    if (cad.batchesPerCheckpoint) {
-        f.print("if \"$(v_b%{}) != 0\" then \"jump SELF pourdone\"\n", cad.batchesPerCheckpoint);
-        f.print("write_restart   restart.$(v_b%2)\n");
-        f.print("print           \"pour ${{b}} $(v_dz:%.17g) restart.$(v_b%2)\" file checkpoint.txt screen no\n");
-        f.print("label           pourdone\n");
-    }
+    if (cad.batchesPerCheckpoint) printCheckpoint(f, "b", cad.batchesPerCheckpoint, "pour");
     f.print("next            b\njump            SELF pour\n");
     f.print("print           \"SINTERBED pour ran out of batches\"\n");
     // The settle: after min_time, until the kinetic energy per particle and the fastest
@@ -322,12 +287,7 @@ void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, co
             maxChunks);
     f.print("if \"${{s}} >= {} && $((ke+c_rke)/atoms) < {:.17g} && $(c_vmax) < {:.17g}\" then \"jump SELF done\"\n",
             std::max<std::uint64_t>(1, minChunks), S.kineticEnergyPerParticle, S.maxSpeed);
-    if (cad.chunksPerCheckpoint) {
-        f.print("if \"$(v_s%{}) != 0\" then \"jump SELF settledone\"\n", cad.chunksPerCheckpoint);
-        f.print("write_restart   restart.$(v_s%2)\n");
-        f.print("print           \"settle ${{s}} $(v_dz:%.17g) restart.$(v_s%2)\" file checkpoint.txt screen no\n");
-        f.print("label           settledone\n");
-    }
+    if (cad.chunksPerCheckpoint) printCheckpoint(f, "s", cad.chunksPerCheckpoint, "settle");
     f.print("next            s\njump            SELF settling\n");
     f.print("print           \"SINTERBED settle reached max_time\"\nlabel           done\n");
     f.print("print           \"SINTERBED done atoms $(atoms) time $(time:%.9g) step $(step)\"\n");
@@ -345,6 +305,15 @@ std::size_t countBatchFiles(const std::filesystem::path& dir)
     return n;
 }
 
+void setCadence(DeckSummary& s, const Cadence& cad, double timeStep, const std::filesystem::path& input)
+{
+    s.blockBatches = cad.blockBatches;
+    s.input = input;
+    s.batchInterval = cad.interval;
+    s.stepsPerBatch = cad.stepsPerBatch;
+    s.timeStep = timeStep;
+}
+
 } // namespace
 
 DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesystem::path& dir)
@@ -352,11 +321,7 @@ DeckSummary writeLammpsDeck(const Recipe& r, double timeStep, const std::filesys
     requireLammpsSupport(r);
     const Cadence cad = cadenceOf(r, timeStep);
     DeckSummary s = writeBatches(r, cad.interval, cad.blockBatches, dir);
-    s.blockBatches = cad.blockBatches;
-    s.input = dir / "in.pack";
-    s.batchInterval = cad.interval;
-    s.stepsPerBatch = cad.stepsPerBatch;
-    s.timeStep = timeStep;
+    setCadence(s, cad, timeStep, dir / "in.pack");
     writeDeckFile(r, s, cad, s.input, DeckStart{});
     return s;
 }
@@ -368,11 +333,7 @@ DeckSummary writeLammpsResumeDeck(const Recipe& r, double timeStep, const std::f
     const Cadence cad = cadenceOf(r, timeStep);
     DeckSummary s;
     s.batches = countBatchFiles(dir);
-    s.blockBatches = cad.blockBatches;
-    s.input = dir / "in.resume";
-    s.batchInterval = cad.interval;
-    s.stepsPerBatch = cad.stepsPerBatch;
-    s.timeStep = timeStep;
+    setCadence(s, cad, timeStep, dir / "in.resume");
     if (s.batches == 0) throw DemError(fmt::format("{}: no batches/batch_1.data to resume the pour from", dir.string()));
     writeDeckFile(r, s, cad, s.input, start);
     return s;

@@ -1,11 +1,11 @@
 #include "sinterbed/dem/pour/pour_settle.hpp"
 #include "sinterbed/dem/moving_particles.hpp"
 #include "sinterbed/dem/pour/progress_estimate.hpp"
+#include "zone_placer.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <unordered_map>
 #include <vector>
 
 namespace sinterbed::dem {
@@ -76,36 +76,10 @@ void PourSettle::insertBatch()
         zoneBottom -= lower;
         zoneTop -= lower;
     }
-    const double cell = dmax;
-    auto key = [&](const Vec3& x) {
-        const long ix = static_cast<long>(std::floor(x.x() / cell)) & 0x1FFFFF;
-        const long iy = static_cast<long>(std::floor(x.y() / cell)) & 0x1FFFFF;
-        const long iz = static_cast<long>(std::floor(x.z() / cell)) & 0x1FFFFF;
-        return (static_cast<std::uint64_t>(iz) << 42) | (static_cast<std::uint64_t>(iy) << 21) | static_cast<std::uint64_t>(ix);
-    };
     // Particles already in or near the zone block insertion (overlap check).
-    std::unordered_map<std::uint64_t, std::vector<Vec3>> occupied; // centre + radius packed as (x, y, z), r separately
-    std::unordered_map<std::uint64_t, std::vector<double>> occR;
-    auto addOcc = [&](const Vec3& x, double r) {
-        occupied[key(x)].push_back(x);
-        occR[key(x)].push_back(r);
-    };
+    ZonePlacer placer(pour_, dmax, zoneBottom, zoneTop);
     for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.x[i].z() + p.radius[i] > zoneBottom - dmax) addOcc(p.x[i], p.radius[i]);
-    auto fits = [&](const Vec3& x, double r) {
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const Vec3 q = x + Vec3(dx, dy, dz) * cell;
-                    auto it = occupied.find(key(q));
-                    if (it == occupied.end()) continue;
-                    const auto& rs = occR[it->first];
-                    for (std::size_t k = 0; k < it->second.size(); ++k)
-                        if ((it->second[k] - x).squaredNorm() < (r + rs[k]) * (r + rs[k])) return false;
-                }
-        return true;
-    };
-    std::uniform_real_distribution<double> u(0.0, 1.0);
+        if (p.x[i].z() + p.radius[i] > zoneBottom - dmax) placer.occupy(p.x[i], p.radius[i]);
     const double volumeFactor = sys_.shape->volume(1.0);
     const double density = sys_.materials[pour_.material].density;
     while (true) {
@@ -118,19 +92,8 @@ void PourSettle::insertBatch()
         const double r = 0.5 * d;
         const double m = density * volumeFactor * r * r * r;
         if (m > state_.massOwed * (1 + 1e-9)) break;
-        const double rr = pour_.zoneRadius - r, zlo = zoneBottom + r, zhi = zoneTop - r;
-        bool placed = false;
         Vec3 x;
-        for (int a = 0; a < pour_.maxAttempts && rr > 0 && zhi > zlo; ++a) {
-            const double rho = rr * std::sqrt(u(trial)), th = 2 * M_PI * u(trial);
-            x = Vec3(pour_.zoneCentreX + rho * std::cos(th), pour_.zoneCentreY + rho * std::sin(th),
-                     zlo + (zhi - zlo) * u(trial));
-            if (fits(x, r)) {
-                placed = true;
-                break;
-            }
-        }
-        if (!placed) {
+        if (!placer.place(r, trial, x)) {
             // The zone is full: this particle and the rest wait for the next batch. The
             // generator is not advanced, so the next batch draws this same diameter again:
             // a coarse particle that did not fit is delayed, never dropped (dropping them
@@ -140,7 +103,6 @@ void PourSettle::insertBatch()
         }
         state_.rng = trial;
         sys_.addParticle(pour_.material, r, x, pour_.initialVelocity);
-        addOcc(x, r);
         state_.massOwed -= m;
         state_.massInserted += m;
     }
