@@ -121,6 +121,19 @@ std::vector<fs::path> outputParts(const fs::path& dir)
     return parts;
 }
 
+// The time stepping (s) and particle-steps over every part's output in DIR.
+std::pair<double, double> summedParts(const fs::path& dir)
+{
+    double loopSeconds = 0, particleSteps = 0;
+    for (const auto& part : outputParts(dir)) {
+        LammpsOutput earlier(part);
+        earlier.poll(true);
+        loopSeconds += earlier.loopSeconds();
+        particleSteps += earlier.particleSteps();
+    }
+    return {loopSeconds, particleSteps};
+}
+
 // Runs one part of the pack (ARGV in DIR, its screen to SCREEN, progress from it); returns the
 // wall seconds, or throws naming the end of its output.
 double runPart(const std::vector<std::string>& argv, const fs::path& dir, const fs::path& screen, bool quiet,
@@ -172,14 +185,9 @@ double runPart(const std::vector<std::string>& argv, const fs::path& dir, const 
 void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir,
                const LammpsOutput& output, double wall)
 {
-    // output: the part that wrote bed.dump; every part's time stepping and particle-steps.
-    double loopSeconds = 0, particleSteps = 0;
-    for (const auto& part : outputParts(dir)) {
-        LammpsOutput earlier(part);
-        earlier.poll(true);
-        loopSeconds += earlier.loopSeconds();
-        particleSteps += earlier.particleSteps();
-    }
+    // output: the part that wrote bed.dump (log.lammps of a deck run by hand); the time
+    // stepping and particle-steps are every part's.
+    auto [loopSeconds, particleSteps] = summedParts(dir);
     if (loopSeconds == 0) loopSeconds = output.loopSeconds(), particleSteps = output.particleSteps();
     // The batches hold a count or mass target exactly, so using them all is that target reached
     // (less any atoms LAMMPS lost); a height target not reached by then is a failure.
@@ -272,12 +280,7 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
         if (!o.fresh && !o.deckOnly && checkpoint) {
             // Continue from the last checkpoint; the parts before it count their time stepping.
             const auto parts = outputParts(dir);
-            double before = 0;
-            for (const auto& part : parts) {
-                LammpsOutput earlier(part);
-                earlier.poll(true);
-                before += earlier.loopSeconds();
-            }
+            const double before = summedParts(dir).first;
             const auto deck = lammps::writeLammpsResumeDeck(r, sys.dt, dir, *checkpoint);
             fmt::print("resuming the LAMMPS pack in {} from {} at {} {}\n", dir.string(), checkpoint->restartFile,
                        checkpoint->settling ? "settle chunk" : "pour batch",
