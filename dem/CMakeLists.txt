@@ -26,6 +26,9 @@ add_library(sinterbed_dem
   src/contact/adhesion_capillary_soulie.cpp
   src/shape/sphere_shape.cpp
   src/shape/convex_core.cpp
+  src/shape/shape_spec.cpp
+  src/shape/rounded_mass_properties.cpp
+  src/shape/rounded_solid.cpp
   src/wall/walls.cpp
   src/neighbor/neighbor_list.cpp
   src/neighbor/hierarchical_grid.cpp
@@ -44,15 +47,18 @@ add_library(sinterbed_dem
   src/lammps/lammps_dump.cpp
 )
 target_include_directories(sinterbed_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# Mesh walls use CGAL (header-only: the AABB tree and the STL reader). CGAL's
-# target adds -frounding-math, which would slow the force loop, so only
-# mesh_wall.cpp is compiled with it, as an object library of its own.
+# Mesh walls and granule hulls use CGAL (header-only: the AABB tree, the STL reader,
+# quickhull on exact predicates). CGAL's target adds -frounding-math, which would
+# slow the force loop, so only these files are compiled with it, as an object
+# library of their own.
 find_package(CGAL REQUIRED)
-add_library(sinterbed_dem_mesh OBJECT src/wall/mesh_wall.cpp)
+add_library(sinterbed_dem_mesh OBJECT src/wall/mesh_wall.cpp src/shape/convex_hull.cpp)
 set_target_properties(sinterbed_dem_mesh PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sinterbed_dem_mesh PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sinterbed_dem_mesh PRIVATE CGAL::CGAL Eigen3::Eigen fmt::fmt)
 target_sources(sinterbed_dem PRIVATE $<TARGET_OBJECTS:sinterbed_dem_mesh>)
+# the hull's exact predicates fall back to GMP and MPFR: their libraries, not CGAL's flags
+target_link_libraries(sinterbed_dem PRIVATE $<LINK_ONLY:CGAL::CGAL>)
 # granulation (upstream of the DEM, which it does not use) for messageText: recipe errors show
 # a file's strings escaped and cut, as the granulation and run-recipe readers do.
 target_link_libraries(sinterbed_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
