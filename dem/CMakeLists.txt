@@ -29,6 +29,7 @@ add_library(sinterbed_dem
   src/shape/shape_spec.cpp
   src/shape/rounded_mass_properties.cpp
   src/shape/rounded_solid.cpp
+  src/shape/rounded_shapes.cpp
   src/wall/walls.cpp
   src/neighbor/neighbor_list.cpp
   src/neighbor/hierarchical_grid.cpp

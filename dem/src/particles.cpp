@@ -20,6 +20,11 @@ std::size_t ParticleStore::add(std::uint32_t pid, std::uint16_t mat, double r, d
     t.push_back(Vec3::Zero());
     xAtBuild.push_back(pos);
     if (!fExt.empty()) fExt.push_back(Vec3::Zero());
+    if (oriented()) {
+        orientation.push_back(Eigen::Quaterniond::Identity());
+        principalInertia.push_back(Vec3::Constant(inertia));
+        scale.push_back(2.0 * r);
+    }
     return id.size() - 1;
 }
 
@@ -54,6 +59,7 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order, PermuteScra
     detail::resizeReusing(s.u16, order.size());
     detail::resizeReusing(s.f64, order.size());
     detail::resizeReusing(s.vec, order.size());
+    if (oriented()) detail::resizeReusing(s.quat, order.size());
 #pragma omp parallel num_threads(threads) if (threads > 1)
     {
         permuteOne(id, order, s.u32);
@@ -61,6 +67,11 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order, PermuteScra
         for (auto* a : {&radius, &mass, &invMass, &invInertia, &liquid}) permuteOne(*a, order, s.f64);
         for (auto* a : {&x, &v, &w, &f, &t, &xAtBuild}) permuteOne(*a, order, s.vec);
         if (!fExt.empty()) permuteOne(fExt, order, s.vec);
+        if (oriented()) {
+            permuteOne(orientation, order, s.quat);
+            permuteOne(principalInertia, order, s.vec);
+            permuteOne(scale, order, s.f64);
+        }
     }
 }
 

@@ -4,6 +4,8 @@
 // system_fused_hertz.cpp).
 #include "sinterbed/dem/system.hpp"
 #include "system_constants.hpp"
+#include "sinterbed/dem/shape/rigid_rotation.hpp"
+#include "sinterbed/dem/shape/rounded_solid.hpp"
 
 #include <fmt/core.h>
 #include <omp.h>
@@ -24,12 +26,39 @@ std::uint32_t DemSystem::addParticle(std::uint16_t material, double radius, cons
     if (material >= materials.size()) throw DemError(fmt::format("particle material {} is not defined", material));
     if (!(radius > 0.0)) throw DemError(fmt::format("particle radius {} must be > 0", radius));
     const Material& m = materials[material];
+    if (shape->oriented()) return addShapedParticle(material, radius, x, v);
     const double vol = shape->volume(radius);
     const double mass = m.density * vol;
     const std::uint32_t pid = nextId++;
     // surface split: a film of one thickness on the particle's surface
     const double liquid = m.liquidSplit == LiquidSplit::Surface ? m.liquidFilm * shape->surface(radius) : m.liquidFraction * vol;
     p.add(pid, material, radius, mass, shape->inertia(mass, radius), x, v, liquid);
+    needRebuild_ = true;
+    return pid;
+}
+
+std::uint32_t DemSystem::addShapedParticle(std::uint16_t material, double radius, const Vec3& x, const Vec3& v)
+{
+    // radius: the equal-volume one; the unit solid scaled to the diameter d = 2 radius
+    const RoundedSolid* s = shape->solid(material);
+    if (!s) throw DemError(fmt::format("material {} has no shape", material));
+    const Material& m = materials[material];
+    const double d = 2.0 * radius;
+    const double mass = m.density * s->volume * d * d * d;
+    const double liquid =
+        m.liquidSplit == LiquidSplit::Surface ? m.liquidFilm * s->surface * d * d : m.liquidFraction * s->volume * d * d * d;
+    if (!p.oriented() && p.size() > 0)
+        throw DemError("a shaped particle cannot join spheres added before the shapes were set");
+    const std::uint32_t pid = nextId++;
+    // inertia 0 for the scalar kick: the rotation is the rigid-body pass's (principal moments)
+    p.add(pid, material, d * s->boundingRadius, mass, 0.0, x, v, liquid);
+    if (p.orientation.size() < p.size()) { // the first particle starts the arrays
+        p.orientation.push_back(Eigen::Quaterniond::Identity());
+        p.principalInertia.push_back(Vec3::Zero());
+        p.scale.push_back(0.0);
+    }
+    p.principalInertia.back() = mass * d * d * s->principalInertiaPerMass;
+    p.scale.back() = d;
     needRebuild_ = true;
     return pid;
 }
@@ -122,6 +151,28 @@ void DemSystem::prepare()
                                                          l.fixedK > 0.0 ? l.fixedK : 0.0, l.ktRatio, l.tDamp,
                                                          2.0 * l.beta});
         }
+    }
+    if (shape->oriented()) {
+        // the fused loops take every contact point on the line of centres: spheres only
+        hertzHistoryAll_ = familyAll_ = false;
+        for (const auto& w : walls)
+            if (w->kind() != "plane" && w->kind() != "cylinder")
+                throw DemError(fmt::format("a {} wall with shaped granules: only plane and cylinder walls (convex on "
+                                           "the particles' side, so a body is nearest them at a corner) take shapes",
+                                           w->kind()));
+        if (embedding.enabled)
+            throw DemError("embedded fines with shaped granules: embedding merges spheres only");
+        for (const Material& m : materials)
+            if (m.liquidFraction > 0.0 || m.liquidFilm > 0.0)
+                throw DemError(fmt::format("material \"{}\" carries liquid with shaped granules: liquid bridges join "
+                                           "spheres only", m.name));
+    }
+    wallStride_ = stride_;
+    if (shape->oriented()) {
+        std::size_t corners = 1;
+        for (std::size_t m = 0; m < materials.size(); ++m)
+            corners = std::max(corners, shape->solid(static_cast<std::uint16_t>(m))->core.vertices.size());
+        wallStride_ = stride_ * static_cast<int>(corners);
     }
     wallGeom_.assign(walls.size(), WallGeom{});
     for (std::size_t w = 0; w < walls.size(); ++w) {
@@ -216,8 +267,30 @@ void DemSystem::kickDrift(bool closingKickPending)
         if (closingKickPending) pass(std::true_type{});
         else pass(std::false_type{});
     }
+    if (p.oriented()) turnBodies(closingKickPending, true, true);
     maxDisp2_ = md2;
     dispSpread2_ = n == 0 ? 0.0 : (hx - lx) * (hx - lx) + (hy - ly) * (hy - ly) + (hz - lz) * (hz - lz);
+}
+
+void DemSystem::turnBodies(bool closingKick, bool openingKick, bool drift)
+{
+    // Per body: its momentum in the principal frame, the half kicks of the torque, the
+    // splitting's free flight (rigid_rotation.hpp), then the world angular velocity again.
+    const std::size_t n = p.size();
+    const double h = 0.5 * dt;
+    const int team = n >= parallelMin ? omp_get_max_threads() : 1;
+#pragma omp parallel for num_threads(team) schedule(static) if (team > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+        RigidRotation r;
+        r.orientation = p.orientation[i];
+        r.inertia = p.principalInertia[i];
+        r.momentum = r.inertia.cwiseProduct(r.orientation.conjugate() * p.w[i]);
+        if (closingKick) r.kick(p.t[i], h);
+        if (openingKick) r.kick(p.t[i], h);
+        if (drift) r.drift(dt);
+        p.orientation[i] = r.orientation;
+        p.w[i] = r.angularVelocity();
+    }
 }
 
 void DemSystem::kick()
@@ -237,6 +310,7 @@ void DemSystem::kick()
         const double* __restrict ii = a.invInertia;
         for (std::size_t i = i0; i < i1; ++i) halfKick(v[i], w[i], f[i], t[i], im[i], ii[i], h);
     }
+    if (p.oriented()) turnBodies(true, false, false);
 }
 
 void DemSystem::step()
@@ -292,7 +366,12 @@ double DemSystem::kineticEnergy() const
     double e = 0.0;
     for (std::size_t i = 0; i < p.size(); ++i) {
         e += 0.5 * p.mass[i] * p.v[i].squaredNorm();
-        if (p.invInertia[i] > 0) e += 0.5 / p.invInertia[i] * p.w[i].squaredNorm();
+        if (p.oriented()) {
+            const Vec3 wb = p.orientation[i].conjugate() * p.w[i];
+            e += 0.5 * wb.dot(p.principalInertia[i].cwiseProduct(wb));
+        } else if (p.invInertia[i] > 0) {
+            e += 0.5 / p.invInertia[i] * p.w[i].squaredNorm();
+        }
     }
     return e;
 }

@@ -109,6 +109,7 @@ void DemSystem::computeForces()
     }
     if (timed) ++blockTimedSteps_;
     lastMaxOverlapRatio_ = maxRatio;
+    shape->throwNotedError();
     processBridgeEvents();
     forcesValid_ = true;
 }
@@ -222,10 +223,12 @@ void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, std::uint32_t blo
     tables.wallInteraction = &wallInteraction_;
     tables.wallHistory = wallHistory.data();
     tables.stride = stride_;
+    tables.wallStride = wallStride_;
     tables.wallActive = wallActive.data();
     tables.wallNear = wallNear_.data();
     b.clear();
-    b.reserve(nl.offset[i1] - nl.offset[i0] + (i1 - i0) * nw);
+    // (a shaped granule has a wall contact per core corner)
+    b.reserve(nl.offset[i1] - nl.offset[i0] + (i1 - i0) * nw * static_cast<std::size_t>(wallStride_ / stride_));
     shape->detectPairs(p, nl, tables, i0, i1, b);
     const std::size_t nPairs = b.count;
     shape->detectWalls(p, tables, i0, i1, b);

@@ -27,7 +27,7 @@ void DemSystem::permuteWallContacts(const std::vector<std::uint32_t>& order)
     // ends is zeroed): those are lifted out, the arrays cleared and resized to the new
     // particle count, and the entries set back at their particles' new places. No second
     // array of the full size (with five walls it would be 120 B per particle).
-    const std::size_t nw = walls.size(), st = static_cast<std::size_t>(stride_);
+    const std::size_t nw = walls.size(), st = static_cast<std::size_t>(wallStride_);
     if (nw == 0) return;
     const std::size_t n = order.size();
     std::vector<std::size_t>& to = wallMovedTo_;
@@ -94,7 +94,7 @@ void DemSystem::rebuildNeighbors()
                 throw DemError(fmt::format("no particle-wall interaction between material \"{}\" and wall {} "
                                            "(material \"{}\")",
                                            materials[p.material[i]].name, w, materials[walls[w]->material()].name));
-    wallHistory.resize(n * nw * stride_, 0.0);
+    wallHistory.resize(n * nw * wallStride_, 0.0);
     wallActive.resize(n * nw, 0);
 
     const int team = n >= parallelMin ? omp_get_max_threads() : 1;

@@ -11,6 +11,7 @@ add_executable(sinterbed_dem_tests
   test_fused_kernel.cpp
   test_convex_core.cpp
   test_rounded_solid.cpp
+  test_shaped_bodies.cpp
   test_rigid_rotation.cpp
   test_history_rotation.cpp
   test_packing.cpp

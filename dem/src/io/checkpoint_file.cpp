@@ -169,7 +169,7 @@ double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, 
         if (walls && *walls != wallSignatures(sys))
             throw DemError("it was written with other walls (an STL file of the recipe has changed since)");
         sys.prepare();
-        if (nl.history.size() != nl.partner.size() * sys.stride_ || wh.size() != n * nw * sys.stride_)
+        if (nl.history.size() != nl.partner.size() * sys.stride_ || wh.size() != n * nw * sys.wallStride_)
             throw DemError("contact history does not match the recipe's contact laws");
         p.x = unflat(x), p.v = unflat(v), p.w = unflat(w), p.f = unflat(fo), p.t = unflat(to), p.xAtBuild = unflat(xb);
         nl.stride = sys.stride_;

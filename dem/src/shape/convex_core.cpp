@@ -26,7 +26,7 @@ Vec3 supportPoint(const ConvexCore& core, const Placement& at, const Vec3& dir)
             best = k;
         }
     }
-    return at.position + at.orientation * core.vertices[best];
+    return at.position + at.orientation * (at.scale * core.vertices[best]);
 }
 
 namespace {

@@ -63,11 +63,11 @@ void SphereShape::detectWalls(const ParticleStore& p, const DetectionTables& t, 
             if (delta <= -t.reachOfInteraction[it]) {
                 if (t.wallActive[ws]) {
                     t.wallActive[ws] = 0;
-                    std::fill_n(t.wallHistory + ws * t.stride, t.stride, 0.0);
+                    std::fill_n(t.wallHistory + ws * t.wallStride, t.stride, 0.0);
                 }
                 continue;
             }
-            out.push(i, -1 - static_cast<std::int64_t>(w), ws, it, t.wallHistory + ws * t.stride, n,
+            out.push(i, -1 - static_cast<std::int64_t>(w), ws, it, t.wallHistory + ws * t.wallStride, n,
                      (ri - 0.5 * delta) * n, Vec3::Zero(), delta, ri, 0.0, p.mass[i], 0.0);
         }
     }

@@ -22,6 +22,15 @@ struct ParticleStore {
     /// constant until changed; empty (the default) means none. Not checkpointed:
     /// the coupling sets it again before each advance.
     std::vector<Vec3> fExt;
+    /// Shaped granules (rounded solids), empty when every particle is a sphere. A shaped
+    /// particle's radius is its bounding radius (the neighbour search's), its rotation is a
+    /// rigid body's: the orientation (principal frame to world), the principal moments of
+    /// inertia and its core's scale (its equal-volume diameter). Spheres in a bed of shapes
+    /// carry these too (identity, three equal moments, 2 r).
+    std::vector<Eigen::Quaterniond> orientation;
+    std::vector<Vec3> principalInertia; ///< kg m2
+    std::vector<double> scale;          ///< m
+    bool oriented() const { return !orientation.empty(); }
 
     std::size_t size() const { return id.size(); }
 
@@ -40,10 +49,11 @@ struct ParticleStore {
         std::vector<std::uint16_t> u16;
         std::vector<double> f64;
         std::vector<Vec3> vec;
+        std::vector<Eigen::Quaterniond> quat;
         std::size_t memoryBytes() const
         {
             return u32.capacity() * sizeof(u32[0]) + u16.capacity() * sizeof(u16[0]) + f64.capacity() * sizeof(f64[0]) +
-                   vec.capacity() * sizeof(Vec3);
+                   vec.capacity() * sizeof(Vec3) + quat.capacity() * sizeof(Eigen::Quaterniond);
         }
     };
     /// threads > 1: the copies are shared by that many OpenMP threads.

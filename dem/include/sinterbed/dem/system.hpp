@@ -135,6 +135,11 @@ public:
 
 private:
     void prepare();
+    /// A particle of a shaped material (radius: its equal-volume one).
+    std::uint32_t addShapedParticle(std::uint16_t material, double radius, const Vec3& x, const Vec3& v);
+    /// The rigid-body rotation of every particle of a shaped bed: the closing and the opening
+    /// half kick of the torque, and the free flight over dt, each where asked.
+    void turnBodies(bool closingKick, bool openingKick, bool drift);
     /// Drops the particles marked in removed from every per-particle array and
     /// from the neighbour list, keeping the others' order and contact history.
     void compactRemoved(const std::vector<std::uint8_t>& removed);
@@ -234,6 +239,7 @@ private:
     std::vector<ContactBatch> batches_;
     std::vector<std::vector<BridgeEvent>> events_;
     int stride_ = 0;
+    int wallStride_ = 0; ///< stride_ times the most core corners of a shaped material (1 for spheres)
     double extra_ = 0;
     bool prepared_ = false;
     bool needRebuild_ = true;

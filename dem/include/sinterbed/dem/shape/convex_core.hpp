@@ -25,6 +25,7 @@ struct ConvexCore {
 struct Placement {
     Vec3 position = Vec3::Zero();
     Quat orientation = Quat::Identity();
+    double scale = 1.0; ///< the core's vertices are multiplied by it (a size drawn for a unit shape)
 };
 
 /// The core's farthest point in world direction `dir` (any length > 0).

@@ -9,10 +9,13 @@
 #include "sinterbed/dem/wall/wall.hpp"
 
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace sinterbed::dem {
+
+struct RoundedSolid;
 
 /// What the detector needs to know besides the particles.
 struct DetectionTables {
@@ -23,12 +26,21 @@ struct DetectionTables {
     std::uint8_t* wallActive = nullptr;                     ///< per particle x wall: in contact last pass
     const std::uint8_t* wallNear = nullptr;                 ///< per particle x wall: within reach + skin
     int stride = 0;
+    /// Doubles of wall history per particle x wall: stride, or stride per core corner for
+    /// shaped granules (each corner its own wall contact).
+    int wallStride = 0;
 };
 
 class ShapeModel {
 public:
     virtual ~ShapeModel() = default;
     virtual std::string name() const = 0;
+    /// Whether particles carry an orientation (some material is not a sphere): then each one
+    /// turns as a rigid body with its principal moments.
+    virtual bool oriented() const { return false; }
+    /// The shape of a material's granules at unit equal-volume diameter, or nullptr for
+    /// spheres of the scalar formulas below.
+    virtual const RoundedSolid* solid(std::uint16_t /*material*/) const { return nullptr; }
     /// Volume of a particle of characteristic radius r.
     virtual double volume(double r) const = 0;
     /// Outer surface area (the surface split of the free liquid puts a film on it).
@@ -42,15 +54,42 @@ public:
     /// Append to b the wall contacts of particles [begin, end).
     virtual void detectWalls(const ParticleStore& p, const DetectionTables& t, std::uint32_t begin,
                              std::uint32_t end, ContactBatch& b) const = 0;
+
+    /// A contact the detector could not evaluate is noted inside the force pass (where
+    /// nothing may throw) and thrown by the engine as a BlowUpError after it.
+    void throwNotedError() const
+    {
+        std::lock_guard<std::mutex> lock(errorMutex_);
+        if (error_.empty()) return;
+        std::string message;
+        message.swap(error_);
+        throw BlowUpError(message);
+    }
+
+protected:
+    void noteError(std::string message) const
+    {
+        std::lock_guard<std::mutex> lock(errorMutex_);
+        if (error_.empty()) error_ = std::move(message);
+    }
+
+private:
+    mutable std::mutex errorMutex_;
+    mutable std::string error_;
 };
+
+/// A sphere's volume, surface and moment of inertia.
+inline double sphereVolume(double r) { return 4.0 / 3.0 * M_PI * r * r * r; }
+inline double sphereSurface(double r) { return 4.0 * M_PI * r * r; }
+inline double sphereInertia(double mass, double r) { return 0.4 * mass * r * r; }
 
 /// Spheres: overlap = ri + rj - |xj - xi|, contact point midway in the overlap.
 class SphereShape final : public ShapeModel {
 public:
     std::string name() const override { return "sphere"; }
-    double volume(double r) const override { return 4.0 / 3.0 * M_PI * r * r * r; }
-    double surface(double r) const override { return 4.0 * M_PI * r * r; }
-    double inertia(double mass, double r) const override { return 0.4 * mass * r * r; }
+    double volume(double r) const override { return sphereVolume(r); }
+    double surface(double r) const override { return sphereSurface(r); }
+    double inertia(double mass, double r) const override { return sphereInertia(mass, r); }
     void detectPairs(const ParticleStore& p, NeighborList& nl, const DetectionTables& t, std::uint32_t begin,
                      std::uint32_t end, ContactBatch& b) const override;
     void detectWalls(const ParticleStore& p, const DetectionTables& t, std::uint32_t begin, std::uint32_t end,

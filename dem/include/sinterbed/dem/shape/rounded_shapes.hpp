@@ -1,0 +1,38 @@
+// Granules of rounded convex shapes, one shape per material (a sphere is the
+// point core swept by its radius). A pair touches where its rounded bodies do
+// (GJK between the placed cores); the contact is handed to the laws with the
+// rounding radii as the curvature radii, the branch vectors to the contact
+// point and the normal between the cores' closest points, so every law works
+// unchanged. A wall (a plane or the pot's cylinder, whose particle sides are
+// convex) is nearest a body at one of its core's corners; the contact point is
+// the corners' mean weighted by their overlaps, so a face lying flat pushes at
+// its middle and the point moves smoothly as the body tilts.
+#pragma once
+#include "sinterbed/dem/shape/rounded_solid.hpp"
+#include "sinterbed/dem/shape/shape_model.hpp"
+
+#include <vector>
+
+namespace sinterbed::dem {
+
+class RoundedShapes final : public ShapeModel {
+public:
+    /// One solid per material, in the materials' order.
+    explicit RoundedShapes(std::vector<RoundedSolid> perMaterial);
+    std::string name() const override { return "rounded"; }
+    bool oriented() const override { return true; }
+    const RoundedSolid* solid(std::uint16_t material) const override;
+    // a sphere's, for the scalar callers (addParticle takes the solid's own)
+    double volume(double r) const override { return sphereVolume(r); }
+    double surface(double r) const override { return sphereSurface(r); }
+    double inertia(double mass, double r) const override { return sphereInertia(mass, r); }
+    void detectPairs(const ParticleStore& p, NeighborList& nl, const DetectionTables& t, std::uint32_t begin,
+                     std::uint32_t end, ContactBatch& b) const override;
+    void detectWalls(const ParticleStore& p, const DetectionTables& t, std::uint32_t begin, std::uint32_t end,
+                     ContactBatch& b) const override;
+
+private:
+    std::vector<RoundedSolid> solids_;
+};
+
+} // namespace sinterbed::dem

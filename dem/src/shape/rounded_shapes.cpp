@@ -1,0 +1,122 @@
+#include "sinterbed/dem/shape/rounded_shapes.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+namespace sinterbed::dem {
+
+RoundedShapes::RoundedShapes(std::vector<RoundedSolid> perMaterial) : solids_(std::move(perMaterial))
+{
+    if (solids_.empty()) throw DemError("RoundedShapes: no material shapes given");
+}
+
+const RoundedSolid* RoundedShapes::solid(std::uint16_t material) const
+{
+    if (material >= solids_.size())
+        throw DemError(fmt::format("material {} has no shape ({} given)", material, solids_.size()));
+    return &solids_[material];
+}
+
+void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const DetectionTables& t,
+                                std::uint32_t begin, std::uint32_t end, ContactBatch& b) const
+{
+    const int stride = nl.stride;
+    ContactBatch::Appender out(b);
+    for (std::uint32_t i = begin; i < end; ++i) {
+        const RoundedSolid& A = solids_[p.material[i]];
+        const Placement pa{p.x[i], p.orientation[i], p.scale[i]};
+        const double ra = p.scale[i] * A.rounding;
+        for (std::uint32_t s = nl.offset[i], e = nl.offset[i + 1]; s < e; ++s) {
+            const std::uint32_t j = nl.partner[s];
+            const double reach = t.reachOfInteraction[nl.inter[s]];
+            double* hist = nl.history.data() + static_cast<std::size_t>(s) * stride;
+            auto retire = [&] {
+                if (nl.active[s]) {
+                    nl.active[s] = 0;
+                    std::fill_n(hist, stride, 0.0);
+                }
+            };
+            const double lim = p.radius[i] + p.radius[j] + reach;
+            if ((p.x[j] - p.x[i]).squaredNorm() >= lim * lim) {
+                retire(); // the bounding balls are apart
+                continue;
+            }
+            const RoundedSolid& B = solids_[p.material[j]];
+            const Placement pb{p.x[j], p.orientation[j], p.scale[j]};
+            const double rb = p.scale[j] * B.rounding;
+            const RoundedContact c = roundedContact(A.core, pa, ra, B.core, pb, rb);
+            if (c.coresIntersect) {
+                noteError(fmt::format("particles {} and {} overlap deeper than their rounding radii ({:.4g} and "
+                                      "{:.4g} m), where a contact has no defined normal: a stiffer contact law or a "
+                                      "larger rounding keeps overlaps below them",
+                                      p.id[i], p.id[j], ra, rb));
+                continue;
+            }
+            if (c.overlap <= -reach) {
+                retire();
+                continue;
+            }
+            out.push(i, j, s, nl.inter[s], hist, c.normal, c.point - p.x[i], c.point - p.x[j], c.overlap, ra, rb,
+                     p.mass[i], p.mass[j]);
+        }
+    }
+    out.done();
+}
+
+void RoundedShapes::detectWalls(const ParticleStore& p, const DetectionTables& t, std::uint32_t begin,
+                                std::uint32_t end, ContactBatch& b) const
+{
+    const auto& walls = *t.walls;
+    const std::size_t nw = walls.size();
+    ContactBatch::Appender out(b);
+    std::vector<double> overlap;
+    std::vector<Vec3> corner, normal;
+    for (std::uint32_t i = begin; i < end; ++i) {
+        const RoundedSolid& A = solids_[p.material[i]];
+        const double ra = p.scale[i] * A.rounding;
+        const Eigen::Matrix3d R = p.orientation[i].toRotationMatrix() * p.scale[i];
+        const std::size_t nv = A.core.vertices.size();
+        overlap.resize(nv);
+        corner.resize(nv);
+        normal.resize(nv);
+        for (std::size_t w = 0; w < nw; ++w) {
+            const std::size_t ws = static_cast<std::size_t>(i) * nw + w;
+            if (!t.wallNear[ws]) continue;
+            const std::uint16_t it = (*t.wallInteraction)[w][p.material[i]];
+            const double reach = t.reachOfInteraction[it];
+            double* slot = t.wallHistory + ws * t.wallStride;
+            // Each corner within reach is a contact of its own, with its own history; they
+            // share the body's mass in proportion to their overlaps, so a face that lands
+            // flat on n corners acts as one contact of the whole mass (the input restitution)
+            // and a corner's share grows from zero as it comes into contact.
+            double total = 0;
+            bool any = false;
+            for (std::size_t k = 0; k < nv; ++k) {
+                corner[k] = p.x[i] + R * A.core.vertices[k];
+                overlap[k] = ra - walls[w]->distance(corner[k], normal[k]);
+                if (overlap[k] > 0.0) total += overlap[k];
+                any = any || overlap[k] > -reach;
+            }
+            for (std::size_t k = 0; k < nv; ++k) {
+                double* h = slot + k * t.stride;
+                if (overlap[k] <= -reach) {
+                    std::fill_n(h, t.stride, 0.0); // this corner's contact has ended
+                    continue;
+                }
+                const double share = overlap[k] > 0.0 ? overlap[k] / total : 1.0 / nv;
+                const Vec3 branch = corner[k] - p.x[i] + (ra - 0.5 * overlap[k]) * normal[k];
+                out.push(i, -1 - static_cast<std::int64_t>(w), ws, it, h, normal[k], branch, Vec3::Zero(), overlap[k],
+                         ra, 0.0, share * p.mass[i], 0.0);
+            }
+            if (!any && t.wallActive[ws]) t.wallActive[ws] = 0;
+        }
+    }
+    out.done();
+}
+
+} // namespace sinterbed::dem

@@ -1,0 +1,227 @@
+// Rounded granules in the engine against mechanics: a free tumbling body keeps
+// its energy and angular momentum; spun near its intermediate axis it flips
+// (Dzhanibekov) and near the others it does not; a rounded cube on an incline
+// stays below tan(angle) = mu and slides above it at g (sin - mu cos); dropped
+// flat on the grid it rebounds with the input restitution and without spin; two
+// bodies colliding off-centre with friction keep the total linear and angular
+// momentum; spheres given as point cores move as the sphere engine's.
+#include "dem_test_support.hpp"
+
+#include "sinterbed/dem/shape/rounded_shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sinterbed::dem;
+using namespace sinterbed::dem::testing;
+
+namespace {
+
+RoundedSolid cube(double rounding)
+{
+    ShapeSpec s;
+    s.kind = ShapeKind::Platonic;
+    s.platonic = "cube";
+    s.rounding = rounding;
+    return makeRoundedSolid(s);
+}
+
+RoundedSolid irregular()
+{
+    ShapeSpec s;
+    s.kind = ShapeKind::Polyhedron;
+    s.corners = 9;
+    s.elongation = 0.7;
+    s.flatness = 0.6;
+    s.seed = 5;
+    s.rounding = 0.3;
+    return makeRoundedSolid(s);
+}
+
+std::unique_ptr<DemSystem> shapedSystem(const PairSetup& setup, const RoundedSolid& solid)
+{
+    auto sys = makeSystem(setup);
+    sys->shape = std::make_unique<RoundedShapes>(std::vector<RoundedSolid>{solid});
+    sys->domainLo = Vec3::Constant(-1);
+    sys->domainHi = Vec3::Constant(1);
+    return sys;
+}
+
+Vec3 worldMomentum(const DemSystem& s, std::size_t i)
+{
+    const Eigen::Matrix3d R = s.p.orientation[i].toRotationMatrix();
+    return R * s.p.principalInertia[i].cwiseProduct(R.transpose() * s.p.w[i]);
+}
+
+Vec3 bodyAngularVelocity(const DemSystem& s, std::size_t i) { return s.p.orientation[i].conjugate() * s.p.w[i]; }
+
+} // namespace
+
+TEST(ShapedBodies, FreeTumblingKeepsEnergyAndAngularMomentum)
+{
+    auto sys = shapedSystem(PairSetup{}, irregular());
+    const double d = 0.01;
+    sys->addParticle(0, 0.5 * d, Vec3::Zero());
+    const Vec3 w0(3.0, 1.0, 2.0);
+    sys->p.w[0] = w0;
+    sys->dt = 2e-4 / w0.norm();
+    const double e0 = sys->kineticEnergy();
+    const Vec3 l0 = worldMomentum(*sys, 0);
+    sys->run(100000);
+    EXPECT_NEAR(sys->kineticEnergy() / e0, 1.0, 1e-6);
+    EXPECT_LT((worldMomentum(*sys, 0) - l0).norm() / l0.norm(), 1e-6);
+    // it did tumble: the angular velocity is not where it started
+    EXPECT_GT((sys->p.w[0] - w0).norm(), 0.1 * w0.norm());
+}
+
+TEST(ShapedBodies, SpinNearTheIntermediateAxisFlips)
+{
+    ShapeSpec box;
+    box.kind = ShapeKind::Vertices;
+    for (int sx : {-1, 1})
+        for (int sy : {-1, 1})
+            for (int sz : {-1, 1}) box.points.emplace_back(3.0 * sx, 2.0 * sy, 1.0 * sz);
+    box.rounding = 0.1;
+    const RoundedSolid solid = makeRoundedSolid(box);
+    for (int axis = 0; axis < 3; ++axis) {
+        auto sys = shapedSystem(PairSetup{}, solid);
+        sys->addParticle(0, 0.005, Vec3::Zero());
+        Vec3 w = Vec3::Constant(0.01);
+        w[axis] = 10.0;
+        sys->p.w[0] = w; // the body starts in its principal frame: world = body axes
+        sys->dt = 1e-4;
+        bool flipped = false;
+        for (int k = 0; k < 400 && !flipped; ++k) {
+            sys->run(100);
+            flipped = bodyAngularVelocity(*sys, 0)[axis] < 0.0;
+        }
+        EXPECT_EQ(flipped, axis == 1) << "axis " << axis << " (moments ascending)";
+    }
+}
+
+namespace {
+// A rounded cube resting flat on the grid, gravity tilted by `angle` about y.
+std::unique_ptr<DemSystem> cubeOnIncline(double angle, double mu)
+{
+    PairSetup s;
+    s.mu = mu;
+    s.e = 0.3;
+    const RoundedSolid c = cube(0.2);
+    auto sys = shapedSystem(s, c);
+    sys->walls.push_back(std::make_unique<PlaneWall>(0, Vec3::Zero(), Vec3::UnitZ()));
+    sys->gravity = 9.81 * Vec3(std::sin(angle), 0.0, -std::cos(angle));
+    sys->dt = 1e-5;
+    const double d = 0.01;
+    sys->addParticle(0, 0.5 * d, Vec3(0, 0, 0.5 * d * c.extents[2]));
+    return sys;
+}
+} // namespace
+
+TEST(ShapedBodies, RoundedCubeOnAnInclineSlidesAboveTheFrictionAngle)
+{
+    const double mu = 0.4, critical = std::atan(mu), g = 9.81;
+    const double offset = 5.0 * M_PI / 180.0;
+    {
+        auto sys = cubeOnIncline(critical - offset, mu);
+        sys->run(20000); // 0.2 s: the landing's bounce has died away
+        const double x0 = sys->p.x[0].x();
+        sys->run(30000);
+        EXPECT_LT(std::abs(sys->p.x[0].x() - x0), 2e-5) << "it crept below the friction angle";
+        EXPECT_LT(sys->p.w[0].norm(), 1e-2);
+    }
+    {
+        const double angle = critical + offset;
+        auto sys = cubeOnIncline(angle, mu);
+        sys->run(20000);
+        const double v0 = sys->p.v[0].x();
+        sys->run(30000);
+        const double a = (sys->p.v[0].x() - v0) / 0.3;
+        EXPECT_NEAR(a, g * (std::sin(angle) - mu * std::cos(angle)), 0.03 * g * (std::sin(angle) - mu * std::cos(angle)));
+        // it slid on its face, it did not tip or roll
+        EXPECT_LT(sys->p.w[0].norm(), 0.05);
+    }
+}
+
+TEST(ShapedBodies, CubeDroppedFlatReboundsWithTheRestitution)
+{
+    for (double e : {0.3, 0.7}) {
+        PairSetup s;
+        s.e = e;
+        const RoundedSolid c = cube(0.25);
+        auto sys = shapedSystem(s, c);
+        sys->walls.push_back(std::make_unique<PlaneWall>(0, Vec3::Zero(), Vec3::UnitZ()));
+        sys->dt = 1e-6;
+        const double d = 0.01, v = 0.5;
+        sys->addParticle(0, 0.5 * d, Vec3(0, 0, 0.5 * d * c.extents[2] + 1e-6), Vec3(0, 0, -v));
+        for (int k = 0; k < 100000 && !(sys->p.v[0].z() > 0 && sys->p.x[0].z() > 0.5 * d * c.extents[2] + 2e-6); ++k)
+            sys->run(10);
+        EXPECT_NEAR(sys->p.v[0].z() / v, e, 0.02 * e);
+        EXPECT_LT(sys->p.w[0].norm(), 1e-9);
+    }
+}
+
+TEST(ShapedBodies, OffCentreCollisionKeepsLinearAndAngularMomentum)
+{
+    PairSetup s;
+    s.mu = 0.5;
+    s.e = 0.5;
+    auto sys = shapedSystem(s, irregular());
+    sys->dt = 1e-6;
+    const double d = 0.01;
+    sys->addParticle(0, 0.5 * d, Vec3(0, 0, 0));
+    sys->addParticle(0, 0.5 * d, Vec3(-1.2 * d, 0.3 * d, 0.1 * d), Vec3(1.0, 0.05, 0.0));
+    sys->p.orientation[1] = Eigen::Quaterniond(0.2, 0.7, -0.3, 0.5).normalized();
+    sys->p.w[1] = Vec3(20, -40, 10);
+    auto totals = [&](Vec3& P, Vec3& L) {
+        P.setZero();
+        L.setZero();
+        for (std::size_t i = 0; i < sys->p.size(); ++i) {
+            P += sys->p.mass[i] * sys->p.v[i];
+            L += sys->p.x[i].cross(sys->p.mass[i] * sys->p.v[i]) + worldMomentum(*sys, i);
+        }
+    };
+    Vec3 P0, L0, P1, L1;
+    totals(P0, L0);
+    sys->run(20000); // they meet and part
+    totals(P1, L1);
+    EXPECT_GT(sys->p.v[0].norm(), 0.05) << "they did not meet";
+    EXPECT_GT(sys->p.w[0].norm(), 1.0) << "the contact did not turn the struck body";
+    EXPECT_LT((P1 - P0).norm() / P0.norm(), 1e-12);
+    EXPECT_LT((L1 - L0).norm() / L0.norm(), 1e-10);
+}
+
+TEST(ShapedBodies, PointCoresMoveAsTheSphereEngine)
+{
+    PairSetup s;
+    s.mu = 0.4;
+    auto run = [&](bool shaped) {
+        auto sys = makeSystem(s);
+        if (shaped) {
+            ShapeSpec sphere;
+            sys->shape = std::make_unique<RoundedShapes>(std::vector<RoundedSolid>{makeRoundedSolid(sphere)});
+        }
+        sys->domainLo = Vec3::Constant(-1);
+        sys->domainHi = Vec3::Constant(1);
+        sys->walls.push_back(std::make_unique<PlaneWall>(0, Vec3(0, 0, -0.004), Vec3::UnitZ()));
+        sys->gravity = Vec3(0, 0, -9.81);
+        sys->dt = 1e-6;
+        sys->addParticle(0, 0.002, Vec3(0, 0, 0), Vec3(0.2, 0, -0.1));
+        sys->addParticle(0, 0.003, Vec3(-0.0045, 0.002, 0.0), Vec3(1.0, 0, 0));
+        sys->run(30000);
+        std::vector<double> state;
+        for (std::size_t i = 0; i < 2; ++i)
+            for (int k = 0; k < 3; ++k) state.insert(state.end(), {sys->p.x[i][k], sys->p.v[i][k], sys->p.w[i][k]});
+        return state;
+    };
+    const std::vector<double> a = run(false), b = run(true);
+    double scale = 0, diff = 0;
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        scale = std::max(scale, std::abs(a[k]));
+        diff = std::max(diff, std::abs(a[k] - b[k]));
+    }
+    EXPECT_LT(diff, 1e-9 * scale);
+    double spin = 0; // the largest angular velocity component: friction turned them
+    for (std::size_t k = 2; k < a.size(); k += 3) spin = std::max(spin, std::abs(a[k]));
+    EXPECT_GT(spin, 1.0) << "the spheres did not turn each other";
+}
