@@ -7,11 +7,15 @@
 // momentum; spheres given as point cores move as the sphere engine's.
 #include "dem_test_support.hpp"
 
+#include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/shape/rounded_shapes.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <omp.h>
+#include <unistd.h>
 
 using namespace sinterbed::dem;
 using namespace sinterbed::dem::testing;
@@ -224,4 +228,69 @@ TEST(ShapedBodies, PointCoresMoveAsTheSphereEngine)
     double spin = 0; // the largest angular velocity component: friction turned them
     for (std::size_t k = 2; k < a.size(); k += 3) spin = std::max(spin, std::abs(a[k]));
     EXPECT_GT(spin, 1.0) << "the spheres did not turn each other";
+}
+
+namespace {
+// Six irregular bodies falling into a cylinder onto the grid, in contact with each other and
+// with both walls by the end.
+std::unique_ptr<DemSystem> shapedHeap(bool shaped = true)
+{
+    PairSetup s;
+    s.mu = 0.5;
+    s.e = 0.4;
+    auto sys = shaped ? shapedSystem(s, irregular()) : makeSystem(s);
+    sys->domainLo = Vec3::Constant(-1);
+    sys->domainHi = Vec3::Constant(1);
+    sys->walls.push_back(std::make_unique<PlaneWall>(0, Vec3::Zero(), Vec3::UnitZ()));
+    sys->walls.push_back(std::make_unique<CylinderWall>(0, 0.0, 0.0, 0.012));
+    sys->gravity = Vec3(0, 0, -9.81);
+    sys->dt = 2e-6;
+    for (int k = 0; k < 6; ++k)
+        sys->addParticle(0, 0.004, Vec3(0.004 * std::cos(k), 0.004 * std::sin(k), 0.006 + 0.0085 * k),
+                         Vec3(0, 0, -0.3));
+    return sys;
+}
+
+std::vector<double> bodyState(const DemSystem& s)
+{
+    std::vector<double> out = trajectoryState(s);
+    for (std::size_t i = 0; i < s.p.size(); ++i)
+        out.insert(out.end(), {s.p.orientation[i].w(), s.p.orientation[i].x(), s.p.orientation[i].y(),
+                               s.p.orientation[i].z()});
+    return out;
+}
+} // namespace
+
+TEST(ShapedBodies, RestartContinuesBitForBit)
+{
+    const std::string path = ::testing::TempDir() + "shaped_restart_" + std::to_string(::getpid()) + ".h5";
+    auto a = shapedHeap();
+    a->run(15000);
+    writeCheckpoint(path, *a, PourState{}, RunMetadata{""});
+    a->run(15000);
+    ContactStats st = a->contactStats();
+    EXPECT_GT(st.pairContacts, 2u) << "the bodies did not meet";
+    EXPECT_GT(st.wallContacts, 2u);
+    auto b = shapedHeap();
+    PourState pour;
+    readCheckpoint(path, *b, pour, "");
+    b->run(15000);
+    EXPECT_EQ(bodyState(*a), bodyState(*b));
+    // a recipe of spheres does not continue from shaped granules
+    auto spheres = shapedHeap(false);
+    EXPECT_THROW(readCheckpoint(path, *spheres, pour, ""), DemError);
+    std::remove(path.c_str());
+}
+
+TEST(ShapedBodies, TwoThreadsGiveTheSameBodiesAsOne)
+{
+    auto run = [](int threads) {
+        omp_set_num_threads(threads);
+        auto sys = shapedHeap();
+        sys->parallelMin = 1; // a thread team even for six bodies
+        sys->run(15000);
+        omp_set_num_threads(2);
+        return bodyState(*sys);
+    };
+    EXPECT_EQ(run(1), run(2));
 }

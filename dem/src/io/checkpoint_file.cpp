@@ -34,6 +34,15 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         f.write("/particles/force", flat(p.f), 3);
         f.write("/particles/torque", flat(p.t), 3);
         f.write("/particles/position_at_list_build", flat(p.xAtBuild), 3);
+        // a shaped bed's rigid bodies: orientation (w, x, y, z), principal moments, core scale
+        std::vector<double> q;
+        if (p.oriented()) {
+            q.reserve(4 * p.size());
+            for (const auto& o : p.orientation) q.insert(q.end(), {o.w(), o.x(), o.y(), o.z()});
+            f.write("/particles/orientation", q, 4);
+            f.write("/particles/principal_inertia", flat(p.principalInertia), 3);
+            f.write("/particles/scale", p.scale);
+        }
         f.group("/contacts");
         f.write("/contacts/offset", sys.nl.offset);
         f.write("/contacts/partner", sys.nl.partner);
@@ -47,6 +56,7 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         cs.add(p.id), cs.add(p.material), cs.add(p.radius), cs.add(p.liquid), cs.add(flat(p.x)), cs.add(flat(p.v)),
             cs.add(flat(p.w)), cs.add(p.mass), cs.add(p.invMass), cs.add(p.invInertia), cs.add(flat(p.f)),
             cs.add(flat(p.t)), cs.add(flat(p.xAtBuild));
+        if (p.oriented()) cs.add(q), cs.add(flat(p.principalInertia)), cs.add(p.scale);
         cs.add(sys.nl.offset), cs.add(sys.nl.partner), cs.add(sys.nl.inter), cs.add(sys.nl.history),
             cs.add(sys.nl.active), cs.add(sys.nl.blockStart), cs.add(sys.wallHistory), cs.add(sys.wallActive),
             cs.add(sys.wallNear_);
@@ -110,6 +120,14 @@ double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, 
                    xb = f.read<double>("/particles/position_at_list_build", 3);
         cs.add(p.id), cs.add(p.material), cs.add(p.radius), cs.add(p.liquid), cs.add(x), cs.add(v), cs.add(w),
             cs.add(p.mass), cs.add(p.invMass), cs.add(p.invInertia), cs.add(fo), cs.add(to), cs.add(xb);
+        std::vector<double> q, principal;
+        const bool oriented = f.exists("/particles/orientation");
+        if (oriented) {
+            q = f.read<double>("/particles/orientation", 4);
+            principal = f.read<double>("/particles/principal_inertia", 3);
+            p.scale = f.read<double>("/particles/scale");
+            cs.add(q), cs.add(principal), cs.add(p.scale);
+        }
         NeighborList nl;
         nl.offset = f.read<std::uint32_t>("/contacts/offset");
         nl.partner = f.read<std::uint32_t>("/contacts/partner");
@@ -169,6 +187,15 @@ double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, 
         if (walls && *walls != wallSignatures(sys))
             throw DemError("it was written with other walls (an STL file of the recipe has changed since)");
         sys.prepare();
+        if (oriented != sys.shape->oriented())
+            throw DemError(oriented ? "it holds shaped granules and the recipe packs spheres"
+                                    : "it holds spheres and the recipe packs shaped granules");
+        if (oriented && (q.size() != 4 * n || principal.size() != 3 * n || p.scale.size() != n))
+            throw DemError("inconsistent array sizes");
+        for (std::size_t i = 0; oriented && i < n; ++i) {
+            p.orientation.emplace_back(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+            p.principalInertia.emplace_back(principal[3 * i], principal[3 * i + 1], principal[3 * i + 2]);
+        }
         if (nl.history.size() != nl.partner.size() * sys.stride_ || wh.size() != n * nw * sys.wallStride_)
             throw DemError("contact history does not match the recipe's contact laws");
         p.x = unflat(x), p.v = unflat(v), p.w = unflat(w), p.f = unflat(fo), p.t = unflat(to), p.xAtBuild = unflat(xb);
