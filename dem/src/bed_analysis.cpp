@@ -85,8 +85,16 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     if (n == 0) return rep;
     double rsum = 0, r2sum = 0, r3sum = 0, zmax = z0;
     std::vector<double> rho(n);
+    // A shaped granule counts as its equal-volume sphere at its centroid: its volume and its
+    // sieve size are exact, its spread over slabs and annuli smeared by its shape.
+    const std::vector<double> equalVolume = p.oriented() ? [&] {
+        std::vector<double> r(n);
+        for (std::size_t i = 0; i < n; ++i) r[i] = 0.5 * p.scale[i];
+        return r;
+    }() : std::vector<double>{};
+    const std::vector<double>& radius = p.oriented() ? equalVolume : p.radius;
     for (std::size_t i = 0; i < n; ++i) {
-        const double r = p.radius[i];
+        const double r = radius[i];
         rsum += r;
         r2sum += r * r;
         r3sum += r * r * r;
@@ -106,7 +114,7 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     const std::size_t nz = static_cast<std::size_t>(std::ceil((zmax + dz - z0) / dz));
     std::vector<double> below(nz + 1, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
-        const double zc = p.x[i].z(), r = p.radius[i];
+        const double zc = p.x[i].z(), r = radius[i];
         const std::size_t k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r - z0) / dz)));
         for (std::size_t k = k0; k <= nz; ++k) {
             const double e = z0 + k * dz;
@@ -133,7 +141,7 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     auto solidIn = [&](double Rc, double z1, double z2) {
         double v = 0;
         for (std::size_t i = 0; i < n; ++i)
-            v += sphereVolumeInCylinderSlab(rho[i], p.x[i].z(), p.radius[i], Rc, z1, z2);
+            v += sphereVolumeInCylinderSlab(rho[i], p.x[i].z(), radius[i], Rc, z1, z2);
         return v;
     };
     std::vector<double> plateau;

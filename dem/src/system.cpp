@@ -445,10 +445,11 @@ void DemSystem::checkBlowUp() const
     }
     if (lastMaxOverlapRatio_ > limits.maxOverlapRatio)
         throw BlowUpError(fmt::format(
-            "blow-up at t = {:.6g} s (step {}): an overlap reached {:.1f} % of the smaller radius (limit {:.1f} %). "
+            "blow-up at t = {:.6g} s (step {}): an overlap reached {:.1f} % of the smaller {} (limit {:.1f} %). "
             "Likely cause: the time step {:.3g} s is too large, or the Young's modulus is too low for the impact "
-            "speed, or particles were inserted overlapping",
-            time, stepCount, 100 * lastMaxOverlapRatio_, 100 * limits.maxOverlapRatio, dt));
+            "speed{}, or particles were inserted overlapping",
+            time, stepCount, 100 * lastMaxOverlapRatio_, p.oriented() ? "rounding radius" : "radius",
+            100 * limits.maxOverlapRatio, dt, p.oriented() ? " (or the shapes' rounding too small for it)" : ""));
     const double vmax = maxSpeed();
     if (vmax > limits.maxSpeed)
         throw BlowUpError(fmt::format(

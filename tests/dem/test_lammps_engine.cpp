@@ -182,6 +182,10 @@ TEST(LammpsEngine, EachLawLammpsLacksIsRefusedByName)
     EXPECT_NE(onlyReason(replaced(kShared, "poisson_ratio = 0.25", "poisson_ratio = 0.25\nliquid_fraction = 0.01"))
                   .find("liquid_fraction = 0.01"),
               std::string::npos);
+    EXPECT_NE(onlyReason(replaced(kShared, "poisson_ratio = 0.25",
+                                  "poisson_ratio = 0.25\n[materials.shape]\nkind = \"platonic\"\nsolid = \"cube\""))
+                  .find("shape.kind = \"platonic\""),
+              std::string::npos);
     // Several at once are all listed, in one error that names the file.
     const std::string two = replaced(replaced(kShared, "normal = \"hertz\"", "normal = \"linear-size\""), "[engine]",
                                      "[embedding]\nenabled = true\noverlap_of_radius = 0.2\n[engine]");

@@ -294,3 +294,61 @@ TEST(ShapedBodies, TwoThreadsGiveTheSameBodiesAsOne)
     };
     EXPECT_EQ(run(1), run(2));
 }
+
+namespace {
+// The small glass pour with its granules as rounded cubes (or any shape table).
+std::string shapedPour(const std::string& shape)
+{
+    std::string text = smallGlassPour(3);
+    const std::string anchor = "poisson_ratio = 0.25\n";
+    text.insert(text.find(anchor) + anchor.size(), "[materials.shape]\n" + shape + "\n");
+    const std::string count = "target_count = 400";
+    text.replace(text.find(count), count.size(), "target_count = 150");
+    // stiffer than the beads' 1e7 Pa: an impact must not dent deeper than the rounding
+    const std::string soft = "youngs_modulus = 1e7";
+    text.replace(text.find(soft), soft.size(), "youngs_modulus = 1e8");
+    return text;
+}
+} // namespace
+
+TEST(ShapedBodies, RecipeShapesPourAsRoundedBodies)
+{
+    RecipePour run(shapedPour("kind = \"platonic\"\nsolid = \"cube\"\nrounding = 0.3"));
+    ASSERT_TRUE(run.sys.shape->oriented());
+    EXPECT_EQ(run.sys.forceLoop(), "generic");
+    run.pour->run(nullptr, {}, 0.5, 40000);
+    const auto& p = run.sys.p;
+    ASSERT_GT(p.size(), 100u);
+    // each granule's mass is its equal-volume sphere's at its drawn size, its bounding ball
+    // the cube's, and the orientations are spread, not one
+    const RoundedSolid cube = *run.sys.shape->solid(0);
+    double spread = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        EXPECT_NEAR(p.mass[i], 2500 * M_PI / 6 * std::pow(p.scale[i], 3), 1e-12 * p.mass[i]);
+        EXPECT_NEAR(p.radius[i], cube.boundingRadius * p.scale[i], 1e-15);
+        EXPECT_GE(p.scale[i], 0.002 - 1e-12);
+        EXPECT_LE(p.scale[i], 0.004 + 1e-12);
+        spread += 1.0 - std::abs(p.orientation[i].dot(p.orientation[0]));
+    }
+    EXPECT_GT(spread / p.size(), 0.1);
+    const ContactStats st = run.sys.contactStats();
+    EXPECT_GT(st.pairContacts, p.size() / 2) << "the cubes did not form a bed";
+}
+
+TEST(ShapedBodies, BadShapeTablesAreRefusedBeforeAnyWork)
+{
+    auto refused = [](const std::string& shape, const std::string& words) {
+        try {
+            parseRecipe(shapedPour(shape));
+            ADD_FAILURE() << "accepted: " << shape;
+        } catch (const RecipeError& e) {
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
+    };
+    refused("kind = \"blob\"", "materials[0].shape.kind = \"blob\"");
+    refused("kind = \"polyhedron\"\ncorners = 2", "materials[0].shape.corners = 2");
+    refused("kind = \"platonic\"\nsolid = \"cube\"\nrounding = 0", "materials[0].shape.rounding = 0");
+    refused("kind = \"vertices\"\nvertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]",
+            "materials[0].shape.vertices: the 4 points lie in one plane");
+    refused("kind = \"platonic\"\nsolid = \"cube\"\ncorners = 5", "materials[0].shape.corners = 5: unknown field");
+}

@@ -89,6 +89,11 @@ std::vector<std::string> unsupportedOnLammps(const Recipe& r)
         if (m.liquidFraction > 0)
             why.push_back(fmt::format("materials \"{}\" liquid_fraction = {:g}: LAMMPS carries no liquid on granules; "
                                       "{}: 0", m.name, m.liquidFraction, onLammps));
+    for (std::size_t k = 0; k < r.shapes.size(); ++k)
+        if (r.shapes[k].kind != ShapeKind::Sphere)
+            why.push_back(fmt::format("{}.kind = \"{}\": the deck packs spheres (LAMMPS' rounded-polyhedron bodies take "
+                                      "other contact laws than these); {}: \"sphere\" (or no shape table)",
+                                      r.shapes[k].path, shapeKindName(r.shapes[k].kind), onLammps));
     if (r.settle.fastMassFraction > 0)
         why.push_back(fmt::format("settle.fast_mass_fraction = {:g}: the LAMMPS settle checks every particle's speed; "
                                   "{}: 0", r.settle.fastMassFraction, onLammps));

@@ -2,6 +2,7 @@
 #include "sinterbed/dem/moving_particles.hpp"
 #include "sinterbed/dem/pour/progress_estimate.hpp"
 #include "zone_placer.hpp"
+#include "sinterbed/dem/shape/rounded_solid.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -82,6 +83,9 @@ void PourSettle::insertBatch()
         if (p.x[i].z() + p.radius[i] > zoneBottom - dmax) placer.occupy(p.x[i], p.radius[i]);
     const double volumeFactor = sys_.shape->volume(1.0);
     const double density = sys_.materials[pour_.material].density;
+    // a shaped granule is placed clear by its bounding ball, and turned at random
+    const RoundedSolid* solid = sys_.shape->solid(pour_.material);
+    const double placeFactor = solid ? 2.0 * solid->boundingRadius : 1.0;
     while (true) {
         if (pour_.targetCount > 0 && p.size() >= pour_.targetCount) break;
         if (pour_.targetMass > 0 && state_.massInserted >= pour_.targetMass) break;
@@ -93,7 +97,7 @@ void PourSettle::insertBatch()
         const double m = density * volumeFactor * r * r * r;
         if (m > state_.massOwed * (1 + 1e-9)) break;
         Vec3 x;
-        if (!placer.place(r, trial, x)) {
+        if (!placer.place(placeFactor * r, trial, x)) {
             // The zone is full: this particle and the rest wait for the next batch. The
             // generator is not advanced, so the next batch draws this same diameter again:
             // a coarse particle that did not fit is delayed, never dropped (dropping them
@@ -101,8 +105,18 @@ void PourSettle::insertBatch()
             ++state_.failedPlacements;
             break;
         }
-        state_.rng = trial;
-        sys_.addParticle(pour_.material, r, x, pour_.initialVelocity);
+        if (solid) {
+            // uniform over rotations (Shoemake 1992): three uniforms, drawn after the placement
+            std::uniform_real_distribution<double> u(0.0, 1.0);
+            const double u1 = u(trial), a = 2.0 * M_PI * u(trial), b = 2.0 * M_PI * u(trial);
+            const double s1 = std::sqrt(1.0 - u1), s2 = std::sqrt(u1);
+            state_.rng = trial;
+            sys_.addParticle(pour_.material, r, x, pour_.initialVelocity);
+            sys_.p.orientation.back() = Eigen::Quaterniond(s2 * std::cos(b), s1 * std::sin(a), s1 * std::cos(a), s2 * std::sin(b));
+        } else {
+            state_.rng = trial;
+            sys_.addParticle(pour_.material, r, x, pour_.initialVelocity);
+        }
         state_.massOwed -= m;
         state_.massInserted += m;
     }

@@ -1,5 +1,6 @@
 #include "sinterbed/dem/recipe.hpp"
 
+#include "sinterbed/dem/shape/rounded_shapes.hpp"
 #include "sinterbed/dem/time_step.hpp"
 #include "sinterbed/granulation/message_text.hpp"
 #include "recipe_section.hpp"
@@ -62,6 +63,51 @@ void requireReachablePour(const Recipe& r, double dmin)
                                       P.massRate, leastMass, leastMass / P.massRate, kMaxSimulatedTime));
 }
 
+// [materials.shape]: the granules' shape (rounded_solid.hpp); spheres when absent.
+ShapeSpec readShape(Section s, const std::string& path)
+{
+    ShapeSpec spec;
+    spec.path = path;
+    if (!s.present()) return spec;
+    spec.kind = parseShapeKind(s.text("kind", {"sphere", "polyhedron", "platonic", "polygon", "vertices"}, "sphere"),
+                               spec.path);
+    if (spec.kind != ShapeKind::Sphere) spec.rounding = s.number("rounding", 0.0, 1e3, 0.2);
+    switch (spec.kind) {
+    case ShapeKind::Polyhedron:
+        spec.corners = static_cast<int>(s.integer("corners", 0, 1000, std::nullopt));
+        spec.elongation = s.number("elongation", -1e3, 1e3, 1.0);
+        spec.flatness = s.number("flatness", -1e3, 1e3, 1.0);
+        spec.seed = s.integer("seed", 0, std::numeric_limits<std::int64_t>::max(), 1);
+        break;
+    case ShapeKind::Platonic: spec.platonic = s.text("solid", {}, std::nullopt); break;
+    case ShapeKind::Polygon:
+        spec.corners = static_cast<int>(s.integer("corners", 0, 1000, std::nullopt));
+        spec.thickness = s.number("thickness", -1e3, 1e3, 0.5);
+        break;
+    case ShapeKind::Vertices: {
+        const toml::array* a = s.array("vertices");
+        if (!a) throw RecipeError(fmt::format("{}.vertices is missing: required, an array of [x, y, z] points", spec.path));
+        for (std::size_t k = 0; k < a->size(); ++k) {
+            const toml::array* q = (*a)[k].as_array();
+            Vec3 v;
+            bool ok = q && q->size() == 3;
+            for (std::size_t c = 0; ok && c < 3; ++c) {
+                if (auto d = (*q)[c].as_floating_point()) v[c] = d->get();
+                else if (auto i = (*q)[c].as_integer()) v[c] = static_cast<double>(i->get());
+                else ok = false;
+            }
+            if (!ok) throw RecipeError(fmt::format("{}.vertices[{}]: must be a point [x, y, z] of three numbers", spec.path, k));
+            spec.points.push_back(v);
+        }
+        break;
+    }
+    case ShapeKind::Sphere: break;
+    }
+    s.finish();
+    (void)makeRoundedSolid(spec); // the hull too: a flat set of points is refused here, before any work
+    return spec;
+}
+
 // [[materials]]: each material's name (unique), density, stiffness and liquid.
 void readMaterials(Section& top, Recipe& r)
 {
@@ -86,6 +132,7 @@ void readMaterials(Section& top, Recipe& r)
         // The film of the surface split needs the size distribution: set below, after [particles].
         m.liquidSplit = s.text("liquid_split", {"surface", "mass"}, "surface") == "mass" ? LiquidSplit::Mass
                                                                                           : LiquidSplit::Surface;
+        r.shapes.push_back(readShape(s.sub("shape", false), path + ".shape"));
         s.finish();
         r.materials.push_back(m);
     }
@@ -418,6 +465,11 @@ std::shared_ptr<const SizeSampler> Recipe::sampler() const
 std::string buildSystem(const Recipe& r, DemSystem& sys)
 {
     sys.materials = r.materials;
+    if (r.shaped()) {
+        std::vector<RoundedSolid> solids;
+        for (const ShapeSpec& s : r.shapes) solids.push_back(makeRoundedSolid(s));
+        sys.shape = std::make_unique<RoundedShapes>(std::move(solids));
+    }
     sys.interactions.resize(r.materials.size());
     for (const auto& e : r.interactions) sys.interactions.set(e.a, e.b, e.spec);
     const double R = 0.5 * r.potDiameter;

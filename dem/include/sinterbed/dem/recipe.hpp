@@ -2,6 +2,7 @@
 // field, the value and what is allowed. The layout is documented in
 // dem/README.md and in the example recipes of benchmarks/dem/.
 #pragma once
+#include "sinterbed/dem/shape/shape_spec.hpp"
 #include "sinterbed/dem/contact/interaction.hpp"
 #include "sinterbed/dem/pour/pour_settle.hpp"
 #include "sinterbed/dem/size_sampler.hpp"
@@ -41,6 +42,14 @@ struct Recipe {
     std::string source; ///< the file it was read from, which its messages start with
     std::uint64_t seed = 1;
     std::vector<Material> materials;
+    /// Each material's granule shape ([materials.shape]; spheres where absent).
+    std::vector<ShapeSpec> shapes;
+    bool shaped() const
+    {
+        for (const ShapeSpec& s : shapes)
+            if (s.kind != ShapeKind::Sphere) return true;
+        return false;
+    }
     struct InteractionEntry {
         std::size_t a = 0, b = 0;
         InteractionSpec spec;
