@@ -7,6 +7,7 @@
 // refuses a damaged one or one of another recipe unless --fresh is given.
 #include "lammps_pack.hpp"
 #include "output_lock.hpp"
+#include "sinterbed/dem/shape/rounded_solid.hpp"
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/io/pour_snapshots.hpp"
@@ -225,6 +226,13 @@ void runPack(const PackOptions& o)
     fmt::print("porosity (core)        {:.4f}\n", rep.porosityCore);
     fmt::print("radial first minimum   {:.3f} d32 from the wall\n",
                rep.sauterDiameter > 0 ? rep.firstMinimumFromWall / rep.sauterDiameter : 0.0);
+    for (std::size_t m = 0; m < sys.materials.size(); ++m)
+        if (const RoundedSolid* s = sys.shape->solid(static_cast<std::uint16_t>(m)); s && s->kind != ShapeKind::Sphere)
+            fmt::print("shape ({})          {}, {} corners, rounding {:.3g} of the equal-volume radius, sphericity "
+                       "{:.4f}, widths {:.3f} x {:.3f} x {:.3f} of the equal-volume diameter\n",
+                       sys.materials[m].name, recipe.shapes[m].kind == ShapeKind::Platonic ? recipe.shapes[m].platonic
+                                                                                          : shapeKindName(s->kind),
+                       s->corners, 2.0 * s->rounding, s->sphericity, s->extents[0], s->extents[1], s->extents[2]);
     fmt::print("coordination number    {:.3f}\n", cs.coordination);
     fmt::print("overlap mean / max     {:.4f} / {:.4f} % of the number-mean d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
                d > 0 ? 100 * cs.maxOverlap / d : 0.0);

@@ -391,7 +391,7 @@ ContactStats DemSystem::contactStats() const
     for (std::size_t i = 0; i < nl.rows() && i < p.size(); ++i)
         for (std::uint32_t q = nl.offset[i]; q < nl.offset[i + 1]; ++q) {
             const std::uint32_t j = nl.partner[q];
-            const double d = p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
+            const double d = shape->pairOverlap(p, i, j);
             if (d > 0) {
                 ++s.pairContacts;
                 sum += d;
@@ -399,10 +399,8 @@ ContactStats DemSystem::contactStats() const
             }
         }
     for (std::size_t i = 0; i < p.size(); ++i)
-        for (const auto& w : walls) {
-            Vec3 n;
-            if (w->distance(p.x[i], n) < p.radius[i]) ++s.wallContacts;
-        }
+        for (const auto& w : walls)
+            if (shape->wallOverlap(p, i, *w) > 0) ++s.wallContacts;
     s.meanOverlap = s.pairContacts ? sum / s.pairContacts : 0.0;
     s.coordination = s.particles ? 2.0 * s.pairContacts / s.particles : 0.0;
     return s;

@@ -307,6 +307,8 @@ std::string shapedPour(const std::string& shape)
     // stiffer than the beads' 1e7 Pa: an impact must not dent deeper than the rounding
     const std::string soft = "youngs_modulus = 1e7";
     text.replace(text.find(soft), soft.size(), "youngs_modulus = 1e8");
+    const std::string settle = "min_time = 0.05\nmax_time = 0.05";
+    text.replace(text.find(settle), settle.size(), "min_time = 0.25\nmax_time = 0.25");
     return text;
 }
 } // namespace
@@ -316,7 +318,7 @@ TEST(ShapedBodies, RecipeShapesPourAsRoundedBodies)
     RecipePour run(shapedPour("kind = \"platonic\"\nsolid = \"cube\"\nrounding = 0.3"));
     ASSERT_TRUE(run.sys.shape->oriented());
     EXPECT_EQ(run.sys.forceLoop(), "generic");
-    run.pour->run(nullptr, {}, 0.5, 40000);
+    ASSERT_TRUE(run.pour->run());
     const auto& p = run.sys.p;
     ASSERT_GT(p.size(), 100u);
     // each granule's mass is its equal-volume sphere's at its drawn size, its bounding ball

@@ -22,6 +22,27 @@ const RoundedSolid* RoundedShapes::solid(std::uint16_t material) const
     return &solids_[material];
 }
 
+double RoundedShapes::pairOverlap(const ParticleStore& p, std::size_t i, std::size_t j) const
+{
+    if ((p.x[j] - p.x[i]).norm() >= p.radius[i] + p.radius[j]) return p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
+    const RoundedSolid &A = solids_[p.material[i]], &B = solids_[p.material[j]];
+    const RoundedContact c = roundedContact(A.core, {p.x[i], p.orientation[i], p.scale[i]}, p.scale[i] * A.rounding,
+                                            B.core, {p.x[j], p.orientation[j], p.scale[j]}, p.scale[j] * B.rounding);
+    return c.coresIntersect ? p.scale[i] * A.rounding + p.scale[j] * B.rounding : c.overlap;
+}
+
+double RoundedShapes::wallOverlap(const ParticleStore& p, std::size_t i, const Wall& w) const
+{
+    const RoundedSolid& A = solids_[p.material[i]];
+    const Eigen::Matrix3d R = p.orientation[i].toRotationMatrix() * p.scale[i];
+    double deepest = -std::numeric_limits<double>::infinity();
+    for (const Vec3& v : A.core.vertices) {
+        Vec3 n;
+        deepest = std::max(deepest, p.scale[i] * A.rounding - w.distance(p.x[i] + R * v, n));
+    }
+    return deepest;
+}
+
 void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const DetectionTables& t,
                                 std::uint32_t begin, std::uint32_t end, ContactBatch& b) const
 {

@@ -26,6 +26,8 @@ public:
     double volume(double r) const override { return sphereVolume(r); }
     double surface(double r) const override { return sphereSurface(r); }
     double inertia(double mass, double r) const override { return sphereInertia(mass, r); }
+    double pairOverlap(const ParticleStore& p, std::size_t i, std::size_t j) const override;
+    double wallOverlap(const ParticleStore& p, std::size_t i, const Wall& w) const override;
     void detectPairs(const ParticleStore& p, NeighborList& nl, const DetectionTables& t, std::uint32_t begin,
                      std::uint32_t end, ContactBatch& b) const override;
     void detectWalls(const ParticleStore& p, const DetectionTables& t, std::uint32_t begin, std::uint32_t end,

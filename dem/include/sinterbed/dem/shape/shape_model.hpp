@@ -55,6 +55,18 @@ public:
     virtual void detectWalls(const ParticleStore& p, const DetectionTables& t, std::uint32_t begin,
                              std::uint32_t end, ContactBatch& b) const = 0;
 
+    /// The overlap of particles i and j, and of particle i with a wall (< 0: a gap), for the
+    /// bed's statistics.
+    virtual double pairOverlap(const ParticleStore& p, std::size_t i, std::size_t j) const
+    {
+        return p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
+    }
+    virtual double wallOverlap(const ParticleStore& p, std::size_t i, const Wall& w) const
+    {
+        Vec3 n;
+        return p.radius[i] - w.distance(p.x[i], n);
+    }
+
     /// A contact the detector could not evaluate is noted inside the force pass (where
     /// nothing may throw) and thrown by the engine as a BlowUpError after it.
     void throwNotedError() const
