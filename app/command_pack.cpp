@@ -228,7 +228,7 @@ void runPack(const PackOptions& o)
                rep.sauterDiameter > 0 ? rep.firstMinimumFromWall / rep.sauterDiameter : 0.0);
     for (std::size_t m = 0; m < sys.materials.size(); ++m)
         if (const RoundedSolid* s = sys.shape->solid(static_cast<std::uint16_t>(m)); s && s->kind != ShapeKind::Sphere)
-            fmt::print("shape ({})          {}, {} corners, rounding {:.3g} of the equal-volume radius, sphericity "
+            fmt::print("shape                  {}: {}, {} corners, rounding {:.3g} of the equal-volume radius, sphericity "
                        "{:.4f}, widths {:.3f} x {:.3f} x {:.3f} of the equal-volume diameter\n",
                        sys.materials[m].name, recipe.shapes[m].kind == ShapeKind::Platonic ? recipe.shapes[m].platonic
                                                                                           : shapeKindName(s->kind),
