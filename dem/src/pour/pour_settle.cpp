@@ -70,7 +70,11 @@ void PourSettle::insertBatch()
     state_.massOwed += pour_.massRate * stepsPerBatch() * sys_.dt;
     ++state_.batches;
     const auto& p = sys_.p;
-    const double dmax = sizes_->maxDiameter();
+    // a shaped granule is placed clear by its bounding ball, and turned at random
+    const RoundedSolid* solid = sys_.shape->solid(pour_.material);
+    const double placeFactor = solid ? 2.0 * solid->boundingRadius : 1.0;
+    // the overlap grid's cells hold the largest bounding ball
+    const double dmax = placeFactor * sizes_->maxDiameter();
     double zoneBottom = pour_.zoneBottom, zoneTop = pour_.zoneTop;
     if (pour_.followGap > 0) {
         const double lower = std::max(0.0, zoneBottom - (bedHeight() + pour_.followGap));
@@ -83,9 +87,6 @@ void PourSettle::insertBatch()
         if (p.x[i].z() + p.radius[i] > zoneBottom - dmax) placer.occupy(p.x[i], p.radius[i]);
     const double volumeFactor = sys_.shape->volume(1.0);
     const double density = sys_.materials[pour_.material].density;
-    // a shaped granule is placed clear by its bounding ball, and turned at random
-    const RoundedSolid* solid = sys_.shape->solid(pour_.material);
-    const double placeFactor = solid ? 2.0 * solid->boundingRadius : 1.0;
     while (true) {
         if (pour_.targetCount > 0 && p.size() >= pour_.targetCount) break;
         if (pour_.targetMass > 0 && state_.massInserted >= pour_.targetMass) break;
