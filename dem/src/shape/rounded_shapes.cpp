@@ -70,6 +70,19 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
             const RoundedSolid& B = solids_[p.material[j]];
             const Placement pb{p.x[j], p.orientation[j], p.scale[j]};
             const double rb = p.scale[j] * B.rounding;
+            // Apart along the line of centres by more than the reach: apart, and GJK is spared
+            // (most neighbours whose bounding balls meet are such pairs).
+            const Vec3 d = p.x[j] - p.x[i];
+            const double dist = d.norm();
+            if (dist > 0.0) {
+                const Vec3 u = d / dist;
+                const double reachA = (supportPoint(A.core, pa, u) - p.x[i]).dot(u) + ra;
+                const double reachB = (p.x[j] - supportPoint(B.core, pb, -u)).dot(u) + rb;
+                if (dist - reachA - reachB >= reach) {
+                    retire();
+                    continue;
+                }
+            }
             const RoundedContact c = roundedContact(A.core, pa, ra, B.core, pb, rb);
             if (c.coresIntersect) {
                 noteError(fmt::format("particles {} and {} overlap deeper than their rounding radii ({:.4g} and "
