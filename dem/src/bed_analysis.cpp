@@ -87,12 +87,7 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     std::vector<double> rho(n);
     // A shaped granule counts as its equal-volume sphere at its centroid: its volume and its
     // sieve size are exact, its spread over slabs and annuli smeared by its shape.
-    const std::vector<double> equalVolume = p.oriented() ? [&] {
-        std::vector<double> r(n);
-        for (std::size_t i = 0; i < n; ++i) r[i] = 0.5 * p.scale[i];
-        return r;
-    }() : std::vector<double>{};
-    const std::vector<double>& radius = p.oriented() ? equalVolume : p.radius;
+    const std::vector<double> radius = p.equalVolumeRadii();
     for (std::size_t i = 0; i < n; ++i) {
         const double r = radius[i];
         rsum += r;

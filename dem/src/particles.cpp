@@ -75,6 +75,22 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& order, PermuteScra
     }
 }
 
+std::vector<double> ParticleStore::equalVolumeRadii() const
+{
+    if (!oriented()) return radius;
+    std::vector<double> r(size());
+    for (std::size_t i = 0; i < size(); ++i) r[i] = 0.5 * scale[i];
+    return r;
+}
+
+std::vector<double> ParticleStore::orientationComponents() const
+{
+    std::vector<double> q;
+    q.reserve(4 * orientation.size());
+    for (const auto& o : orientation) q.insert(q.end(), {o.w(), o.x(), o.y(), o.z()});
+    return q;
+}
+
 void ParticleStore::reserve(std::size_t n)
 {
     id.reserve(n);

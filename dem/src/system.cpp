@@ -167,6 +167,7 @@ void DemSystem::prepare()
                 throw DemError(fmt::format("material \"{}\" carries liquid with shaped granules: liquid bridges join "
                                            "spheres only", m.name));
     }
+    // wall history: one record per particle and wall, or per core corner of a shaped granule
     wallStride_ = stride_;
     if (shape->oriented()) {
         std::size_t corners = 1;

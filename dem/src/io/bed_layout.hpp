@@ -57,15 +57,9 @@ inline void writeParticles(H5File& f, const ParticleStore& p, bool units)
         // A bed of shaped granules: its readers (the flow, the analysis) take each granule as
         // its equal-volume sphere, so the radius is that sphere's; the bodies themselves
         // follow (orientation w, x, y, z from the principal frame; the bounding radius).
-        std::vector<double> equalVolume(p.size()), q;
-        for (std::size_t i = 0; i < p.size(); ++i) {
-            equalVolume[i] = 0.5 * p.scale[i];
-            const auto& o = p.orientation[i];
-            q.insert(q.end(), {o.w(), o.x(), o.y(), o.z()});
-        }
-        column("/particles/radius", equalVolume, 1, "m");
+        column("/particles/radius", p.equalVolumeRadii(), 1, "m");
         column("/particles/bounding_radius", p.radius, 1, "m");
-        column("/particles/orientation", q, 4, "1");
+        column("/particles/orientation", p.orientationComponents(), 4, "1");
     } else {
         column("/particles/radius", p.radius, 1, "m");
     }

@@ -35,10 +35,8 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
         f.write("/particles/torque", flat(p.t), 3);
         f.write("/particles/position_at_list_build", flat(p.xAtBuild), 3);
         // a shaped bed's rigid bodies: orientation (w, x, y, z), principal moments, core scale
-        std::vector<double> q;
+        const std::vector<double> q = p.orientationComponents();
         if (p.oriented()) {
-            q.reserve(4 * p.size());
-            for (const auto& o : p.orientation) q.insert(q.end(), {o.w(), o.x(), o.y(), o.z()});
             f.write("/particles/orientation", q, 4);
             f.write("/particles/principal_inertia", flat(p.principalInertia), 3);
             f.write("/particles/scale", p.scale);

@@ -187,19 +187,9 @@ void writeParticleVtp(const std::string& path, const DemSystem& sys)
         return out;
     };
     std::vector<RawArray> arrays;
-    if (p.oriented()) {
-        // shaped granules: the equal-volume sphere's radius (as bed.h5), the orientation (w, x, y, z)
-        std::vector<double> r(n), q(4 * n);
-        for (std::size_t i = 0; i < n; ++i) {
-            r[i] = 0.5 * p.scale[i];
-            const auto& o = p.orientation[i];
-            q[4 * i] = o.w(), q[4 * i + 1] = o.x(), q[4 * i + 2] = o.y(), q[4 * i + 3] = o.z();
-        }
-        addRadiusArrays(arrays, r);
-        arrays.push_back(raw("orientation", "Float64", 4, q));
-    } else {
-        addRadiusArrays(arrays, p.radius);
-    }
+    // shaped granules: the equal-volume sphere's radius (as bed.h5), and the orientation (w, x, y, z)
+    addRadiusArrays(arrays, p.equalVolumeRadii());
+    if (p.oriented()) arrays.push_back(raw("orientation", "Float64", 4, p.orientationComponents()));
     arrays.push_back(raw("velocity", "Float64", 3, triples(p.v)));
     arrays.push_back(raw("angular_velocity", "Float64", 3, triples(p.w)));
     arrays.push_back(raw("material", "UInt16", 1, p.material));

@@ -106,18 +106,17 @@ void PourSettle::insertBatch()
             ++state_.failedPlacements;
             break;
         }
+        Eigen::Quaterniond turn = Eigen::Quaterniond::Identity();
         if (solid) {
             // uniform over rotations (Shoemake 1992): three uniforms, drawn after the placement
             std::uniform_real_distribution<double> u(0.0, 1.0);
             const double u1 = u(trial), a = 2.0 * M_PI * u(trial), b = 2.0 * M_PI * u(trial);
             const double s1 = std::sqrt(1.0 - u1), s2 = std::sqrt(u1);
-            state_.rng = trial;
-            sys_.addParticle(pour_.material, r, x, pour_.initialVelocity);
-            sys_.p.orientation.back() = Eigen::Quaterniond(s2 * std::cos(b), s1 * std::sin(a), s1 * std::cos(a), s2 * std::sin(b));
-        } else {
-            state_.rng = trial;
-            sys_.addParticle(pour_.material, r, x, pour_.initialVelocity);
+            turn = Eigen::Quaterniond(s2 * std::cos(b), s1 * std::sin(a), s1 * std::cos(a), s2 * std::sin(b));
         }
+        state_.rng = trial;
+        sys_.addParticle(pour_.material, r, x, pour_.initialVelocity);
+        if (solid) sys_.p.orientation.back() = turn;
         state_.massOwed -= m;
         state_.massInserted += m;
     }

@@ -10,6 +10,30 @@
 
 namespace sinterbed::dem {
 
+namespace {
+// The core's turn and scale as one matrix (body to world).
+Eigen::Matrix3d bodyToWorld(const ParticleStore& p, std::size_t i)
+{
+    return p.orientation[i].toRotationMatrix() * p.scale[i];
+}
+
+// The corners of particle i's core in the world (R: bodyToWorld), their overlaps with wall w
+// (the rounding radius ra minus their distance) and the wall's normals there.
+void cornerOverlaps(const RoundedSolid& A, const ParticleStore& p, std::size_t i, const Eigen::Matrix3d& R,
+                    double ra, const Wall& w, std::vector<Vec3>& corner, std::vector<double>& overlap,
+                    std::vector<Vec3>& normal)
+{
+    const std::size_t nv = A.core.vertices.size();
+    corner.resize(nv);
+    overlap.resize(nv);
+    normal.resize(nv);
+    for (std::size_t k = 0; k < nv; ++k) {
+        corner[k] = p.x[i] + R * A.core.vertices[k];
+        overlap[k] = ra - w.distance(corner[k], normal[k]);
+    }
+}
+} // namespace
+
 RoundedShapes::RoundedShapes(std::vector<RoundedSolid> perMaterial) : solids_(std::move(perMaterial))
 {
     if (solids_.empty()) throw DemError("RoundedShapes: no material shapes given");
@@ -24,7 +48,8 @@ const RoundedSolid* RoundedShapes::solid(std::uint16_t material) const
 
 double RoundedShapes::pairOverlap(const ParticleStore& p, std::size_t i, std::size_t j) const
 {
-    if ((p.x[j] - p.x[i]).norm() >= p.radius[i] + p.radius[j]) return p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
+    const double apart = p.radius[i] + p.radius[j] - (p.x[j] - p.x[i]).norm();
+    if (apart <= 0.0) return apart; // the bounding balls do not meet
     const RoundedSolid &A = solids_[p.material[i]], &B = solids_[p.material[j]];
     const RoundedContact c = roundedContact(A.core, {p.x[i], p.orientation[i], p.scale[i]}, p.scale[i] * A.rounding,
                                             B.core, {p.x[j], p.orientation[j], p.scale[j]}, p.scale[j] * B.rounding);
@@ -33,14 +58,11 @@ double RoundedShapes::pairOverlap(const ParticleStore& p, std::size_t i, std::si
 
 double RoundedShapes::wallOverlap(const ParticleStore& p, std::size_t i, const Wall& w) const
 {
+    std::vector<Vec3> corner, normal;
+    std::vector<double> overlap;
     const RoundedSolid& A = solids_[p.material[i]];
-    const Eigen::Matrix3d R = p.orientation[i].toRotationMatrix() * p.scale[i];
-    double deepest = -std::numeric_limits<double>::infinity();
-    for (const Vec3& v : A.core.vertices) {
-        Vec3 n;
-        deepest = std::max(deepest, p.scale[i] * A.rounding - w.distance(p.x[i] + R * v, n));
-    }
-    return deepest;
+    cornerOverlaps(A, p, i, bodyToWorld(p, i), p.scale[i] * A.rounding, w, corner, overlap, normal);
+    return *std::max_element(overlap.begin(), overlap.end());
 }
 
 void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const DetectionTables& t,
@@ -62,8 +84,9 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
                     std::fill_n(hist, stride, 0.0);
                 }
             };
+            const Vec3 d = p.x[j] - p.x[i];
             const double lim = p.radius[i] + p.radius[j] + reach;
-            if ((p.x[j] - p.x[i]).squaredNorm() >= lim * lim) {
+            if (d.squaredNorm() >= lim * lim) {
                 retire(); // the bounding balls are apart
                 continue;
             }
@@ -72,7 +95,6 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
             const double rb = p.scale[j] * B.rounding;
             // Apart along the line of centres by more than the reach: apart, and GJK is spared
             // (most neighbours whose bounding balls meet are such pairs).
-            const Vec3 d = p.x[j] - p.x[i];
             const double dist = d.norm();
             if (dist > 0.0) {
                 const Vec3 u = d / dist;
@@ -113,11 +135,8 @@ void RoundedShapes::detectWalls(const ParticleStore& p, const DetectionTables& t
     for (std::uint32_t i = begin; i < end; ++i) {
         const RoundedSolid& A = solids_[p.material[i]];
         const double ra = p.scale[i] * A.rounding;
-        const Eigen::Matrix3d R = p.orientation[i].toRotationMatrix() * p.scale[i];
+        const Eigen::Matrix3d R = bodyToWorld(p, i);
         const std::size_t nv = A.core.vertices.size();
-        overlap.resize(nv);
-        corner.resize(nv);
-        normal.resize(nv);
         for (std::size_t w = 0; w < nw; ++w) {
             const std::size_t ws = static_cast<std::size_t>(i) * nw + w;
             if (!t.wallNear[ws]) continue;
@@ -128,11 +147,10 @@ void RoundedShapes::detectWalls(const ParticleStore& p, const DetectionTables& t
             // share the body's mass in proportion to their overlaps, so a face that lands
             // flat on n corners acts as one contact of the whole mass (the input restitution)
             // and a corner's share grows from zero as it comes into contact.
+            cornerOverlaps(A, p, i, R, ra, *walls[w], corner, overlap, normal);
             double total = 0;
             bool any = false;
             for (std::size_t k = 0; k < nv; ++k) {
-                corner[k] = p.x[i] + R * A.core.vertices[k];
-                overlap[k] = ra - walls[w]->distance(corner[k], normal[k]);
                 if (overlap[k] > 0.0) total += overlap[k];
                 any = any || overlap[k] > -reach;
             }

@@ -31,6 +31,11 @@ struct ParticleStore {
     std::vector<Vec3> principalInertia; ///< kg m2
     std::vector<double> scale;          ///< m
     bool oriented() const { return !orientation.empty(); }
+    /// Each particle's equal-volume radius: its radius, or half its core's scale when shaped
+    /// (what the bed's readers take it as).
+    std::vector<double> equalVolumeRadii() const;
+    /// The orientations as w, x, y, z per particle (empty for spheres).
+    std::vector<double> orientationComponents() const;
 
     std::size_t size() const { return id.size(); }
 
