@@ -30,6 +30,7 @@ add_library(sinterbed_dem
   src/shape/rounded_mass_properties.cpp
   src/shape/rounded_solid.cpp
   src/shape/rounded_shapes.cpp
+  src/shape/body_samples.cpp
   src/wall/walls.cpp
   src/neighbor/neighbor_list.cpp
   src/neighbor/hierarchical_grid.cpp

@@ -11,6 +11,7 @@ add_executable(sinterbed_dem_tests
   test_fused_kernel.cpp
   test_convex_core.cpp
   test_rounded_solid.cpp
+  test_body_samples.cpp
   test_shaped_bodies.cpp
   test_rigid_rotation.cpp
   test_history_rotation.cpp
@@ -29,5 +30,5 @@ add_executable(sinterbed_dem_tests
   test_lammps_engine.cpp
 )
 target_link_libraries(sinterbed_dem_tests PRIVATE sinterbed_dem GTest::gtest_main)
-target_include_directories(sinterbed_dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(sinterbed_dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_C_INCLUDE_DIRS})
 gtest_discover_tests(sinterbed_dem_tests PROPERTIES LABELS dem ENVIRONMENT OMP_NUM_THREADS=2)

@@ -3,6 +3,8 @@
 // earlier bed as it was.
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
+#include "sinterbed/dem/io/hdf5_file.hpp"
+#include "sinterbed/dem/shape/rounded_shapes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -61,6 +63,73 @@ TEST(BedFile, ReadGivesBackWhatWasWritten)
     EXPECT_EQ(b.particles.radius, sys.p.radius);
     EXPECT_EQ(b.particles.x, sys.p.x);
     EXPECT_EQ(b.particles.v, sys.p.v);
+    std::filesystem::remove(path);
+}
+
+// N granules of two materials, rounded cubes and spheres, 2-3 mm equal-volume radius, turned
+// at random.
+DemSystem handMadeShapedBed(std::size_t n)
+{
+    DemSystem sys;
+    sys.materials = {Material{"ore"}, Material{"coke"}};
+    ShapeSpec cube;
+    cube.kind = ShapeKind::Platonic;
+    cube.platonic = "cube";
+    cube.rounding = 0.2;
+    sys.shape = std::make_unique<RoundedShapes>(
+        std::vector<RoundedSolid>{makeRoundedSolid(cube), makeRoundedSolid(ShapeSpec{})});
+    std::mt19937 g(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = 0.002 + 0.001 * u(g), rho = 0.015 * std::sqrt(u(g)), phi = 6.283185307 * u(g);
+        sys.addParticle(static_cast<std::uint16_t>(i % 2), r, Vec3(rho * std::cos(phi), rho * std::sin(phi), 0.01 + 0.05 * u(g)));
+        sys.p.orientation.back() = Eigen::Quaterniond(u(g) - 0.5, u(g) - 0.5, u(g) - 0.5, u(g) - 0.5).normalized();
+    }
+    return sys;
+}
+
+TEST(BedFile, ShapedBedKeepsItsBodiesOrientationsAndSphericities)
+{
+    const DemSystem sys = handMadeShapedBed(60);
+    const std::string path = tmpPath("shaped.h5");
+    writeBed(path, sys);
+    const StoredBed b = readBedFile(path);
+    const std::vector<double> rv = sys.p.equalVolumeRadii();
+    EXPECT_EQ(b.particles.radius, rv);
+    ASSERT_EQ(b.orientation.size(), sys.p.size());
+    for (std::size_t i = 0; i < sys.p.size(); ++i)
+        EXPECT_LT((b.orientation[i].coeffs() - sys.p.orientation[i].coeffs()).norm(), 1e-15) << i;
+    ASSERT_EQ(b.shapes.size(), 2u);
+    const RoundedSolid& cube = *sys.shape->solid(0);
+    EXPECT_EQ(b.shapes[0].coreVertices, cube.core.vertices);
+    EXPECT_EQ(b.shapes[0].rounding, cube.rounding);
+    EXPECT_EQ(b.shapes[0].sphericity, cube.sphericity);
+    EXPECT_EQ(b.shapes[1].sphericity, 1.0);
+    EXPECT_EQ(b.shapes[1].rounding, 0.5);
+    // the diameter and the per-granule sphericity are those of each granule's own body
+    const H5File f = H5File::open(path);
+    const std::vector<double> d = f.read<double>("/particles/diameter"), psi = f.read<double>("/particles/sphericity");
+    for (std::size_t i = 0; i < sys.p.size(); ++i) {
+        EXPECT_EQ(d[i], 2 * rv[i]);
+        EXPECT_EQ(psi[i], sys.p.material[i] == 0 ? cube.sphericity : 1.0);
+    }
+    std::filesystem::remove(path);
+}
+
+TEST(BedFile, ShapedBedWithABadOrientationIsRefusedNamingTheParticle)
+{
+    DemSystem sys = handMadeShapedBed(10);
+    sys.p.orientation[3] = Eigen::Quaterniond(2, 0, 0, 0);
+    const std::string path = tmpPath("bad_orientation.h5");
+    writeBed(path, sys);
+    try {
+        readBedFile(path);
+        ADD_FAILURE() << "accepted an orientation of length 2";
+    } catch (const DemError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("particle 3 has orientation (2, 0, 0, 0)"), std::string::npos) << m;
+        EXPECT_NE(m.find("unit quaternion"), std::string::npos) << m;
+    }
     std::filesystem::remove(path);
 }
 

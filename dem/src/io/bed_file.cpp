@@ -4,6 +4,7 @@
 #include "sinterbed/dem/io/hdf5_file.hpp"
 #include "bed_layout.hpp"
 #include "sinterbed/dem/recipe.hpp"
+#include "sinterbed/dem/shape/rounded_solid.hpp"
 #include "sinterbed/granulation/message_text.hpp"
 
 #include <fmt/core.h>
@@ -68,6 +69,32 @@ std::vector<std::string> materialNames(const DemSystem& sys)
 
 
 
+// Each material's body at unit equal-volume diameter (its core's corners in the principal
+// frame, the rounding radius), so that a reader rebuilds every granule from its position,
+// orientation and size; and each granule's sphericity, which the drag takes.
+void writeShapes(H5File& f, const DemSystem& sys)
+{
+    f.group("/shapes");
+    std::vector<double> sphericity(sys.p.size(), 1.0);
+    for (std::size_t k = 0; k < sys.materials.size(); ++k) {
+        const RoundedSolid* s = sys.shape->solid(static_cast<std::uint16_t>(k));
+        const std::string g = fmt::format("/shapes/{}", k);
+        f.group(g);
+        f.attr(g, "material", sys.materials[k].name);
+        f.attr(g, "kind", std::string(shapeKindName(s ? s->kind : ShapeKind::Sphere)));
+        f.attr(g, "rounding", s ? s->rounding : 0.5);
+        f.attr(g, "sphericity", s ? s->sphericity : 1.0);
+        f.attr(g, "bounding_radius", s ? s->boundingRadius : 0.5);
+        put(f, g + "/core_vertices", flat(s ? s->core.vertices : std::vector<Vec3>{Vec3::Zero()}), 3,
+            "equal-volume diameters");
+    }
+    for (std::size_t i = 0; i < sys.p.size(); ++i) {
+        const RoundedSolid* s = sys.shape->solid(sys.p.material[i]);
+        if (s) sphericity[i] = s->sphericity;
+    }
+    put(f, "/particles/sphericity", sphericity, 1, "1");
+}
+
 } // namespace
 
 void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport& rep, const ContactStats& cs,
@@ -86,9 +113,10 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
     f.attr("/", "steps", static_cast<std::uint64_t>(sys.stepCount));
     f.attr("/", "particle_count", static_cast<std::uint64_t>(sys.p.size()));
     writeParticles(f, sys.p, true);
-    std::vector<double> diameter(sys.p.radius);
+    std::vector<double> diameter = sys.p.equalVolumeRadii();
     for (double& d : diameter) d *= 2.0;
     put(f, "/particles/diameter", diameter, 1, "m");
+    if (sys.p.oriented()) writeShapes(f, sys);
     // The Polyvertex connectivity of bed.xmf: row k is vertex k.
     std::vector<std::uint32_t> vertices(sys.p.size());
     for (std::size_t k = 0; k < vertices.size(); ++k) vertices[k] = static_cast<std::uint32_t>(k);
@@ -180,6 +208,49 @@ void requireExtent(const ParticleStore& p, const std::string& path)
                                    "around them ({:.4g} x {:.4g} x {:.4g} mm, {:.4g} m3); are they all at one point?",
                                    path, p.size(), solid, 1e3 * size.x(), 1e3 * size.y(), 1e3 * size.z(), box));
 }
+
+// A shaped bed's bodies: every granule's unit orientation and a body for each of its materials.
+void readShapes(const H5File& f, StoredBed& b, const std::string& path)
+{
+    if (!f.exists("/particles/orientation")) return;
+    const ParticleStore& p = b.particles;
+    const std::vector<double> q = f.read<double>("/particles/orientation", 4);
+    b.orientation.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const Quat qi(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+        if (!qi.coeffs().allFinite() || std::abs(qi.norm() - 1) > 1e-6)
+            throw DemError(fmt::format("{}: particle {} has orientation ({}, {}, {}, {}); an orientation is a unit "
+                                       "quaternion w, x, y, z",
+                                       path, i, q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]));
+        b.orientation[i] = qi.normalized();
+    }
+    if (!f.exists("/shapes"))
+        throw DemError(fmt::format("{}: /particles/orientation without /shapes: a bed of shaped granules stores "
+                                   "each material's body under /shapes",
+                                   path));
+    std::uint16_t materials = 0;
+    for (std::uint16_t m : p.material) materials = std::max<std::uint16_t>(materials, m + 1);
+    for (std::uint16_t k = 0; k < materials; ++k) {
+        const std::string g = fmt::format("/shapes/{}", k);
+        if (!f.exists(g + "/core_vertices"))
+            throw DemError(fmt::format("{}: material {} has granules but no {}/core_vertices", path, k, g));
+        StoredShape s;
+        s.coreVertices = unflat(f.read<double>(g + "/core_vertices", 3));
+        s.rounding = f.attrDouble(g, "rounding");
+        s.sphericity = f.attrDouble(g, "sphericity");
+        s.boundingRadius = f.attrDouble(g, "bounding_radius");
+        bool finite = !s.coreVertices.empty();
+        for (const Vec3& v : s.coreVertices) finite = finite && v.allFinite() && v.norm() <= s.boundingRadius;
+        if (!finite || !(s.rounding > 0 && s.rounding <= 0.5) || !(s.sphericity > 0 && s.sphericity <= 1) ||
+            !(s.boundingRadius >= 0.5 && s.boundingRadius < 1e3))
+            throw DemError(fmt::format("{}: {} is no rounded body at unit equal-volume diameter (rounding {}, in (0, "
+                                       "0.5]; sphericity {}, in (0, 1]; bounding radius {}, at least 0.5; {} core "
+                                       "vertices, each finite and inside the bounding ball)",
+                                       path, g, s.rounding, s.sphericity, s.boundingRadius, s.coreVertices.size()));
+        b.shapes.push_back(std::move(s));
+    }
+}
+
 } // namespace
 
 void checkBedFitsPot(const ParticleStore& p, double potDiameter, std::optional<double> potHeight,
@@ -253,6 +324,7 @@ StoredBed readBedFile(const std::string& path)
                                        triple(p.v[i])));
     }
     requireExtent(p, path);
+    readShapes(f, b, path);
     if (b.potDiameter) checkBedFitsPot(p, *b.potDiameter, b.potHeight, path);
     // The stored report is only shown beside the new analysis, so a damaged or missing
     // one is no reason to refuse the bed: what cannot be read is NaN (or no profile).

@@ -33,8 +33,22 @@ void writeBedHdf5(const std::string& path, const DemSystem& sys, const BedReport
 /// names (empty where the recipe names none), the code version that wrote it, and the
 /// report stored with it: a value that is absent or unreadable is NaN (sauterDiameter in
 /// beds written before it was stored), a profile that is, empty.
+/// A material's granule body at equal-volume diameter 1, in its principal frame: a granule of
+/// equal-volume radius r is this body scaled by 2 r, turned by its orientation and moved to
+/// its position.
+struct StoredShape {
+    std::vector<Vec3> coreVertices;
+    double rounding = 0.5;
+    double sphericity = 1;
+    double boundingRadius = 0.5;
+};
+
 struct StoredBed {
-    ParticleStore particles;
+    ParticleStore particles; ///< radius: the equal-volume radius of a shaped granule
+    /// A bed of shaped granules: each one's orientation (body to world) and each material's
+    /// body; both empty for a bed of spheres.
+    std::vector<Eigen::Quaterniond> orientation;
+    std::vector<StoredShape> shapes;
     std::string schema;
     std::string recipeText;
     std::string codeVersion;
@@ -52,7 +66,9 @@ struct StoredBed {
 /// degenerate bed (the spheres' volume exceeds the box around them: all at one point);
 /// a stored recipe whose [pot] diameter or height is not a number in the range a pack recipe
 /// allows (naming the field and the value); and, where the stored recipe names the pot, a
-/// particle that does not fit it (checkBedFitsPot).
+/// particle that does not fit it (checkBedFitsPot). A shaped bed's orientation that is not a
+/// unit quaternion, and a material of its granules without a body under /shapes (or one that
+/// is no rounded body at unit size), are refused as well.
 StoredBed readBedFile(const std::string& path);
 
 /// Throws DemError (naming PATH, the particle and the numbers) for a particle whose
