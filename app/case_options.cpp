@@ -96,6 +96,11 @@ sinterbed::foamcase::CaseSpec CaseOptions::spec() const
     if (bedFile) {
         // A DEM bed: the mesh gets a face layer at its top, the solver its fields.
         const auto bed = sinterbed::coupling::readParticleBed(*bedFile);
+        if (bed.shaped() && sphericity && *sphericity != 1)
+            throw std::invalid_argument(fmt::format(
+                "--sphericity {}: the DEM bed in {} holds shaped granules, and the flow takes each cell's "
+                "sphericity from their bodies; leave --sphericity out",
+                *sphericity, *bedFile));
         c.bed.source = "registry";
         c.bed.bedFile = std::filesystem::absolute(*bedFile).string();
         if (!bedHeightMm) c.pot.bedHeight = bed.bedHeight;

@@ -12,6 +12,7 @@
 #include "uniformDimensionedFields.H"
 #include "bedFields.H"
 #include "particleDragVtp.hpp"
+#include "sinterbed/cfd/particle_samples.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -23,34 +24,6 @@ namespace functionObjects
     defineTypeNameAndDebug(sinterbedCoupling, 0);
     addToRunTimeSelectionTable(functionObject, sinterbedCoupling, dictionary);
 }
-}
-
-namespace
-{
-
-// Equal-volume sample points of the unit ball: S shells at the radii that
-// halve each shell's volume, K Fibonacci directions per shell, the sphere
-// turned by the golden angle from shell to shell.
-std::vector<Foam::vector> unitBallSamples(Foam::label m)
-{
-    const int S = std::max(1, int(std::lround(std::cbrt(m/4.0))));
-    const int K = std::max(1, int(m/S));
-    const double golden = M_PI*(3 - std::sqrt(5.0));
-    std::vector<Foam::vector> pts;
-    for (int s = 0; s < S; ++s)
-    {
-        const double r = std::cbrt((s + 0.5)/S);
-        for (int k = 0; k < K; ++k)
-        {
-            const double z = 1 - (2*k + 1.0)/K;
-            const double rho = std::sqrt(std::max(0.0, 1 - z*z));
-            const double phi = golden*k + s*golden;
-            pts.emplace_back(r*rho*std::cos(phi), r*rho*std::sin(phi), r*z);
-        }
-    }
-    return pts;
-}
-
 }
 
 Foam::functionObjects::sinterbedCoupling::sinterbedCoupling
@@ -195,6 +168,13 @@ bool Foam::functionObjects::sinterbedCoupling::read(const dictionary& dict)
         FatalIOErrorInFunction(dict) << (twoWay_ ? "bedFile/checkpointFile: " : "bedFile: ") << e.what()
             << exit(FatalIOError);
     }
+    if (bed_.shaped() && sphericity_ != 1)
+    {
+        FatalIOErrorInFunction(dict) << "sphericity = " << sphericity_ << ": the bed in " << bedFile_
+            << " holds shaped granules, and each cell's sphericity comes from their bodies; remove the "
+            << "entry or set it to 1 (another value is for a bed of spheres standing for granules of "
+            << "another shape)" << exit(FatalIOError);
+    }
     initialBedHeight_ = bed_.bedHeight;
     initialPorosity_ = bed_.porosityOverall;
     if (twoWay_ && !mesh_.foundObject<uniformDimensionedScalarField>("bedMoving"))
@@ -299,19 +279,22 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
     volScalarField::Internal vs(IOobject("vsRaw", time_.timeName(), mesh_), mesh_, dimensionedScalar("0", dimless, 0));
     volScalarField::Internal as(IOobject("asRaw", time_.timeName(), mesh_), mesh_, dimensionedScalar("0", dimless/dimLength, 0));
     volVectorField::Internal mom(IOobject("momRaw", time_.timeName(), mesh_), mesh_, dimensionedVector("0", dimVelocity, Zero));
+    // sphericity times solid fraction: smoothed like the solid, their ratio is each cell's
+    // volume-weighted sphericity
+    volScalarField::Internal ps(IOobject("psRaw", time_.timeName(), mesh_), mesh_, dimensionedScalar("0", dimless, 0));
 
-    const std::vector<vector> unit = unitBallSamples(samplesPerParticle_);
-    const scalar m = unit.size();
+    const ::sinterbed::coupling::ParticleSamples samples(bed_, samplesPerParticle_);
+    const scalar m = samples.perParticle();
     meshSearch search(mesh_);
     const labelList previousCentre(centreCell_.size() == n ? centreCell_ : labelList());
     centreCell_.setSize(n);
-    samplesUsed_ = label(unit.size());
+    samplesUsed_ = label(samples.perParticle());
     sampleCell_.setSize(n*samplesUsed_, -1);
     label lost = 0;
     auto samplePoint = [&](label i, label k)
     {
-        const auto& x = bed_.position[i];
-        return inside(point(x[0], x[1], x[2]) + bed_.radius[i]*unit[k]);
+        const auto q = samples.point(bed_, i, k);
+        return inside(point(q[0], q[1], q[2]));
     };
     for (label i = 0; i < n; ++i)
     {
@@ -368,7 +351,9 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
     {
         const scalar r = bed_.radius[i];
         const vector v(bed_.velocity[i][0], bed_.velocity[i][1], bed_.velocity[i][2]);
-        const scalar Vp = 4.0/3.0*M_PI*r*r*r, Ap = 4*M_PI*r*r;
+        // A shaped granule's area is its equal-volume sphere's: dp is then the equal-volume
+        // diameter, and the shape enters the drag once, through the sphericity.
+        const scalar Vp = 4.0/3.0*M_PI*r*r*r, Ap = 4*M_PI*r*r, psi = samples.sphericity(bed_, i);
         for (label k = 0; k < samplesUsed_; ++k)
         {
             const label celli = sampleCell_[i*samplesUsed_ + k];
@@ -376,10 +361,12 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
             vs[celli] += Vp/m;
             as[celli] += Ap/m;
             mom[celli] += Vp/m*v;
+            ps[celli] += psi*Vp/m;
         }
     }
     vs.field() /= mesh_.V().field();
     as.field() /= mesh_.V().field();
+    ps.field() /= mesh_.V().field();
     mom.field() /= mesh_.V().field();
 
     auto field = [&](const word& nm, const volScalarField::Internal& in)
@@ -390,11 +377,28 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
         t.ref().correctBoundaryConditions();
         return t;
     };
+    // A shaped bed: the granules' sphericities (their range and volume-weighted mean: cells
+    // without solid take the mean, which no drag sees there).
+    std::pair<scalar, scalar> psiRange(sphericity_, sphericity_);
+    scalar psiMean = sphericity_;
+    if (bed_.shaped())
+    {
+        psiRange = {1, 0};
+        scalar psiV = 0;
+        for (label i = 0; i < n; ++i)
+        {
+            const scalar psi = samples.sphericity(bed_, i), r = bed_.radius[i];
+            psiRange = {min(psiRange.first, psi), max(psiRange.second, psi)};
+            psiV += psi*4.0/3.0*M_PI*r*r*r;
+        }
+        psiMean = psiV/volume;
+    }
     const scalar L = smoothingWidth_*dMean;
     smoothingLength_ = L;
     const volScalarField solidRaw(field("solidFractionRaw", vs));
     const volScalarField solid(smooth(solidRaw, L));
     const volScalarField area(smooth(field("specificAreaRaw", as), L));
+    const volScalarField psiSolid(smooth(field("sphericitySolidRaw", ps), L));
     volVectorField momS(IOobject("momSmooth", time_.timeName(), mesh_), mesh_,
         dimensionedVector("0", dimVelocity, Zero), zeroGradientFvPatchVectorField::typeName);
     for (direction d = 0; d < 3; ++d)
@@ -420,7 +424,9 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
         if (alpha[celli] < alphaMin_) { alpha[celli] = alphaMin_; ++floored; }
         dp[celli] = area[celli] > 1e-9/dMean ? 6*s/area[celli] : dMean;
         if (!(dp[celli] > 0)) dp[celli] = dMean;
-        phi[celli] = sphericity_;
+        phi[celli] = bed_.shaped()
+            ? (s > 1e-6 ? min(max(psiSolid[celli]/s, psiRange.first), psiRange.second) : psiMean)
+            : sphericity_;
         Up[celli] = s > 1e-6 ? momS[celli]/s : vector::zero;
     }
     for (volScalarField* f : {&alpha, &dp, &phi}) f->correctBoundaryConditions();
@@ -437,10 +443,16 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
         << "    solid volume: particles " << solidParticles_ << " m3, deposited " << solidRaw_
         << " m3 (rel. " << (solidRaw_/solidParticles_ - 1) << "), smoothed " << solidSmoothed_
         << " m3 (rel. " << (solidSmoothed_/solidParticles_ - 1) << ")" << nl
-        << "    " << unit.size() << " samples per particle, smoothing length " << L
+        << "    " << samplesUsed_ << (bed_.shaped() ? " samples through each granule's body" : " samples per particle")
+        << ", smoothing length " << L
         << " m (" << smoothingWidth_ << " Sauter-mean diameters of " << dMean << " m)" << nl
         << "    fluid fraction " << gMin(alpha) << " .. " << gMax(alpha) << "; " << floored
         << " cells floored at alphaMin " << alphaMin_ << endl;
+    if (bed_.shaped())
+    {
+        Info<< "    shaped granules: sphericity " << psiRange.first << " .. " << psiRange.second
+            << ", volume-weighted mean " << psiMean << "; each cell's from the granules in it" << endl;
+    }
     if (lost > 0)
     {
         WarningInFunction << lost << " sub-particle samples found no cell" << endl;

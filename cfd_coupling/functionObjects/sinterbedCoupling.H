@@ -8,13 +8,16 @@ Description
     sinterbed-bed/1) and fills the registered bed fields the solver looks up:
 
         alpha.air     1 - solid fraction
-        dp            local Sauter diameter 6 V_s/A_s
-        sphericity    from `sphericity` (spheres: 1)
+        dp            local Sauter diameter 6 V_s/A_s (of equal-volume spheres)
+        sphericity    a shaped bed's: each cell's volume-weighted sphericity of
+                      the granules in it; a bed of spheres: `sphericity`
+                      (default 1), the shape those spheres stand for
         U.particles   volume-weighted particle velocity
 
     Volume fraction. Each particle is split into `samplesPerParticle`
-    equal-volume points (stratified shells x a Fibonacci sphere of
-    directions), and each point deposits V_p/M in the cell that holds it.
+    equal-volume points (a sphere: stratified shells x a Fibonacci sphere of
+    directions; a shaped granule: points through its own rounded body, turned
+    with it), and each point deposits V_p/M in the cell that holds it.
     Points of particles touching the wall that fall between the polygonal
     mesh wall and the true cylinder are moved radially onto the polygon's
     inscribed circle, so no solid volume is lost at walls. The deposited
@@ -69,7 +72,7 @@ Usage (system/controlDict functions)
         bedFile             "<constant>/bed.h5";
         samplesPerParticle  64;      // 8 .. 4096
         smoothingWidth      1;       // in Sauter-mean particle diameters, >= 0
-        sphericity          1;       // (0, 1]
+        sphericity          1;       // (0, 1]; a shaped bed brings its own (only 1 allowed)
         alphaMin            0.1;     // floor of the fluid fraction
         forcesFile          "particleForces.h5";
         dragVtpFile         "postProcessing/coupling/particleDrag.vtp";  // default: postProcessing/<name>/

@@ -1,4 +1,5 @@
 #include "sinterbed/cfd/live_bed.hpp"
+#include "stored_shapes.hpp"
 
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
@@ -19,6 +20,7 @@ struct LiveBed::Impl {
     dem::DemSystem sys;
     dem::PourState pour;
     std::string bedFile;
+    std::vector<BodyShape> shapes; // a shaped bed's bodies, per material (empty for spheres)
     std::vector<std::uint32_t> ids;  // snapshot row -> particle id (the bed file's order)
     std::unordered_map<std::uint32_t, std::size_t> rowOfId;
 
@@ -55,6 +57,7 @@ LiveBed::LiveBed(const std::string& bedFile, const std::string& checkpointFile, 
         throw std::runtime_error("bed file " + bedFile + " has " + std::to_string(fileIds.size()) +
                                  " particles, its checkpoint " + checkpointFile + " " + std::to_string(m.sys.p.size()));
     m.ids = fileIds;
+    m.shapes = bodyShapes(stored.shapes);
     for (std::size_t k = 0; k < m.ids.size(); ++k) m.rowOfId[m.ids[k]] = k;
     for (std::size_t i = 0; i < m.sys.p.size(); ++i)
         if (!m.rowOfId.count(m.sys.p.id[i]))
@@ -79,12 +82,23 @@ ParticleBed LiveBed::snapshot() const
     b.velocity.resize(n);
     b.radius.resize(n);
     b.material.resize(n);
+    // a shaped granule's radius is its bounding ball's in the DEM, its equal-volume one here
+    const std::vector<double> radius = m.sys.p.equalVolumeRadii();
+    const bool shaped = m.sys.p.oriented();
+    if (shaped) {
+        b.orientation.resize(n);
+        b.shapes = m.shapes;
+    }
     for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = at[k];
         b.position[k] = {m.sys.p.x[i].x(), m.sys.p.x[i].y(), m.sys.p.x[i].z()};
         b.velocity[k] = {m.sys.p.v[i].x(), m.sys.p.v[i].y(), m.sys.p.v[i].z()};
-        b.radius[k] = m.sys.p.radius[i];
+        b.radius[k] = radius[i];
         b.material[k] = m.sys.p.material[i];
+        if (shaped) {
+            const auto& q = m.sys.p.orientation[i];
+            b.orientation[k] = {q.w(), q.x(), q.y(), q.z()};
+        }
     }
     const dem::BedReport rep = dem::analyseBed(m.sys.p, 0.0, 0.0, 0.5 * m.recipe.potDiameter, 0.0);
     b.bedHeight = rep.bedHeight;

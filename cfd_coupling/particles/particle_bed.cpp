@@ -1,7 +1,9 @@
 #include "sinterbed/cfd/particle_bed.hpp"
+#include "stored_shapes.hpp"
 
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/io/hdf5_file.hpp"
+#include "sinterbed/dem/shape/body_samples.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -12,6 +14,20 @@ namespace sinterbed::coupling {
 namespace {
 std::array<double, 3> triple(const dem::Vec3& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
+
+std::vector<BodyShape> bodyShapes(const std::vector<dem::StoredShape>& stored)
+{
+    std::vector<BodyShape> out;
+    for (const auto& shape : stored) {
+        BodyShape body;
+        for (const auto& v : shape.coreVertices) body.coreVertices.push_back(triple(v));
+        body.rounding = shape.rounding;
+        body.sphericity = shape.sphericity;
+        body.boundingRadius = shape.boundingRadius;
+        out.push_back(std::move(body));
+    }
+    return out;
+}
 
 ParticleBed readParticleBed(const std::string& path)
 {
@@ -30,6 +46,8 @@ ParticleBed readParticleBed(const std::string& path)
         bed.position.push_back(triple(s.particles.x[i]));
         bed.velocity.push_back(triple(s.particles.v[i]));
     }
+    for (const auto& q : s.orientation) bed.orientation.push_back({q.w(), q.x(), q.y(), q.z()});
+    bed.shapes = bodyShapes(s.shapes);
     bed.bedHeight = s.report.bedHeight;
     bed.porosityOverall = s.report.porosityOverall;
     if (!(std::isfinite(bed.bedHeight) && bed.bedHeight > 0) ||
@@ -37,6 +55,15 @@ ParticleBed readParticleBed(const std::string& path)
         throw std::runtime_error("bed file " + path + ": its /report has no usable bed_height and porosity_overall "
                                  "(run `sinterbed analyse " + path + " --update` to write them)");
     return bed;
+}
+
+std::vector<std::array<double, 3>> bodySamplePoints(const BodyShape& body, int count)
+{
+    dem::ConvexCore core;
+    for (const auto& v : body.coreVertices) core.vertices.emplace_back(v[0], v[1], v[2]);
+    std::vector<std::array<double, 3>> out;
+    for (const dem::Vec3& p : dem::bodySamples(core, body.rounding, body.boundingRadius, count)) out.push_back(triple(p));
+    return out;
 }
 
 void writeParticleForces(const std::string& path, const std::string& bedPath,

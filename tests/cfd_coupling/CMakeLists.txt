@@ -1,13 +1,13 @@
 add_executable(sinterbed_cfd_tests test_gidaspow_drag.cpp test_air_properties.cpp
-  test_ergun_drag.cpp test_bvk_drag.cpp test_eisfeld_schnitzlein_drag.cpp)
-target_link_libraries(sinterbed_cfd_tests PRIVATE sinterbed_cfd_core GTest::gtest_main)
+  test_ergun_drag.cpp test_bvk_drag.cpp test_eisfeld_schnitzlein_drag.cpp test_particle_samples.cpp)
+target_link_libraries(sinterbed_cfd_tests PRIVATE sinterbed_cfd_core sinterbed_particle_bed sinterbed_dem GTest::gtest_main)
 gtest_discover_tests(sinterbed_cfd_tests TEST_PREFIX "cfd." DISCOVERY_TIMEOUT 60)
 
 # DEM -> CFD coupling checks: a poured DEM bed mapped into the pot case and run, against
 # Ergun, conservation and the force balance; each a CTest test labelled "coupling".
 if(SINTERBED_WITH_OPENFOAM)
   foreach(check ergun_velocities conservation force_balance mesh_cells parallel two_way bad_input
-                wall_fines postprocess relocate drag_vtp superficial_inlet json_reports)
+                wall_fines postprocess relocate drag_vtp superficial_inlet json_reports shaped_bed)
     add_test(NAME coupling.${check}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupling_checks.py ${check}
               --sinterbed $<TARGET_FILE:sinterbed>

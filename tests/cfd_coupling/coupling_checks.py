@@ -13,6 +13,7 @@ the force balance between the drag on the particles and the pressure force.
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -340,7 +341,6 @@ def relocate(env):
 def read_vtp(path):
     """Point arrays of a VTK XML PolyData file with raw appended data (UInt64 headers), as the
     DEM's writer makes it: {name: array of shape (points, components)}."""
-    import re
     import struct
     import xml.etree.ElementTree as ET
     import numpy as np
@@ -431,7 +431,6 @@ def json_reports(env):
     counts are integers and flags booleans, each number the coupling printed in the log (the
     case's writePrecision digits) is the file's to those digits, and the total drag is, to the
     last bit, the one the forces file (HDF5 doubles) holds."""
-    import re
     bed = env.bed(0.006)
     env.flow("json_reports", bed, "--velocity", 1.0, "--cell-size-mm", 10)
     case = os.path.join(env.a.workdir, "json_reports")
@@ -473,9 +472,58 @@ def json_reports(env):
           f"{c['drag_on_particles_N']!r} vs {total!r}")
 
 
+def shaped_bed(env):
+    """A bed of rounded cubes reaches the drag as cubes. Their volume is deposited through their own
+    bodies and kept (to 1e-6); every cell of the bed carries the cube's sphericity, stored in the
+    bed file; and the drop is the one the same granules give as equal-volume spheres with that
+    sphericity set by hand (within 2 %: the bodies only move solid within the smoothing length),
+    some 10 % above the spheres' drop at sphericity 1. A --sphericity beside a shaped bed is
+    refused: the shape would count twice."""
+    import h5py
+    out = os.path.join(env.a.workdir, "cubes")
+    bed = os.path.join(out, "bed.h5")
+    if not os.path.exists(bed):
+        os.makedirs(out, exist_ok=True)
+        recipe = subprocess.run(["/usr/bin/python3", env.a.recipe_script, "--d", "0.006", "--tsettle", "0.25",
+                                 "--N", "600", "--E", "1e8"], check=True, stdout=subprocess.PIPE, text=True).stdout
+        recipe = recipe.replace("poisson_ratio = 0.25\n", "poisson_ratio = 0.25\n\n[materials.shape]\n"
+                                "kind = \"platonic\"\nsolid = \"cube\"\nrounding = 0.3\n", 1)
+        with open(os.path.join(out, "recipe.toml"), "w") as f:
+            f.write(recipe)
+        subprocess.run([env.a.sinterbed, "pack", os.path.join(out, "recipe.toml"), "-o", out, "-q", "--threads", "1"],
+                       check=True, stdout=subprocess.DEVNULL)
+    with h5py.File(bed, "r") as f:
+        psi = float(f["shapes/0"].attrs["sphericity"])
+    # the same granules as equal-volume spheres: the shape datasets dropped
+    spheres = os.path.join(env.a.workdir, "cubes_as_spheres.h5")
+    shutil.copy(bed, spheres)
+    with h5py.File(spheres, "r+") as f:
+        for name in ("particles/orientation", "particles/bounding_radius", "particles/sphericity", "shapes"):
+            del f[name]
+    args = ("--velocity", 1.0, "--cell-size-mm", 6)
+    s_shape, c_shape = env.flow("cubes_flow", bed, *args)
+    s_hand, _ = env.flow("cubes_as_spheres_flow", spheres, *args, "--sphericity", f"{psi:.12g}")
+    s_one, _ = env.flow("cubes_as_spheres_psi1_flow", spheres, *args)
+    rel = c_shape["solid_volume_smoothed_m3"] / c_shape["solid_volume_particles_m3"] - 1
+    check("the cubes' solid volume is kept", abs(rel) < 1e-6, f"relative error {rel:.2e}")
+    with open(os.path.join(env.a.workdir, "cubes_flow", "log.packedBedFoam")) as f:
+        line = re.search(r"shaped granules: sphericity (\S+) \.\. (\S+), volume-weighted mean ([-+.0-9eE]+)", f.read())
+    check("every cell of the bed carries the cube's sphericity", line is not None
+          and all(abs(float(v) / psi - 1) < 1e-9 for v in line.groups()),
+          f"{line.groups() if line else 'no sphericity line in the log'} vs the bed file's {psi:.6f}")
+    ratio = s_shape["dp_bed_Pa"] / s_hand["dp_bed_Pa"]
+    check("the cubes' drop is the hand-set sphericity's", abs(ratio - 1) < 0.02,
+          f"{s_shape['dp_bed_Pa']:.2f} Pa vs {s_hand['dp_bed_Pa']:.2f} Pa at sphericity {psi:.4f} ({100 * (ratio - 1):+.2f} %)")
+    check("and above the spheres' at sphericity 1", s_shape["dp_bed_Pa"] > 1.05 * s_one["dp_bed_Pa"],
+          f"{s_shape['dp_bed_Pa']:.2f} Pa vs {s_one['dp_bed_Pa']:.2f} Pa")
+    res = env.flow("cubes_twice", bed, *args, "--sphericity", 0.8, expect_fail=True)
+    check("--sphericity beside a shaped bed is refused", res.returncode != 0 and "--sphericity 0.8" in res.stdout
+          and "shaped granules" in res.stdout, res.stdout.strip()[-300:])
+
+
 CHECKS = {f.__name__: f for f in (ergun_velocities, conservation, force_balance, mesh_cells, parallel,
                                   two_way, bad_input, wall_fines, postprocess, relocate,
-                                  drag_vtp, superficial_inlet, json_reports)}
+                                  drag_vtp, superficial_inlet, json_reports, shaped_bed)}
 
 if __name__ == "__main__":
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)

@@ -11,15 +11,35 @@
 
 namespace sinterbed::coupling {
 
+// A material's granule body at equal-volume diameter 1 in its principal frame: the corners of
+// its convex core swept by a ball of the rounding radius.
+struct BodyShape {
+    std::vector<std::array<double, 3>> coreVertices;
+    double rounding = 0.5;
+    double sphericity = 1;    // surface of the equal-volume sphere over the body's
+    double boundingRadius = 0.5;
+};
+
 struct ParticleBed {
     std::vector<std::array<double, 3>> position;  // m
     std::vector<std::array<double, 3>> velocity;  // m/s
-    std::vector<double> radius;                   // m
+    std::vector<double> radius;                   // m, the equal-volume radius of a shaped granule
     std::vector<std::uint16_t> material;
     double bedHeight = 0;        // m, the DEM report's bed top (half-solid-fraction point)
     double porosityOverall = 0;  // the DEM report's overall porosity
     std::string schema;
+    // A bed of shaped granules (both empty for spheres): each granule's orientation (w, x, y,
+    // z; body to world) and each material's body. Granule i is shapes[material[i]] scaled by
+    // 2 radius[i], turned by orientation[i] and moved to position[i].
+    std::vector<std::array<double, 4>> orientation;
+    std::vector<BodyShape> shapes;
+
+    bool shaped() const { return !orientation.empty(); }
 };
+
+// `count` (>= 1) points spread evenly through the body (each the same share of its volume),
+// in its frame at equal-volume diameter 1; throws std::runtime_error for a count below 1.
+std::vector<std::array<double, 3>> bodySamplePoints(const BodyShape& body, int count);
 
 // Reads through the DEM's one bed reader (sinterbed::dem::readBedFile), so it refuses
 // what that refuses: another schema, datasets of different lengths, non-finite
