@@ -1,6 +1,7 @@
 // `sinterbed analyse BED.h5 [--pot-diameter-mm D] [--update]`: the bed analysis
-// (bed top, porosity of the whole bed and of its core, radial and axial profiles)
-// of a bed that `sinterbed pack` wrote, taken again by this version's
+// (bed top, porosity of the whole bed and of its core, radial and axial profiles;
+// for shaped granules their sphericity and the order of their axes) of a bed that
+// `sinterbed pack` wrote, taken again by this version's
 // definitions, beside the report stored in the file. A bed packed before a
 // definition changed (the core's margins went from the number mean to d32 on
 // 2026-12-21) is thus measured again without packing it again; --update writes
@@ -8,6 +9,7 @@
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/recipe.hpp"
+#include "sinterbed/dem/shape/shape_statistics.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -49,6 +51,25 @@ double recipePotDiameter(const StoredBed& stored, const std::string& bed)
     throw std::runtime_error(fmt::format("{}: its stored recipe gives no pot.diameter; give the pot's diameter with "
                                          "--pot-diameter-mm",
                                          bed));
+}
+
+// A shaped bed's sphericity and the order of its granules' axes.
+void printShapes(const StoredBed& stored)
+{
+    const ShapeStatistics s = shapeStatistics(stored);
+    fmt::print("shaped granules: sphericity {:.4f} by number, {:.4f} by volume ({:.4f} to {:.4f})\n",
+               s.sphericityByNumber, s.sphericityByVolume, s.sphericityMin, s.sphericityMax);
+    fmt::print("axis order (S: 0 random, 1 all parallel; P2 to the vertical: 1 all vertical, -0.5 all horizontal):\n");
+    auto axis = [&](const char* name, const char* moments, const AxisOrder& a) {
+        if (!a.defined) {
+            fmt::print("  {:<11} none: no granule's {} two moments of inertia differ\n", name, moments);
+            return;
+        }
+        fmt::print("  {:<11} S {:.3f}, director {:.1f} deg from the vertical, P2 {:+.3f} ({} granules)\n", name,
+                   a.nematicOrder, a.directorTiltDeg, a.verticalP2, a.granules);
+    };
+    axis("long axes", "smallest", s.longAxis);
+    axis("short axes", "largest", s.shortAxis);
 }
 
 std::string number(double v, double scale, int decimals)
@@ -106,6 +127,7 @@ void runAnalyse(const AnalyseOptions& o)
                    "diameters)\n");
     if (std::isnan(now.porosityCore))
         fmt::print("(a pot at most 2 d32 wide has no core: its core porosity is NaN)\n");
+    if (!stored.orientation.empty()) printShapes(stored);
     fmt::print("radial porosity profile now (distance from wall / d32, porosity):\n");
     for (std::size_t k = 0; k < now.radial.size(); k += 5)
         fmt::print("  {:.2f} {:.4f}\n", now.radial[k].position / now.sauterDiameter, now.radial[k].porosity);

@@ -31,6 +31,7 @@ add_library(sinterbed_dem
   src/shape/rounded_solid.cpp
   src/shape/rounded_shapes.cpp
   src/shape/body_samples.cpp
+  src/shape/shape_statistics.cpp
   src/wall/walls.cpp
   src/neighbor/neighbor_list.cpp
   src/neighbor/hierarchical_grid.cpp

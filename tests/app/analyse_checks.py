@@ -11,6 +11,9 @@ expected values follow from geometry and not from a pour:
   and marks the file; without --update the file is left as it was;
 * --update through a symbolic link updates its target; a bed whose stored report is gone
   gets a new one;
+* a shaped bed (flat plates and spheres, the plates all stood on end): its sphericity by number
+  and by volume, the long axes' order 1 along the vertical and the short axes' 1 across it (P2
+  -1/2), the spheres left out of both; an orientation that is not a unit quaternion is refused;
 * bad input is refused with a message naming what is wrong: a file that is not a bed
   file, a truncated one, one without particles, a pot too narrow for the particles, a
   negative, NaN or 1e300 mm diameter, a recipe without the pot's diameter or whose stored pot
@@ -227,6 +230,46 @@ for recipe, field, value in (("[pot]\ndiameter = inf\n", "pot.diameter", "inf"),
 rc, out = run(bed, "--pot-diameter-mm", "1e300")
 check(rc != 0 and "--pot-diameter-mm" in out and "[1, 10000] mm" in out,
       f"--pot-diameter-mm 1e300 is refused, giving the range (rc {rc}): {out.strip()[-160:]}")
+
+# A shaped bed by hand: the lattice's granules as flat rounded square plates (two materials:
+# plates of sphericity 0.8, and spheres), every plate turned so that its short axis (the body z,
+# of the largest moment) lies along the world x and its long one (body x) stands vertical.
+shaped = os.path.join(a.workdir, "shaped.h5")
+write_bed(shaped, pts)
+n = len(pts)
+material = (np.arange(n) % 4 == 3).astype(np.uint16)  # every fourth a sphere
+with h5py.File(shaped, "r+") as f:
+    f["particles/material"][...] = material
+    c, s_ = math.cos(math.pi / 4), math.sin(math.pi / 4)
+    f["particles/orientation"] = np.tile([c, 0.0, -s_, 0.0], (n, 1))  # -90 deg about y: body x -> z, body z -> x
+    f["particles/sphericity"] = np.where(material == 0, 0.8, 1.0)
+    for k, (verts, rounding, psi, moments) in enumerate(
+            (([[sx * 0.5, sy * 0.3, sz * 0.05] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], 0.05, 0.8,
+              [0.04, 0.09, 0.12]),
+             ([[0.0, 0.0, 0.0]], 0.5, 1.0, [0.1, 0.1, 0.1]))):
+        g = f.create_group(f"shapes/{k}")
+        g["core_vertices"] = np.array(verts)
+        g["principal_inertia_per_mass"] = np.array(moments)
+        g.attrs["rounding"], g.attrs["sphericity"], g.attrs["bounding_radius"] = rounding, psi, 0.65
+rc, out = run(shaped)
+plates = int(np.sum(material == 0))
+m = re.search(r"sphericity (\S+) by number, (\S+) by volume", out)
+by_number = (0.8 * plates + (n - plates)) / n
+check(rc == 0 and m is not None and abs(float(m.group(1)) - by_number) < 1e-4 and float(m.group(2)) == float(m.group(1)),
+      f"a shaped bed's sphericity by number {by_number:.4f} and by volume (one size: the same): "
+      f"{m.groups() if m else out.strip()[-300:]}")
+long_axis = re.search(r"long axes\s+S (\S+), director (\S+) deg from the vertical, P2 (\S+) \((\d+) granules\)", out)
+short_axis = re.search(r"short axes\s+S (\S+), director (\S+) deg from the vertical, P2 (\S+) \((\d+) granules\)", out)
+check(long_axis is not None and long_axis.groups() == ("1.000", "0.0", "+1.000", str(plates)),
+      f"plates standing on end: long axes S 1, vertical, P2 +1, the spheres left out: "
+      f"{long_axis.groups() if long_axis else out.strip()[-300:]}")
+check(short_axis is not None and short_axis.groups() == ("1.000", "90.0", "-0.500", str(plates)),
+      f"and their short axes S 1, horizontal, P2 -0.5: {short_axis.groups() if short_axis else out.strip()[-300:]}")
+with h5py.File(shaped, "r+") as f:
+    f["particles/orientation"][5] = [2.0, 0.0, 0.0, 0.0]
+rc, out = run(shaped)
+check(rc != 0 and "particle 5 has orientation (2, 0, 0, 0)" in out and "unit quaternion" in out,
+      f"an orientation that is not a unit quaternion is refused, naming the particle (rc {rc}): {out.strip()[-200:]}")
 
 print(f"{len(failures)} failure(s)")
 sys.exit(1 if failures else 0)

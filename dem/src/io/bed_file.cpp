@@ -87,6 +87,9 @@ void writeShapes(H5File& f, const DemSystem& sys)
         f.attr(g, "bounding_radius", s ? s->boundingRadius : 0.5);
         put(f, g + "/core_vertices", flat(s ? s->core.vertices : std::vector<Vec3>{Vec3::Zero()}), 3,
             "equal-volume diameters");
+        const Vec3 moments = s ? s->principalInertiaPerMass : Vec3::Constant(0.1);
+        put(f, g + "/principal_inertia_per_mass", std::vector<double>{moments[0], moments[1], moments[2]}, 1,
+            "equal-volume diameters squared");
     }
     for (std::size_t i = 0; i < sys.p.size(); ++i) {
         const RoundedSolid* s = sys.shape->solid(sys.p.material[i]);
@@ -239,6 +242,15 @@ void readShapes(const H5File& f, StoredBed& b, const std::string& path)
         s.rounding = f.attrDouble(g, "rounding");
         s.sphericity = f.attrDouble(g, "sphericity");
         s.boundingRadius = f.attrDouble(g, "bounding_radius");
+        if (f.exists(g + "/principal_inertia_per_mass")) {
+            const std::vector<double> I = f.read<double>(g + "/principal_inertia_per_mass");
+            if (I.size() == 3 && I[0] > 0 && I[0] <= I[1] && I[1] <= I[2] && I[2] < 1e6)
+                s.principalInertiaPerMass = Vec3(I[0], I[1], I[2]);
+            else
+                throw DemError(fmt::format("{}: {}/principal_inertia_per_mass holds {} values; it needs 3 positive "
+                                           "moments in ascending order",
+                                           path, g, I.size()));
+        }
         bool finite = !s.coreVertices.empty();
         for (const Vec3& v : s.coreVertices) finite = finite && v.allFinite() && v.norm() <= s.boundingRadius;
         if (!finite || !(s.rounding > 0 && s.rounding <= 0.5) || !(s.sphericity > 0 && s.sphericity <= 1) ||

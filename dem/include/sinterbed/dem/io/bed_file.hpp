@@ -41,6 +41,8 @@ struct StoredShape {
     double rounding = 0.5;
     double sphericity = 1;
     double boundingRadius = 0.5;
+    /// principal moments of inertia over the mass, ascending (NaN in files without them)
+    Vec3 principalInertiaPerMass = Vec3::Constant(NAN);
 };
 
 struct StoredBed {
