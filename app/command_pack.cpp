@@ -211,6 +211,11 @@ void runPack(const PackOptions& o)
     const ContactStats cs = sys.contactStats();
     writeBedHdf5((std::filesystem::path(o.output) / "bed.h5").string(), sys, rep, cs, meta);
     if (recipe.writeVtp) writeParticleVtp((std::filesystem::path(o.output) / "bed.vtp").string(), sys);
+    // Shaped granules drawn as their bodies too (bed.vtp's points are their centres only), finely
+    // enough to see the shape; a large bed coarser, to keep the file near 10 kB a granule or less.
+    if (recipe.writeVtp && sys.p.oriented())
+        writeGranuleSurfacesVtp((std::filesystem::path(o.output) / "bed_surfaces.vtp").string(), sys,
+                                sys.p.size() <= 20000 ? 2 : 1);
     // Each STL wall beside the bed, in metres as the engine used it, for ParaView.
     for (std::size_t k = 0; k < recipe.meshWalls.size(); ++k)
         writeStlAscii((std::filesystem::path(o.output) / fmt::format("wall_{}.stl", k)).string(),

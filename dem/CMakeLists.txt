@@ -32,6 +32,7 @@ add_library(sinterbed_dem
   src/shape/rounded_shapes.cpp
   src/shape/body_samples.cpp
   src/shape/shape_statistics.cpp
+  src/shape/surface_mesh.cpp
   src/wall/walls.cpp
   src/neighbor/neighbor_list.cpp
   src/neighbor/hierarchical_grid.cpp

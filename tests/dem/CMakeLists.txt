@@ -13,6 +13,7 @@ add_executable(sinterbed_dem_tests
   test_rounded_solid.cpp
   test_body_samples.cpp
   test_shape_statistics.cpp
+  test_surface_mesh.cpp
   test_shaped_bodies.cpp
   test_rigid_rotation.cpp
   test_history_rotation.cpp

@@ -3,6 +3,7 @@
 #include "dem_test_support.hpp"
 #include "vtp_test_reader.hpp"
 #include "sinterbed/dem/io/vtp_writer.hpp"
+#include "sinterbed/dem/shape/rounded_shapes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -136,4 +137,62 @@ TEST(VtpWriter, UnwritableFolderIsReportedNamingThePath)
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
     }
+}
+
+TEST(VtpWriter, GranuleSurfacesLieOnTheTurnedBodies)
+{
+    DemSystem sys;
+    sys.materials = {Material{"ore"}};
+    ShapeSpec cube;
+    cube.kind = ShapeKind::Platonic;
+    cube.platonic = "cube";
+    cube.rounding = 0.2;
+    const RoundedSolid solid = makeRoundedSolid(cube);
+    sys.shape = std::make_unique<RoundedShapes>(std::vector<RoundedSolid>{solid});
+    sys.addParticle(0, 0.002, Vec3(0.01, 0, 0.02));
+    sys.addParticle(0, 0.003, Vec3(-0.01, 0.005, 0.03));
+    sys.p.orientation[1] = Eigen::Quaterniond(Eigen::AngleAxisd(0.6, Vec3(1, -1, 2).normalized()));
+    const auto dir = freshDir("surfaces");
+    const std::string path = (dir / "bed_surfaces.vtp").string();
+    writeGranuleSurfacesVtp(path, sys, 2);
+    const VtpFile f = readVtp(path);
+    const std::size_t perGranule = 162, triangles = 320;
+    ASSERT_EQ(f.points.values.size(), 3 * 2 * perGranule);
+    ASSERT_EQ(f.connectivity.values.size(), 3 * 2 * triangles);
+    EXPECT_EQ(f.offsets.values.back(), 3.0 * 2 * triangles);
+    EXPECT_EQ(f.piece.at("NumberOfPolys"), std::to_string(2 * triangles));
+    EXPECT_EQ(f.find("id")->values[perGranule], double(sys.p.id[1]));
+    const ConvexCore point{{Vec3::Zero()}};
+    auto vertex = [&](std::size_t k) {
+        return Vec3(f.points.values[3 * k], f.points.values[3 * k + 1], f.points.values[3 * k + 2]);
+    };
+    for (std::size_t i = 0; i < 2; ++i) {
+        Placement body;
+        body.position = sys.p.x[i];
+        body.orientation = sys.p.orientation[i];
+        body.scale = sys.p.scale[i];
+        for (std::size_t k = i * perGranule; k < (i + 1) * perGranule; ++k) {
+            Placement at;
+            at.position = vertex(k);
+            const CoreDistance d = coreDistance(solid.core, body, point, at);
+            // on the surface, to single precision
+            EXPECT_NEAR(d.distance, solid.rounding * sys.p.scale[i], 1e-6 * sys.p.scale[i]) << i << " " << k;
+        }
+        // the granule's mesh encloses nearly its volume
+        double v = 0;
+        for (std::size_t t = i * triangles; t < (i + 1) * triangles; ++t) {
+            const Vec3 a = vertex(std::size_t(f.connectivity.values[3 * t]));
+            const Vec3 b = vertex(std::size_t(f.connectivity.values[3 * t + 1]));
+            const Vec3 c = vertex(std::size_t(f.connectivity.values[3 * t + 2]));
+            v += (a - sys.p.x[i]).dot((b - sys.p.x[i]).cross(c - sys.p.x[i])) / 6;
+        }
+        const double exact = solid.volume * std::pow(sys.p.scale[i], 3);
+        EXPECT_LT(v, exact);
+        EXPECT_GT(v, 0.9 * exact);
+    }
+    std::filesystem::remove_all(dir);
+    // a bed of spheres has no bodies to draw
+    DemSystem spheres;
+    spheres.p.add(1, 0, 0.002, 1e-4, 1e-10, Vec3::Zero(), Vec3::Zero());
+    EXPECT_THROW(writeGranuleSurfacesVtp(path, spheres, 2), DemError);
 }

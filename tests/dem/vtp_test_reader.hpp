@@ -108,6 +108,7 @@ inline VtpFile readVtp(const std::string& path)
         if (out.type == "Float64") out.values = decode<double>(raw);
         else if (out.type == "Float32") out.values = decode<float>(raw);
         else if (out.type == "Int64") out.values = decode<std::int64_t>(raw);
+        else if (out.type == "Int32") out.values = decode<std::int32_t>(raw);
         else if (out.type == "UInt32") out.values = decode<std::uint32_t>(raw);
         else if (out.type == "UInt16") out.values = decode<std::uint16_t>(raw);
         else throw std::runtime_error(path + ": unexpected type " + out.type);
@@ -126,7 +127,9 @@ inline VtpFile readVtp(const std::string& path)
     };
     f.pointData = section("PointData");
     f.points = section("Points").at(0);
-    for (VtpArray& a : section("Verts")) (a.name == "connectivity" ? f.connectivity : f.offsets) = a;
+    // the cells: vertices (particle files) or triangles (granule surfaces)
+    const bool polys = s.find("<Polys>") != std::string::npos && s.find("<Polys>") < appendedAt;
+    for (VtpArray& a : section(polys ? "Polys" : "Verts")) (a.name == "connectivity" ? f.connectivity : f.offsets) = a;
     return f;
 }
 

@@ -1,5 +1,8 @@
 #include "sinterbed/dem/io/vtp_writer.hpp"
 
+#include "sinterbed/dem/shape/rounded_solid.hpp"
+#include "sinterbed/dem/shape/surface_mesh.hpp"
+
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -79,14 +82,31 @@ void writeAtomically(const std::string& path, WriteBody&& body)
     renameInto(tmp, path);
 }
 
+// Triangles (three point indices each) of a surface file, with its points in single precision
+// (a drawing: a bed's surfaces are hundreds of points a granule); none: one vertex cell per
+// point, the points in double precision.
+struct Triangles {
+    std::vector<std::int32_t> connectivity;
+};
+
 void writePolyData(const std::string& path, std::size_t n, const std::string& pointBytes,
-                   const std::vector<RawArray>& pointData)
+                   const std::vector<RawArray>& pointData, const Triangles* triangles = nullptr,
+                   const char* normals = nullptr)
 {
-    std::vector<std::int64_t> connectivity(n), offsets(n);
-    for (std::size_t i = 0; i < n; ++i) connectivity[i] = static_cast<std::int64_t>(i), offsets[i] = static_cast<std::int64_t>(i + 1);
-    const RawArray points{"Points", "Float64", 3, pointBytes};
-    const RawArray conn = raw("connectivity", "Int64", 1, connectivity);
-    const RawArray offs = raw("offsets", "Int64", 1, offsets);
+    const std::size_t cells = triangles ? triangles->connectivity.size() / 3 : n;
+    RawArray conn, offs;
+    if (triangles) {
+        std::vector<std::int32_t> offsets(cells);
+        for (std::size_t i = 0; i < cells; ++i) offsets[i] = static_cast<std::int32_t>(3 * (i + 1));
+        conn = raw("connectivity", "Int32", 1, triangles->connectivity);
+        offs = raw("offsets", "Int32", 1, offsets);
+    } else {
+        std::vector<std::int64_t> connectivity(n), offsets(n);
+        for (std::size_t i = 0; i < n; ++i) connectivity[i] = static_cast<std::int64_t>(i), offsets[i] = static_cast<std::int64_t>(i + 1);
+        conn = raw("connectivity", "Int64", 1, connectivity);
+        offs = raw("offsets", "Int64", 1, offsets);
+    }
+    const RawArray points{"Points", triangles ? "Float32" : "Float64", 3, pointBytes};
 
     // Each array in the appended block is its byte count (UInt64) and its bytes;
     // OFFSET is where that count starts, counted from the byte after '_'.
@@ -100,16 +120,18 @@ void writePolyData(const std::string& path, std::size_t n, const std::string& po
     };
     xml << "<?xml version=\"1.0\"?>\n"
         << "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-        << "<PolyData>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << n
-        << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n"
-        << "<PointData Scalars=\"radius\">\n";
+        << "<PolyData>\n<Piece NumberOfPoints=\"" << n << "\" NumberOfVerts=\"" << (triangles ? 0 : n)
+        << "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"" << (triangles ? cells : 0) << "\">\n"
+        << "<PointData Scalars=\"" << (triangles ? "material" : "radius") << '"';
+    if (normals) xml << " Normals=\"" << normals << '"';
+    xml << ">\n";
     for (const RawArray& a : pointData) declare(a, true);
     xml << "</PointData>\n<Points>\n";
     declare(points, false);
-    xml << "</Points>\n<Verts>\n";
+    xml << "</Points>\n" << (triangles ? "<Polys>\n" : "<Verts>\n");
     declare(conn, true);
     declare(offs, true);
-    xml << "</Verts>\n</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_";
+    xml << (triangles ? "</Polys>\n" : "</Verts>\n") << "</Piece>\n</PolyData>\n<AppendedData encoding=\"raw\">\n_";
 
     writeAtomically(path, [&](std::ofstream& o) {
         const std::string head = xml.str();
@@ -198,6 +220,50 @@ void writeParticleVtp(const std::string& path, const DemSystem& sys)
     std::string pointBytes(x.size() * sizeof(double), '\0');
     if (n) std::memcpy(pointBytes.data(), x.data(), pointBytes.size());
     writePolyData(path, n, pointBytes, arrays);
+}
+
+void writeGranuleSurfacesVtp(const std::string& path, const DemSystem& sys, int subdivisions)
+{
+    const ParticleStore& p = sys.p;
+    if (!p.oriented()) throw DemError(fmt::format("{}: granule surfaces are drawn for shaped granules only", path));
+    std::vector<SurfaceMesh> meshes; // per material, at unit equal-volume diameter
+    for (std::size_t k = 0; k < sys.materials.size(); ++k) {
+        const RoundedSolid* s = sys.shape->solid(static_cast<std::uint16_t>(k));
+        meshes.push_back(s ? roundedSurface(s->core, s->rounding, subdivisions)
+                           : roundedSurface(ConvexCore{{Vec3::Zero()}}, 0.5, subdivisions));
+    }
+    std::size_t points = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) points += meshes[p.material[i]].vertices.size();
+    if (points > std::size_t(std::numeric_limits<std::int32_t>::max()))
+        throw DemError(fmt::format("{}: {} surface points are more than one file indexes; draw fewer subdivisions",
+                                   path, points));
+    std::vector<float> xyz, normal;
+    std::vector<std::uint16_t> material;
+    std::vector<std::uint32_t> id;
+    Triangles tri;
+    xyz.reserve(3 * points);
+    normal.reserve(3 * points);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const SurfaceMesh& m = meshes[p.material[i]];
+        const Eigen::Matrix3d R = p.orientation[i].toRotationMatrix();
+        const auto first = static_cast<std::int32_t>(xyz.size() / 3);
+        for (std::size_t k = 0; k < m.vertices.size(); ++k) {
+            const Vec3 x = p.x[i] + p.scale[i] * (R * m.vertices[k]), n = R * m.normals[k];
+            xyz.insert(xyz.end(), {float(x.x()), float(x.y()), float(x.z())});
+            normal.insert(normal.end(), {float(n.x()), float(n.y()), float(n.z())});
+            material.push_back(p.material[i]);
+            id.push_back(p.id[i]);
+        }
+        for (const auto& f : m.triangles)
+            for (std::uint32_t c : f) tri.connectivity.push_back(first + static_cast<std::int32_t>(c));
+    }
+    std::vector<RawArray> arrays;
+    arrays.push_back(raw("normals", "Float32", 3, normal));
+    arrays.push_back(raw("material", "UInt16", 1, material));
+    arrays.push_back(raw("id", "UInt32", 1, id));
+    std::string pointBytes(xyz.size() * sizeof(float), '\0');
+    if (!xyz.empty()) std::memcpy(pointBytes.data(), xyz.data(), pointBytes.size());
+    writePolyData(path, points, pointBytes, arrays, &tri, "normals");
 }
 
 VtpSeries::VtpSeries(std::filesystem::path dir, std::string name) : dir_(std::move(dir)), name_(std::move(name))

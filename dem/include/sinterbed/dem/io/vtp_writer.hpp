@@ -31,6 +31,14 @@ void writeParticleVtp(const std::string& path, const std::vector<std::array<doub
 /// The DEM bed: radius, diameter, velocity, angular_velocity, material, id.
 void writeParticleVtp(const std::string& path, const DemSystem& sys);
 
+/// Shaped granules drawn as their rounded bodies: each one a closed triangle mesh on the
+/// directions of an icosphere of `subdivisions` (surface_mesh.hpp; 2 gives 162 points and
+/// 320 triangles a granule, 1 gives 42 and 80), in single precision, with the point arrays
+/// normals (outward, for smooth shading), material and id (the granule's: its other fields
+/// are in writeParticleVtp's file). Throws DemError for a bed of spheres, and as
+/// writeParticleVtp on an I/O failure.
+void writeGranuleSurfacesVtp(const std::string& path, const DemSystem& sys, int subdivisions = 2);
+
 /// A time series: DIR/NAME_NNNNNN.vtp files and DIR/NAME.pvd indexing them
 /// with their times (s). The .pvd is rewritten (to a temporary file, then
 /// renamed) after each frame, so a run killed at any moment leaves a valid
