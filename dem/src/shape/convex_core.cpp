@@ -31,35 +31,6 @@ Vec3 supportPoint(const ConvexCore& core, const Placement& at, const Vec3& dir)
 
 namespace {
 
-// A placed core with its rotation as a matrix, taken once per distance query: each of the
-// query's support points then costs one matrix product each way instead of two quaternion
-// rotations (the support search dominated the shaped granules' force pass).
-struct PlacedCore {
-    const std::vector<Vec3>& v;
-    Eigen::Matrix3d toWorld;    // orientation times scale
-    Eigen::Matrix3d toBody;     // orientation^T (the direction's scale does not matter)
-    Vec3 position;
-    PlacedCore(const ConvexCore& c, const Placement& at)
-        : v(c.vertices), toWorld(at.orientation.toRotationMatrix() * at.scale),
-          toBody(at.orientation.toRotationMatrix().transpose()), position(at.position)
-    {
-    }
-    Vec3 support(const Vec3& dir) const
-    {
-        const Vec3 local = toBody * dir;
-        std::size_t best = 0;
-        double bestDot = v[0].dot(local);
-        for (std::size_t k = 1; k < v.size(); ++k) {
-            const double d = v[k].dot(local);
-            if (d > bestDot) {
-                bestDot = d;
-                best = k;
-            }
-        }
-        return position + toWorld * v[best];
-    }
-};
-
 // One support point of A - B with the points of A and B it came from.
 struct SupportPair {
     Vec3 w, a, b;
@@ -196,7 +167,11 @@ CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const Convex
                           double relTol)
 {
     if (a.vertices.empty() || b.vertices.empty()) throw DemError("coreDistance: a core without vertices");
-    const PlacedCore ca(a, pa), cb(b, pb);
+    return coreDistance(OrientedCore(a, pa), OrientedCore(b, pb), relTol);
+}
+
+CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double relTol)
+{
     auto support = [&](const Vec3& d) {
         SupportPair s;
         s.a = ca.support(-d);
@@ -206,7 +181,7 @@ CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const Convex
     };
     CoreDistance out;
     Simplex s;
-    Vec3 d = pb.position - pa.position;
+    Vec3 d = cb.position - ca.position;
     if (d.squaredNorm() == 0.0) d = Vec3::UnitZ();
     s.p[0] = support(-d);
     s.lambda[0] = 1.0;
@@ -255,8 +230,13 @@ CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const Convex
 RoundedContact roundedContact(const ConvexCore& a, const Placement& pa, double ra, const ConvexCore& b,
                               const Placement& pb, double rb)
 {
+    return roundedContact(OrientedCore(a, pa), ra, OrientedCore(b, pb), rb);
+}
+
+RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb)
+{
     RoundedContact c;
-    const CoreDistance d = coreDistance(a, pa, b, pb);
+    const CoreDistance d = coreDistance(a, b);
     if (d.intersecting) {
         c.touching = c.coresIntersect = true;
         return c;

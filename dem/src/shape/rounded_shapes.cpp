@@ -72,7 +72,7 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
     ContactBatch::Appender out(b);
     for (std::uint32_t i = begin; i < end; ++i) {
         const RoundedSolid& A = solids_[p.material[i]];
-        const Placement pa{p.x[i], p.orientation[i], p.scale[i]};
+        const OrientedCore ca(A.core, {p.x[i], p.orientation[i], p.scale[i]});
         const double ra = p.scale[i] * A.rounding;
         for (std::uint32_t s = nl.offset[i], e = nl.offset[i + 1]; s < e; ++s) {
             const std::uint32_t j = nl.partner[s];
@@ -91,21 +91,21 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
                 continue;
             }
             const RoundedSolid& B = solids_[p.material[j]];
-            const Placement pb{p.x[j], p.orientation[j], p.scale[j]};
+            const OrientedCore cb(B.core, {p.x[j], p.orientation[j], p.scale[j]});
             const double rb = p.scale[j] * B.rounding;
             // Apart along the line of centres by more than the reach: apart, and GJK is spared
             // (most neighbours whose bounding balls meet are such pairs).
             const double dist = d.norm();
             if (dist > 0.0) {
                 const Vec3 u = d / dist;
-                const double reachA = (supportPoint(A.core, pa, u) - p.x[i]).dot(u) + ra;
-                const double reachB = (p.x[j] - supportPoint(B.core, pb, -u)).dot(u) + rb;
+                const double reachA = (ca.support(u) - p.x[i]).dot(u) + ra;
+                const double reachB = (p.x[j] - cb.support(-u)).dot(u) + rb;
                 if (dist - reachA - reachB >= reach) {
                     retire();
                     continue;
                 }
             }
-            const RoundedContact c = roundedContact(A.core, pa, ra, B.core, pb, rb);
+            const RoundedContact c = roundedContact(ca, ra, cb, rb);
             if (c.coresIntersect) {
                 noteError(fmt::format("particles {} and {} overlap deeper than their rounding radii ({:.4g} and "
                                       "{:.4g} m), where a contact has no defined normal: a stiffer contact law or a "

@@ -31,6 +31,37 @@ struct Placement {
 /// The core's farthest point in world direction `dir` (any length > 0).
 Vec3 supportPoint(const ConvexCore& core, const Placement& at, const Vec3& dir);
 
+/// A placed core with its turn as matrices, taken once: each support point then costs a matrix
+/// product each way instead of two quaternion rotations, and a body met by several neighbours
+/// is turned once for all of them.
+struct OrientedCore {
+    const std::vector<Vec3>* vertices = nullptr;
+    Eigen::Matrix3d toWorld;  ///< orientation times scale
+    Eigen::Matrix3d toBody;   ///< orientation transposed (a direction's length does not matter)
+    Vec3 position;
+    OrientedCore(const ConvexCore& c, const Placement& at)
+        : vertices(&c.vertices), toWorld(at.orientation.toRotationMatrix() * at.scale),
+          toBody(at.orientation.toRotationMatrix().transpose()), position(at.position)
+    {
+    }
+    /// The farthest point in world direction `dir` (any length > 0).
+    Vec3 support(const Vec3& dir) const
+    {
+        const Vec3 local = toBody * dir;
+        const std::vector<Vec3>& v = *vertices;
+        std::size_t best = 0;
+        double bestDot = v[0].dot(local);
+        for (std::size_t k = 1; k < v.size(); ++k) {
+            const double d = v[k].dot(local);
+            if (d > bestDot) {
+                bestDot = d;
+                best = k;
+            }
+        }
+        return position + toWorld * v[best];
+    }
+};
+
 /// The closest points of two cores.
 struct CoreDistance {
     bool intersecting = false; ///< the cores themselves overlap (then the rest is not set)
@@ -45,6 +76,7 @@ struct CoreDistance {
 /// squared distance (so the distance is exact to about relTol / 2).
 CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const ConvexCore& b, const Placement& pb,
                           double relTol = 1e-13);
+CoreDistance coreDistance(const OrientedCore& a, const OrientedCore& b, double relTol = 1e-13);
 
 /// Two rounded bodies (cores swept by spheres of radius ra and rb): whether they touch,
 /// the overlap ra + rb - distance (> 0 when they do), the normal from a towards b and
@@ -58,5 +90,6 @@ struct RoundedContact {
 };
 RoundedContact roundedContact(const ConvexCore& a, const Placement& pa, double ra, const ConvexCore& b,
                               const Placement& pb, double rb);
+RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb);
 
 } // namespace sinterbed::dem
