@@ -46,6 +46,7 @@ constexpr int kStopSignals[3] = {SIGINT, SIGTERM, SIGHUP};
     }
     execvp(args[0], args.data());
     fail(3);
+    _exit(127); // not reached (fail exits), but the compiler cannot see it through the lambda
 }
 
 }  // namespace

@@ -100,6 +100,10 @@ target_compile_options(sinterbed_dem PRIVATE -fno-math-errno)
 include(CheckCXXCompilerFlag)
 check_cxx_compiler_flag(-march=native SINTERBED_HAVE_MARCH_NATIVE)
 option(SINTERBED_DEM_NATIVE "Compile the DEM engine with -march=native" ${SINTERBED_HAVE_MARCH_NATIVE})
+# PUBLIC: every file that includes the engine's headers is compiled for the same vector unit.
+# Eigen aligns its vectorisable types (a quaternion, a 4-vector) to that unit's width, so a
+# caller built without it lays out a struct holding one differently from the engine: a
+# shaped-granule test crashed on a Placement the two sides did not agree on.
 if(SINTERBED_DEM_NATIVE)
-  target_compile_options(sinterbed_dem PRIVATE -march=native)
+  target_compile_options(sinterbed_dem PUBLIC -march=native)
 endif()
