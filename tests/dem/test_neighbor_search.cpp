@@ -344,11 +344,17 @@ TEST(NeighborSearch, WallContactsFollowTheirParticleThroughAResort)
     auto expectedHistory = [&](std::uint32_t id, std::size_t w, std::size_t q) {
         return expectedActive(id, w) ? 1e-6 * (1 + id) + 1e-9 * double(w * st + q) : 0.0;
     };
+    // each particle's values as set, by id: computed once (a compiler may contract the formula
+    // into a fused multiply-add in one place and not in another)
+    std::vector<double> setById(n * nw * st);
     for (std::size_t i = 0; i < n; ++i)
         for (std::size_t w = 0; w < nw; ++w) {
             sys->wallActive[i * nw + w] = expectedActive(sys->p.id[i], w);
-            for (std::size_t q = 0; q < st; ++q)
-                sys->wallHistory[(i * nw + w) * st + q] = expectedHistory(sys->p.id[i], w, q);
+            for (std::size_t q = 0; q < st; ++q) {
+                const double h = expectedHistory(sys->p.id[i], w, q);
+                sys->wallHistory[(i * nw + w) * st + q] = h;
+                setById[(sys->p.id[i] * nw + w) * st + q] = h;
+            }
         }
     // the row reversed: the spatial order, and so every particle's index, changes
     for (std::size_t i = 0; i < n; ++i) sys->p.x[i] = x0[n - 1 - sys->p.id[i]];
@@ -361,7 +367,7 @@ TEST(NeighborSearch, WallContactsFollowTheirParticleThroughAResort)
         for (std::size_t w = 0; w < nw; ++w) {
             EXPECT_EQ(sys->wallActive[i * nw + w], expectedActive(id, w) ? 1 : 0) << "particle " << id << " wall " << w;
             for (std::size_t q = 0; q < st; ++q)
-                EXPECT_EQ(sys->wallHistory[(i * nw + w) * st + q], expectedHistory(id, w, q))
+                EXPECT_EQ(sys->wallHistory[(i * nw + w) * st + q], setById[(id * nw + w) * st + q])
                     << "particle " << id << " wall " << w << " component " << q;
         }
     }
