@@ -11,6 +11,8 @@
 #pragma once
 #include "sinterbed/dem/types.hpp"
 
+#include <cmath>
+
 namespace sinterbed::dem {
 
 struct RigidRotation {
@@ -46,13 +48,20 @@ struct RigidRotation {
 private:
     // The exact flow of the kinetic energy's part momentum_k^2 / (2 I_k) over time t: the
     // body turns by phi = t momentum_k / I_k about its axis k, its body-frame momentum by -phi.
+    // One sine and cosine of phi/2 serve both turns (the quaternion takes the half angle, the
+    // momentum's plane rotation the double-angle formulas): they dominated the bodies' motion.
     void turnAbout(int k, double t)
     {
-        const double phi = t * momentum[k] / inertia[k];
-        const Vec3 axis = Vec3::Unit(k);
-        const Eigen::AngleAxisd turn(phi, axis);
-        momentum = Eigen::AngleAxisd(-phi, axis) * momentum;
-        orientation = orientation * Eigen::Quaterniond(turn);
+        const double half = 0.5 * t * momentum[k] / inertia[k];
+        const double c2 = std::cos(half), s2 = std::sin(half);
+        const double c = c2 * c2 - s2 * s2, s = 2 * s2 * c2;
+        const int i = (k + 1) % 3, j = (k + 2) % 3;
+        const double mi = momentum[i], mj = momentum[j];
+        momentum[i] = c * mi + s * mj;
+        momentum[j] = c * mj - s * mi;
+        Vec3 axis = Vec3::Zero();
+        axis[k] = s2;
+        orientation = orientation * Eigen::Quaterniond(c2, axis.x(), axis.y(), axis.z());
     }
 };
 
