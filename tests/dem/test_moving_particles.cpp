@@ -2,6 +2,7 @@
 #include "sinterbed/dem/moving_particles.hpp"
 
 #include "dem_test_support.hpp"
+#include "sinterbed/dem/shape/rounded_shapes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -31,6 +32,24 @@ TEST(MovingParticles, CountsTheParticlesAtOrAboveTheSpeedWithTheirSizesMassAndDi
     EXPECT_DOUBLE_EQ(m.maxRadius, 2e-4);
     // mass ~ r^3: (0.1^3 + 0.2^3) / (5^3 + 0.1^3 + 0.2^3 + 5^3) of the bed
     EXPECT_NEAR(m.massFraction, (1e-3 + 8e-3) / (250 + 9e-3), 1e-15);
+}
+
+TEST(MovingParticles, ShapedGranulesAreSizedByTheirEqualVolumeRadius)
+{
+    // a rounded tetrahedron's bounding ball is about 1.7 times its equal-volume one
+    DemSystem sys;
+    sys.materials = {Material{"ore"}};
+    ShapeSpec tetra;
+    tetra.kind = ShapeKind::Platonic;
+    tetra.platonic = "tetrahedron";
+    tetra.rounding = 0.2;
+    sys.shape = std::make_unique<RoundedShapes>(std::vector<RoundedSolid>{makeRoundedSolid(tetra)});
+    sys.addParticle(0, 0.002, Vec3::Zero(), Vec3(0, 0, -1));
+    ASSERT_GT(sys.p.radius[0], 0.003);
+    const MovingParticles m = movingParticles(sys.p, 0.5);
+    EXPECT_EQ(m.count, 1u);
+    EXPECT_DOUBLE_EQ(m.minRadius, 0.002);
+    EXPECT_DOUBLE_EQ(m.maxRadius, 0.002);
 }
 
 TEST(MovingParticles, NothingAboveTheSpeedGivesZeros)

@@ -14,7 +14,7 @@ namespace sinterbed::dem {
 struct MovingParticles {
     std::size_t count = 0;      ///< particles with |v| >= speed
     double massFraction = 0;    ///< their mass over the bed's
-    double minRadius = 0, maxRadius = 0; ///< m (0 when count = 0)
+    double minRadius = 0, maxRadius = 0; ///< m (0 when count = 0); a shaped granule's equal-volume radius
     std::size_t falling = 0;    ///< of them, v_z < -|v| / 2 (within 60 degrees of straight down)
 };
 
