@@ -136,9 +136,10 @@ AdvanceReport LiveBed::advance(double seconds)
     r.steps = steps;
     r.simulatedTime = steps * m.sys.dt;
     double sumDz = 0, sumVolume = 0, sumVolumeMoved = 0;
+    const std::vector<double> radius = m.sys.p.equalVolumeRadii(); // a shaped granule's own volume
     for (std::size_t i = 0; i < m.sys.p.size(); ++i) {
         const dem::Vec3 d = m.sys.p.x[i] - start.at(m.sys.p.id[i]);
-        const double rad = m.sys.p.radius[i], volume = rad * rad * rad;
+        const double rad = radius[i], volume = rad * rad * rad;
         r.maxDisplacement = std::max(r.maxDisplacement, d.norm());
         sumDz += d.z();
         sumVolume += volume;

@@ -8,6 +8,8 @@
 #include "dem_test_support.hpp"
 
 #include "sinterbed/dem/io/bed_file.hpp"
+#include "sinterbed/dem/pour/pour_settle.hpp"
+#include "sinterbed/dem/size_sampler.hpp"
 #include "sinterbed/dem/shape/rounded_shapes.hpp"
 
 #include <gtest/gtest.h>
@@ -353,4 +355,30 @@ TEST(ShapedBodies, BadShapeTablesAreRefusedBeforeAnyWork)
     refused("kind = \"vertices\"\nvertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]",
             "materials[0].shape.vertices: the 4 points lie in one plane");
     refused("kind = \"platonic\"\nsolid = \"cube\"\ncorners = 5", "materials[0].shape.corners = 5: unknown field");
+}
+
+TEST(ShapedBodies, PourBedTopCountsEachGranulesOwnVolume)
+{
+    // Granules of 4 mm at rest in one 4 mm slab of a 40 mm zone: the bed top is where the slab
+    // is filled to 5 %. Four rounded tetrahedra fill 2.7 % of it; their bounding balls (1.67
+    // times as wide) would fill 12 %. Ten fill 6.7 %: a bed whose top is the equal-volume top.
+    for (const int n : {4, 10}) {
+        PairSetup setup;
+        auto sys = shapedSystem(setup, cube(0.2));
+        ShapeSpec tetra;
+        tetra.kind = ShapeKind::Platonic;
+        tetra.platonic = "tetrahedron";
+        tetra.rounding = 0.2;
+        sys->shape = std::make_unique<RoundedShapes>(std::vector<RoundedSolid>{makeRoundedSolid(tetra)});
+        for (int k = 0; k < n; ++k)
+            sys->addParticle(0, 0.002, Vec3(0.012 * std::cos(0.6 * k), 0.012 * std::sin(0.6 * k), 0.005));
+        ASSERT_GT(sys->p.radius[0], 0.0033);
+        PourSpec pour;
+        pour.zoneRadius = 0.02;
+        pour.zoneBottom = 0.05;
+        pour.zoneTop = 0.06;
+        pour.targetCount = 100;
+        const PourSettle ps(*sys, pour, SettleSpec{}, std::make_shared<MonodisperseSampler>(0.004), 1);
+        EXPECT_EQ(ps.bedHeight(), n == 4 ? 0.0 : 0.007) << n;
+    }
 }

@@ -48,7 +48,9 @@ double PourSettle::bedHeight() const
             solid.resize(k + 1, 0.0);
             top.resize(k + 1, 0.0);
         }
-        const double r = p.radius[i];
+        // a shaped granule's volume is its equal-volume sphere's (its radius is its bounding
+        // ball's: a tetrahedron's is 1.7 times larger, 5 times the volume)
+        const double r = p.oriented() ? 0.5 * p.scale[i] : p.radius[i];
         solid[k] += 4.0 / 3.0 * M_PI * r * r * r;
         top[k] = std::max(top[k], z + r);
     }
