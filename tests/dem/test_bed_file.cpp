@@ -72,12 +72,8 @@ DemSystem handMadeShapedBed(std::size_t n)
 {
     DemSystem sys;
     sys.materials = {Material{"ore"}, Material{"coke"}};
-    ShapeSpec cube;
-    cube.kind = ShapeKind::Platonic;
-    cube.platonic = "cube";
-    cube.rounding = 0.2;
     sys.shape = std::make_unique<RoundedShapes>(
-        std::vector<RoundedSolid>{makeRoundedSolid(cube), makeRoundedSolid(ShapeSpec{})});
+        std::vector<RoundedSolid>{makeRoundedSolid(platonicShape("cube", 0.2)), makeRoundedSolid(ShapeSpec{})});
     std::mt19937 g(3);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     for (std::size_t i = 0; i < n; ++i) {

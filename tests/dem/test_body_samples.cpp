@@ -12,15 +12,6 @@ using namespace sinterbed::dem;
 
 namespace {
 
-ShapeSpec platonicSpec(const std::string& name, double rounding)
-{
-    ShapeSpec s;
-    s.kind = ShapeKind::Platonic;
-    s.platonic = name;
-    s.rounding = rounding;
-    return s;
-}
-
 // The points' inertia per mass about the origin, in the body frame.
 Eigen::Matrix3d inertiaPerMass(const std::vector<Vec3>& pts)
 {
@@ -41,7 +32,7 @@ Vec3 mean(const std::vector<Vec3>& pts)
 
 TEST(BodySamples, MomentsOfShapedBodiesMatchTheirExactInertia)
 {
-    std::vector<ShapeSpec> specs{platonicSpec("tetrahedron", 0.15), platonicSpec("cube", 0.3)};
+    std::vector<ShapeSpec> specs{platonicShape("tetrahedron", 0.15), platonicShape("cube", 0.3)};
     ShapeSpec poly;
     poly.kind = ShapeKind::Polyhedron;
     poly.corners = 12;
@@ -64,7 +55,7 @@ TEST(BodySamples, MomentsOfShapedBodiesMatchTheirExactInertia)
 
 TEST(BodySamples, MoreSamplesComeCloserToTheBody)
 {
-    const RoundedSolid s = makeRoundedSolid(platonicSpec("cube", 0.2));
+    const RoundedSolid s = makeRoundedSolid(platonicShape("cube", 0.2));
     const Eigen::Matrix3d exact = s.principalInertiaPerMass.asDiagonal();
     auto error = [&](int n) {
         return (inertiaPerMass(bodySamples(s.core, s.rounding, s.boundingRadius, n)) - exact).norm() / exact.norm();

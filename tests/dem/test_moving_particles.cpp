@@ -39,11 +39,8 @@ TEST(MovingParticles, ShapedGranulesAreSizedByTheirEqualVolumeRadius)
     // a rounded tetrahedron's bounding ball is about 1.7 times its equal-volume one
     DemSystem sys;
     sys.materials = {Material{"ore"}};
-    ShapeSpec tetra;
-    tetra.kind = ShapeKind::Platonic;
-    tetra.platonic = "tetrahedron";
-    tetra.rounding = 0.2;
-    sys.shape = std::make_unique<RoundedShapes>(std::vector<RoundedSolid>{makeRoundedSolid(tetra)});
+    sys.shape = std::make_unique<RoundedShapes>(
+        std::vector<RoundedSolid>{makeRoundedSolid(platonicShape("tetrahedron", 0.2))});
     sys.addParticle(0, 0.002, Vec3::Zero(), Vec3(0, 0, -1));
     ASSERT_GT(sys.p.radius[0], 0.003);
     const MovingParticles m = movingParticles(sys.p, 0.5);

@@ -247,22 +247,12 @@ TEST(RoundedSolid, TinyCoreIsASphere)
     EXPECT_LT(relativeError(m.inertiaPerDensity(), 0.4 * m.volume * Mat3::Identity()), 1e-5);
 }
 
-namespace {
-ShapeSpec platonic(const std::string& name, double rounding)
-{
-    ShapeSpec s;
-    s.kind = ShapeKind::Platonic;
-    s.platonic = name;
-    s.rounding = rounding;
-    return s;
-}
-} // namespace
 
 TEST(RoundedSolid, ShapesHaveUnitEqualVolumeDiameterAndPrincipalFrame)
 {
     std::vector<ShapeSpec> specs;
     for (const char* n : {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron"})
-        specs.push_back(platonic(n, 0.2));
+        specs.push_back(platonicShape(n, 0.2));
     ShapeSpec poly;
     poly.kind = ShapeKind::Polyhedron;
     poly.corners = 25;
@@ -298,7 +288,7 @@ TEST(RoundedSolid, ShapesHaveUnitEqualVolumeDiameterAndPrincipalFrame)
 TEST(RoundedSolid, RoundedCubeSphericityIsTheClosedForm)
 {
     for (double rho : {0.05, 0.3, 0.8}) {
-        const RoundedSolid s = makeRoundedSolid(platonic("cube", rho));
+        const RoundedSolid s = makeRoundedSolid(platonicShape("cube", rho));
         // cube of side a rounded by r = rho / 2 with volume pi/6: solve for a, then psi = pi^(1/3) (6V)^(2/3) / S
         const double r = rho / 2;
         double lo = 0, hi = 1;
@@ -314,8 +304,8 @@ TEST(RoundedSolid, RoundedCubeSphericityIsTheClosedForm)
         EXPECT_NEAR(s.principalInertiaPerMass[0], s.principalInertiaPerMass[2], 1e-13);
     }
     // sharper is less spherical; the sharp cube's (pi / 6)^(1/3) = 0.806 bounds it below
-    EXPECT_LT(makeRoundedSolid(platonic("cube", 0.05)).sphericity, makeRoundedSolid(platonic("cube", 0.3)).sphericity);
-    EXPECT_GT(makeRoundedSolid(platonic("cube", 0.05)).sphericity, std::cbrt(M_PI / 6));
+    EXPECT_LT(makeRoundedSolid(platonicShape("cube", 0.05)).sphericity, makeRoundedSolid(platonicShape("cube", 0.3)).sphericity);
+    EXPECT_GT(makeRoundedSolid(platonicShape("cube", 0.05)).sphericity, std::cbrt(M_PI / 6));
 }
 
 TEST(RoundedSolid, RandomPolyhedraFollowTheirSeedAndRatios)

@@ -24,14 +24,7 @@ using namespace sinterbed::dem::testing;
 
 namespace {
 
-RoundedSolid cube(double rounding)
-{
-    ShapeSpec s;
-    s.kind = ShapeKind::Platonic;
-    s.platonic = "cube";
-    s.rounding = rounding;
-    return makeRoundedSolid(s);
-}
+RoundedSolid cube(double rounding) { return makeRoundedSolid(platonicShape("cube", rounding)); }
 
 RoundedSolid irregular()
 {
@@ -364,12 +357,7 @@ TEST(ShapedBodies, PourBedTopCountsEachGranulesOwnVolume)
     // times as wide) would fill 12 %. Ten fill 6.7 %: a bed whose top is the equal-volume top.
     for (const int n : {4, 10}) {
         PairSetup setup;
-        auto sys = shapedSystem(setup, cube(0.2));
-        ShapeSpec tetra;
-        tetra.kind = ShapeKind::Platonic;
-        tetra.platonic = "tetrahedron";
-        tetra.rounding = 0.2;
-        sys->shape = std::make_unique<RoundedShapes>(std::vector<RoundedSolid>{makeRoundedSolid(tetra)});
+        auto sys = shapedSystem(setup, makeRoundedSolid(platonicShape("tetrahedron", 0.2)));
         for (int k = 0; k < n; ++k)
             sys->addParticle(0, 0.002, Vec3(0.012 * std::cos(0.6 * k), 0.012 * std::sin(0.6 * k), 0.005));
         ASSERT_GT(sys->p.radius[0], 0.0033);

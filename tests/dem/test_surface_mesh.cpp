@@ -30,10 +30,7 @@ TEST(SurfaceMesh, IcosphereCountsAndVolume)
 
 TEST(SurfaceMesh, VerticesLieOnTheRoundedSurfaceAndTheVolumeConverges)
 {
-    ShapeSpec cube;
-    cube.kind = ShapeKind::Platonic;
-    cube.platonic = "cube";
-    cube.rounding = 0.2;
+    const ShapeSpec cube = platonicShape("cube", 0.2);
     ShapeSpec poly;
     poly.kind = ShapeKind::Polyhedron;
     poly.corners = 14;

@@ -143,11 +143,7 @@ TEST(VtpWriter, GranuleSurfacesLieOnTheTurnedBodies)
 {
     DemSystem sys;
     sys.materials = {Material{"ore"}};
-    ShapeSpec cube;
-    cube.kind = ShapeKind::Platonic;
-    cube.platonic = "cube";
-    cube.rounding = 0.2;
-    const RoundedSolid solid = makeRoundedSolid(cube);
+    const RoundedSolid solid = makeRoundedSolid(platonicShape("cube", 0.2));
     sys.shape = std::make_unique<RoundedShapes>(std::vector<RoundedSolid>{solid});
     sys.addParticle(0, 0.002, Vec3(0.01, 0, 0.02));
     sys.addParticle(0, 0.003, Vec3(-0.01, 0.005, 0.03));

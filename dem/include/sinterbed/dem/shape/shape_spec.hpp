@@ -38,6 +38,16 @@ struct ShapeSpec {
     std::string path = "shape";
 };
 
+/// A Platonic solid (tetrahedron, cube, octahedron, dodecahedron, icosahedron) of `rounding`.
+inline ShapeSpec platonicShape(const std::string& solid, double rounding)
+{
+    ShapeSpec s;
+    s.kind = ShapeKind::Platonic;
+    s.platonic = solid;
+    s.rounding = rounding;
+    return s;
+}
+
 /// The names of the kinds as a recipe writes them.
 const char* shapeKindName(ShapeKind kind);
 
