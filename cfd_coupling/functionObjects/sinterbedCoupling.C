@@ -347,6 +347,10 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
             else if (owner[q] == Pstream::nProcs()) ++lost;
         }
     }
+    // A shaped bed: the granules' sphericities (their range and volume-weighted mean: cells
+    // without solid take the mean, which no drag sees there).
+    std::pair<scalar, scalar> psiRange(1, 0);
+    scalar psiVolume = 0;
     for (label i = 0; i < n; ++i)
     {
         const scalar r = bed_.radius[i];
@@ -354,6 +358,8 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
         // A shaped granule's area is its equal-volume sphere's: dp is then the equal-volume
         // diameter, and the shape enters the drag once, through the sphericity.
         const scalar Vp = 4.0/3.0*M_PI*r*r*r, Ap = 4*M_PI*r*r, psi = samples.sphericity(bed_, i);
+        psiRange = {min(psiRange.first, psi), max(psiRange.second, psi)};
+        psiVolume += psi*Vp;
         for (label k = 0; k < samplesUsed_; ++k)
         {
             const label celli = sampleCell_[i*samplesUsed_ + k];
@@ -377,22 +383,7 @@ void Foam::functionObjects::sinterbedCoupling::mapBed()
         t.ref().correctBoundaryConditions();
         return t;
     };
-    // A shaped bed: the granules' sphericities (their range and volume-weighted mean: cells
-    // without solid take the mean, which no drag sees there).
-    std::pair<scalar, scalar> psiRange(sphericity_, sphericity_);
-    scalar psiMean = sphericity_;
-    if (bed_.shaped())
-    {
-        psiRange = {1, 0};
-        scalar psiV = 0;
-        for (label i = 0; i < n; ++i)
-        {
-            const scalar psi = samples.sphericity(bed_, i), r = bed_.radius[i];
-            psiRange = {min(psiRange.first, psi), max(psiRange.second, psi)};
-            psiV += psi*4.0/3.0*M_PI*r*r*r;
-        }
-        psiMean = psiV/volume;
-    }
+    const scalar psiMean = psiVolume/volume;
     const scalar L = smoothingWidth_*dMean;
     smoothingLength_ = L;
     const volScalarField solidRaw(field("solidFractionRaw", vs));

@@ -9,7 +9,7 @@ MovingParticles movingParticles(const ParticleStore& p, double speed)
     MovingParticles m;
     double movingMass = 0, totalMass = 0;
     // a shaped granule's radius is its bounding ball's; the one a size is read as, its equal-volume
-    const std::vector<double> radius = p.oriented() ? p.equalVolumeRadii() : p.radius;
+    const std::vector<double> radius = p.equalVolumeRadii();
     for (std::size_t i = 0; i < p.size(); ++i) {
         totalMass += p.mass[i];
         const double s = p.v[i].norm();

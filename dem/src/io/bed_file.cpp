@@ -74,27 +74,24 @@ std::vector<std::string> materialNames(const DemSystem& sys)
 // orientation and size; and each granule's sphericity, which the drag takes.
 void writeShapes(H5File& f, const DemSystem& sys)
 {
+    // a shaped bed's model has a solid for every material (a sphere's is a point core)
     f.group("/shapes");
-    std::vector<double> sphericity(sys.p.size(), 1.0);
     for (std::size_t k = 0; k < sys.materials.size(); ++k) {
-        const RoundedSolid* s = sys.shape->solid(static_cast<std::uint16_t>(k));
+        const RoundedSolid& s = *sys.shape->solid(static_cast<std::uint16_t>(k));
         const std::string g = fmt::format("/shapes/{}", k);
         f.group(g);
         f.attr(g, "material", sys.materials[k].name);
-        f.attr(g, "kind", std::string(shapeKindName(s ? s->kind : ShapeKind::Sphere)));
-        f.attr(g, "rounding", s ? s->rounding : 0.5);
-        f.attr(g, "sphericity", s ? s->sphericity : 1.0);
-        f.attr(g, "bounding_radius", s ? s->boundingRadius : 0.5);
-        put(f, g + "/core_vertices", flat(s ? s->core.vertices : std::vector<Vec3>{Vec3::Zero()}), 3,
-            "equal-volume diameters");
-        const Vec3 moments = s ? s->principalInertiaPerMass : Vec3::Constant(0.1);
+        f.attr(g, "kind", std::string(shapeKindName(s.kind)));
+        f.attr(g, "rounding", s.rounding);
+        f.attr(g, "sphericity", s.sphericity);
+        f.attr(g, "bounding_radius", s.boundingRadius);
+        put(f, g + "/core_vertices", flat(s.core.vertices), 3, "equal-volume diameters");
+        const Vec3& moments = s.principalInertiaPerMass;
         put(f, g + "/principal_inertia_per_mass", std::vector<double>{moments[0], moments[1], moments[2]}, 1,
             "equal-volume diameters squared");
     }
-    for (std::size_t i = 0; i < sys.p.size(); ++i) {
-        const RoundedSolid* s = sys.shape->solid(sys.p.material[i]);
-        if (s) sphericity[i] = s->sphericity;
-    }
+    std::vector<double> sphericity(sys.p.size());
+    for (std::size_t i = 0; i < sys.p.size(); ++i) sphericity[i] = sys.shape->solid(sys.p.material[i])->sphericity;
     put(f, "/particles/sphericity", sphericity, 1, "1");
 }
 

@@ -228,9 +228,8 @@ void writeGranuleSurfacesVtp(const std::string& path, const DemSystem& sys, int 
     if (!p.oriented()) throw DemError(fmt::format("{}: granule surfaces are drawn for shaped granules only", path));
     std::vector<SurfaceMesh> meshes; // per material, at unit equal-volume diameter
     for (std::size_t k = 0; k < sys.materials.size(); ++k) {
-        const RoundedSolid* s = sys.shape->solid(static_cast<std::uint16_t>(k));
-        meshes.push_back(s ? roundedSurface(s->core, s->rounding, subdivisions)
-                           : roundedSurface(ConvexCore{{Vec3::Zero()}}, 0.5, subdivisions));
+        const RoundedSolid& s = *sys.shape->solid(static_cast<std::uint16_t>(k)); // a sphere's: a point core
+        meshes.push_back(roundedSurface(s.core, s.rounding, subdivisions));
     }
     std::size_t points = 0;
     for (std::size_t i = 0; i < p.size(); ++i) points += meshes[p.material[i]].vertices.size();

@@ -40,6 +40,9 @@ double PourSettle::bedHeight() const
     const double slabVolume = M_PI * pour_.zoneRadius * pour_.zoneRadius * slab;
     std::vector<double> solid;
     std::vector<double> top;
+    // a shaped granule's volume is its equal-volume sphere's (its radius is its bounding
+    // ball's: a tetrahedron's is 1.7 times larger, 5 times the volume)
+    const std::vector<double> radius = p.equalVolumeRadii();
     for (std::size_t i = 0; i < p.size(); ++i) {
         const double z = p.x[i].z();
         if (!(z < below && p.v[i].squaredNorm() < (z < below - 0.01 ? 0.25 : 0.04))) continue;
@@ -48,9 +51,7 @@ double PourSettle::bedHeight() const
             solid.resize(k + 1, 0.0);
             top.resize(k + 1, 0.0);
         }
-        // a shaped granule's volume is its equal-volume sphere's (its radius is its bounding
-        // ball's: a tetrahedron's is 1.7 times larger, 5 times the volume)
-        const double r = p.oriented() ? 0.5 * p.scale[i] : p.radius[i];
+        const double r = radius[i];
         solid[k] += 4.0 / 3.0 * M_PI * r * r * r;
         top[k] = std::max(top[k], z + r);
     }
