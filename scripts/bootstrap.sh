@@ -18,7 +18,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev libtomlplusplus-dev libfmt-dev libcgal-dev nlohmann-json3-dev
   python3-numpy python3-matplotlib python3-h5py python3-pytest
-  dpkg-dev
+  dpkg-dev universal-ctags
 )
 
 missing=()
