@@ -23,7 +23,7 @@ G = 9.81
 RELEASE_SPEED = 1.0  # m/s, downwards, as the peer protocol releases its beads
 # Solids fraction of the zone that each batch (every 0.035 s) fills: the peer protocol's 15 %
 # rains ~390 kg/m2/s through the zone, a dump rather than a pour. A gentler pour packs denser
-# (the pour-intensity study of glass_beads.py); the suite's beds keep the peer's.
+# (the pour-intensity study of bead_flask.py); the suite's beds keep the peer's.
 PEER_SOLIDS_FRACTION = 0.15
 BATCH_INTERVAL = 0.035  # s
 
@@ -57,12 +57,9 @@ def overlap_limit(dmin, dmax, H, release_speed=RELEASE_SPEED):
     return max(0.3, math.ceil(15 * impact_overlap_ratio(dmin, dmax, speed)) / 10)
 
 
-def recipe(x3, D, H_bed, seed, freeboard=0.06, solids_fraction=PEER_SOLIDS_FRACTION):
-    """x3: mass fraction of 3 mm beads; D pot diameter (m); H_bed fill height (m); solids_fraction:
-    the share of the zone each batch fills (the pour's intensity)."""
-    if not 0 < solids_fraction <= 0.3:
-        raise ValueError(f"solids_fraction = {solids_fraction}: must be in (0, 0.3] (above 0.3 the random "
-                         "placement in the zone fails)")
+def bead_mix(x3):
+    """The sieve classes (lower, upper, mass fraction) of a mix with mass fraction x3 of 3 mm beads,
+    each bead's size +- its measured sd, and the mix's mass-weighted friction and restitution."""
     b3, b6 = BEADS["3mm"], BEADS["6mm"]
     classes = []
     if x3 > 0:
@@ -71,15 +68,29 @@ def recipe(x3, D, H_bed, seed, freeboard=0.06, solids_fraction=PEER_SOLIDS_FRACT
         classes.append((b6["diameter_m"] - b6["sd_m"], b6["diameter_m"] + b6["sd_m"], 1 - x3))
     mu = x3 * b3["friction"] + (1 - x3) * b6["friction"]
     e = x3 * b3["restitution"] + (1 - x3) * b6["restitution"]
+    return classes, mu, e
+
+
+def pour_zone(D, H_bed, H, dmax, solids_fraction):
+    """(radius, bottom, top, mass rate) of the pour's insertion zone in a pot of diameter D and
+    height H filled to H_bed: the zone's bottom 2 cm above the fill height (the bed top is read 1-2 cm
+    below the zone), each batch solids_fraction of the zone (15 % as the peer protocol)."""
+    rins, zhi, zlo = D / 2 - 0.6 * dmax, H - 0.6 * dmax, H_bed + 0.02
+    zone_volume = math.pi * rins * rins * (zhi - zlo)
+    return rins, zlo, zhi, solids_fraction * zone_volume * RHO / BATCH_INTERVAL
+
+
+def recipe(x3, D, H_bed, seed, freeboard=0.06, solids_fraction=PEER_SOLIDS_FRACTION):
+    """x3: mass fraction of 3 mm beads; D pot diameter (m); H_bed fill height (m); solids_fraction:
+    the share of the zone each batch fills (the pour's intensity)."""
+    if not 0 < solids_fraction <= 0.3:
+        raise ValueError(f"solids_fraction = {solids_fraction}: must be in (0, 0.3] (above 0.3 the random "
+                         "placement in the zone fails)")
+    classes, mu, e = bead_mix(x3)
     dmin = min(c[0] for c in classes)
     dmax = max(c[1] for c in classes)
     H = H_bed + freeboard
-    R = D / 2
-    # zone bottom 2 cm above the fill height: the bed top is read 1-2 cm below the zone
-    rins, zhi, zlo = R - 0.6 * dmax, H - 0.6 * dmax, H_bed + 0.02
-    # mass per batch: solids_fraction of the zone (15 % as the peer protocol)
-    zone_volume = math.pi * rins * rins * (zhi - zlo)
-    mass_rate = solids_fraction * zone_volume * RHO / BATCH_INTERVAL
+    rins, zlo, zhi, mass_rate = pour_zone(D, H_bed, H, dmax, solids_fraction)
     sieve = ",\n  ".join(f"{{ lower = {a:.6g}, upper = {b:.6g}, mass_fraction = {m:.6g} }}" for a, b, m in classes)
     return f"""# glass-bead validation bed: {100 * x3:g} % 3 mm by mass, pot {D * 1e3:g} mm, fill {H_bed * 1e3:g} mm
 seed = {seed}

@@ -105,7 +105,7 @@ def plot_profiles(results):
 
 def plot_pour_intensity(rows):
     """Flask bulk density against the deposition flux, one line per bead, the measured densities
-    as horizontal lines with their 2 % band. rows: the pour-intensity study's (glass_beads.py)."""
+    as horizontal lines with their 2 % band. rows: the pour-intensity study's (bead_flask.py)."""
     fig, ax = pyplot().subplots(figsize=(6.5, 4.5))
     for k, bed in enumerate(dict.fromkeys(r["beads"] for r in rows)):
         c, pts = f"C{k}", sorted((r for r in rows if r["beads"] == bed), key=lambda r: r["deposition_flux_kg_m2_s"])

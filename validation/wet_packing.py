@@ -168,6 +168,12 @@ def wet_packing(R, a):
     say()
     say(f"Not available to the project: {REF['missing']}")
     say()
+    wet_checks(rows, sizes)
+    return dict(pot_diameter_m=D, fill_height_m=H, rows=rows, published=REF["findings"], missing=REF["missing"])
+
+
+def wet_checks(rows, sizes):
+    """Each size's rise to a plateau, and (two sizes) the smaller spheres loosening more, as Feng and Yu found."""
     for d in sizes:
         r = [x for x in rows if x["d"] == d]
         dry, wet = r[0], r[1:]
@@ -208,4 +214,3 @@ def wet_packing(R, a):
               f"(about {pairs[0][1]['force_ratio']:.1f}): Feng and Yu's porosity rising with the force ratio",
               all(rise(x) > rise(y) for x, y in pairs),
               ", ".join(f"{x['liquid_content']:g}: {rise(x):+.4f} vs {rise(y):+.4f}" for x, y in pairs))
-    return dict(pot_diameter_m=D, fill_height_m=H, rows=rows, published=REF["findings"], missing=REF["missing"])

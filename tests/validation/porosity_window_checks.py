@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""glass_beads.needed_porosity, flask_porosity_in_pot and common_shift_window against independent
+"""bead_porosity.needed_porosity, flask_porosity_in_pot and common_shift_window against independent
 expectations: Ergun evaluated forward at the porosity found gives back the pressure drop asked for; a
 pressure drop outside Ergun's range is refused by name; the flask porosity carried to its own flask is
 unchanged and carried to the 140 mm pot matches Zou & Yu's wall term worked by hand; and a porosity
@@ -15,8 +15,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "validation"))
 from correlations import air, ergun  # noqa: E402
-from glass_beads import (common_shift_window, flask_gap_sentence, flask_porosity_in_pot, needed_porosity,  # noqa: E402
-                         window_sentence)
+from bead_porosity import (common_shift_window, flask_gap_sentence, flask_porosity_in_pot, needed_porosity,  # noqa: E402
+                           window_sentence)
 from published import FLASK_D  # noqa: E402
 
 mu, rho = air(p=101325.0 - 9806.65 / 2)

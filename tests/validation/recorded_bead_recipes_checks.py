@@ -3,7 +3,7 @@
 
 A record is reused when the digest of the recipe that computed it equals the digest of the recipe
 the suite writes now (validation/runner.py). This check rebuilds, from each record's name alone,
-the recipe that validation/glass_beads.py asks for (bead mix, pot, height, seed, pour intensity)
+the recipe that the glass-bead part (validation/glass_beads.py, bead_flask.py) asks for (bead mix, pot, height, seed, pour intensity)
 and compares its digest with the one stored in the record when the bed was computed. A change to
 validation/bead_recipe.py that alters any recorded bed's inputs fails here, naming the bed: the
 full suite would then silently recompute (hours), or, had the digest been left out, reuse a bed
@@ -28,7 +28,7 @@ FLASK = re.compile(r"^flask_(?P<bed>3mm|6mm)_H(?P<H>[0-9.]+)(_sf(?P<sf>[0-9.]+))
 
 
 def suite_recipe(name):
-    """The recipe glass_beads.py writes for a bed of this name, or None if the name is not a bead bed's."""
+    """The recipe the glass-bead part writes for a bed of this name, or None if the name is not a bead bed's."""
     m = POT.match(name)
     if m:
         sf = float(m["sf"]) if m["sf"] else bead_recipe.PEER_SOLIDS_FRACTION

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""glass_beads.set_point_velocity against a closed form: flow cases made from an exact Forchheimer
+"""set_point.set_point_velocity against a closed form: flow cases made from an exact Forchheimer
 law g(U) = a U + b U^2 (Ergun's at a 6 mm bead bed's porosity), at three velocities and bed
 heights, give back the root of a U + b U^2 = set point / 0.535 m; with the law's curvature off
 (cases from a steeper law at one velocity) the answer moves, so the check can fail. set_point_flow
@@ -12,7 +12,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "validation"))
 from correlations import air, ergun  # noqa: E402
-from glass_beads import set_point_flow, set_point_velocity  # noqa: E402
+from bead_runs import set_point_flow  # noqa: E402
+from set_point import set_point_velocity  # noqa: E402
 from published import SET_POINT  # noqa: E402
 
 mu, rho = air()
