@@ -147,23 +147,7 @@ def calibration(R, a):
     if wanted("young") or named("young-elastic") or named("young-hysteretic"):
         sweeps["E"] = young_sweeps(R, full, seeds, D, H)
     if full and wanted("force-fraction"):
-        say()
-        say("### Adhesion force fraction (E 1.05e5 Pa)")
-        say()
-        say("| force fraction | granules | porosity | dP (Pa) | published dP (Pa) |")
-        say("|---|---|---|---|---|")
-        ff_rows = []
-        for p in bc["force_fraction_sweep"]:
-            runs = [run_base_case(R, f"ff{p['force_fraction']:g}_s{s}", ff=p["force_fraction"], seed=s, D=D, H=H)
-                    for s in range(1, seeds + 1)]
-            st = run_stats(runs)
-            n, eps, dp = st["n"], st["eps"], st["dp"]
-            say(f"| {p['force_fraction']:g} | {n[0]:,.0f} | {with_sd(*eps, len(runs), '.4f')} | {with_sd(*dp, len(runs), ',.0f')} "
-                f"| {p['model_Pa']:,} |")
-            ff_rows.append((p["force_fraction"], dp[0], dp[1], n[0]))
-        sweeps["force_fraction"] = ff_rows
-        plot_sweep("calibration_force_fraction.png", "adhesion force fraction", False, [("elastic (linear-size)", ff_rows)],
-                   [(p["force_fraction"], p["model_Pa"], None) for p in bc["force_fraction_sweep"]], 0.1, D, H)
+        sweeps["force_fraction"] = force_fraction_sweep(R, seeds, D, H)
     if not wanted("psd"):
         return sweeps
     if not full and not named("psd"):
@@ -177,6 +161,35 @@ def calibration(R, a):
         say("The full versus truncated size distribution runs with `--full`, or in this column with `--only psd`: "
             "a full-distribution pack of even the reduced column takes over half an hour on one core of a slow host.")
         return sweeps
+    sweeps["psd"] = psd_study(R, seeds, D, H)
+    return sweeps
+
+
+def force_fraction_sweep(R, seeds, D, H):
+    """The adhesion force-fraction sweep at E 1.05e5 Pa beside the published drops: rows (fraction, dP, sd, granules)."""
+    bc = PUB["base_case"]
+    say()
+    say("### Adhesion force fraction (E 1.05e5 Pa)")
+    say()
+    say("| force fraction | granules | porosity | dP (Pa) | published dP (Pa) |")
+    say("|---|---|---|---|---|")
+    ff_rows = []
+    for p in bc["force_fraction_sweep"]:
+        runs = [run_base_case(R, f"ff{p['force_fraction']:g}_s{s}", ff=p["force_fraction"], seed=s, D=D, H=H)
+                for s in range(1, seeds + 1)]
+        st = run_stats(runs)
+        n, eps, dp = st["n"], st["eps"], st["dp"]
+        say(f"| {p['force_fraction']:g} | {n[0]:,.0f} | {with_sd(*eps, len(runs), '.4f')} | {with_sd(*dp, len(runs), ',.0f')} "
+            f"| {p['model_Pa']:,} |")
+        ff_rows.append((p["force_fraction"], dp[0], dp[1], n[0]))
+    plot_sweep("calibration_force_fraction.png", "adhesion force fraction", False, [("elastic (linear-size)", ff_rows)],
+               [(p["force_fraction"], p["model_Pa"], None) for p in bc["force_fraction_sweep"]], 0.1, D, H)
+    return ff_rows
+
+
+def psd_study(R, seeds, D, H):
+    """The full against the truncated size distribution at E 1.05e5 Pa, with Ergun's expectation of the change."""
+    bc = PUB["base_case"]
     say()
     say("### Full versus truncated size distribution (E 1.05e5 Pa)")
 
@@ -226,5 +239,4 @@ def calibration(R, a):
         f"sizes below 0.5 mm are 0.26 % of the mass) joined a larger granule. Published: +10.1 % (11,481 vs 10,430 Pa).")
     check("the full size distribution raises the pressure drop over the truncated one (published +10 %)",
           f_["dp"] > t["dp"], f"{100 * (f_['dp'] / t['dp'] - 1):+.1f} %")
-    sweeps["psd"] = psd
-    return sweeps
+    return psd

@@ -109,7 +109,9 @@ def mean_sd(xs):
     return m, (math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else 0.0)
 
 
-def main():
+def parse_arguments():
+    """The command line, checked: returns (arguments, target, what the target is, the parameter's
+    spec, the range's low and high ends)."""
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("recipe")
     ap.add_argument("--sinterbed", required=True)
@@ -143,27 +145,35 @@ def main():
                  f"{spec['allowed'][1]:g} for {a.parameter} (log scale)")
     if a.seeds < 1 or a.max_evaluations < 2:
         sys.exit("calibrate: --seeds must be >= 1 and --max-evaluations >= 2")
-    with open(a.recipe, "rb") as f:
+    return a, target, what, spec, lo, hi
+
+
+def reference_recipe(path):
+    """The reference run recipe, parsed, with its blend and material files made absolute: the recipe
+    is kept in the calibration file and rerun from elsewhere."""
+    with open(path, "rb") as f:
         recipe_text = f.read().decode("utf-8", errors="replace")
         try:
             base = tomllib.loads(recipe_text)
         except tomllib.TOMLDecodeError as e:
-            raise ValueError(f"{a.recipe}: not TOML ({e})") from None
-    # The reference recipe is kept in the calibration file and rerun from elsewhere: its blend
-    # and material files become absolute paths.
+            raise ValueError(f"{path}: not TOML ({e})") from None
     gran = base["granulation"] if isinstance(base.get("granulation"), dict) else {}
     for key in ("blend", "material"):
         v = gran.get(key)
         if isinstance(v, str) and not os.path.isabs(v):
-            beside = os.path.join(os.path.dirname(os.path.abspath(a.recipe)), v)
+            beside = os.path.join(os.path.dirname(os.path.abspath(path)), v)
             if os.path.isfile(beside):
                 gran[key] = beside
             elif os.path.isfile(v):
                 gran[key] = os.path.abspath(v)
     if "granulation" not in base:
-        sys.exit(f"calibrate: {a.recipe} is not a run recipe (no [granulation] table)")
-    os.makedirs(a.out, exist_ok=True)
-    seeds = [int(base["granulation"].get("seed", 1)) + k for k in range(a.seeds)]
+        sys.exit(f"calibrate: {path} is not a run recipe (no [granulation] table)")
+    return base
+
+
+def search(a, base, seeds, target, what, lo, hi):
+    """Regula falsi on log(parameter) against log(answer) from the range's two ends: returns (the
+    evaluations, the fitted value, its seed uncertainty, the fitted log slope, whether it converged)."""
     evals = []
 
     def point(v):
@@ -214,9 +224,15 @@ def main():
     slope = sum((u - xm) * (w - ym) for u, w in zip(xs, ys)) / sum((u - xm) ** 2 for u in xs)  # d ln f / d ln v
     rel_sd = best["sd"] / target  # relative seed spread of the answer
     v_sd = v_star * rel_sd / abs(slope)
+    return evals, v_star, v_sd, slope, resolved(best)
+
+
+def calibration_record(a, spec, base, seeds, target, what, lo, hi, fit):
+    """The calibration file's content: the fit, its reference recipe, laws, setup and code version."""
+    evals, v_star, v_sd, slope, converged = fit
     reference = read_json(os.path.join(a.out, "runs", f"{a.parameter}_{lo:.6g}_s{seeds[0]}", "run.json"),
                           required=("laws", "setup", "inputs", "code_version"))
-    status = "converged" if resolved(best) else "max evaluations"
+    status = "converged" if converged else "max evaluations"
     result = dict(format="sinterbed-calibration", format_version=1,
                   status=status,
                   code_version=reference["code_version"],
@@ -232,6 +248,17 @@ def main():
                                  inputs=reference["inputs"]),
                   parameter=a.parameter, value=v_star, sd=v_sd, measured_bed_height_m=a.measured_bed_height_m,
                   log_slope=slope, seeds=seeds, evaluations=evals)
+    return result
+
+
+def main():
+    a, target, what, spec, lo, hi = parse_arguments()
+    base = reference_recipe(a.recipe)
+    os.makedirs(a.out, exist_ok=True)
+    seeds = [int(base["granulation"].get("seed", 1)) + k for k in range(a.seeds)]
+    fit = search(a, base, seeds, target, what, lo, hi)
+    evals, v_star, v_sd, slope, _ = fit
+    result = calibration_record(a, spec, base, seeds, target, what, lo, hi, fit)
     json.dump(result, open(os.path.join(a.out, "calibration.json"), "w"), indent=1)
     spread = (f"+- {v_sd:.2g} (seed spread through the fitted slope" if len(seeds) > 1
               else "(one seed: no spread; use --seeds 2 or more for an uncertainty; fitted slope")

@@ -56,7 +56,8 @@ from runner import Runner  # noqa: E402
 from suite_parts import load_parts  # noqa: E402
 
 
-def main():
+def parse_arguments():
+    """The command line, checked: an out-of-range number or a part of another suite is refused."""
     suite_parts = load_parts()  # validation/parts.json, the list `sinterbed validate` reads too
     every_part = tuple(p for parts in suite_parts.values() for p in parts)
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -83,44 +84,55 @@ def main():
             other = next((s for s, parts in suite_parts.items() if part in parts), None)
             sys.exit(f"--only: unknown part '{part}'" + (f" (a part of {other}, not of {a.suite})" if other else "")
                      + f"; allowed: {', '.join(allowed)}")
-    t0 = time.time()
-    R = Runner(a)
-    report.configure(a.out, a.only)
-    say(f"# sinterbed validation: {a.suite} ({'full' if a.full else 'reduced CI'} suite)")
-    say()
-    results = {}
-    stopped = error = None
+    return a
+
+
+def run_parts(R, a, results):
+    """Every part the suite and --only ask for, each part's result into results as it finishes."""
+    if a.suite in ("glass-beads", "all"):
+        results["glass_beads"] = glass_beads(R, a)
+    if a.suite in ("calibration", "all"):
+        results["calibration"] = calibration(R, a)
+        if a.full and wanted("recovery"):
+            results["recovery"] = recovery(R, a)
+        if a.full and wanted("green"):
+            results["green"] = green_bed(R, a)
+        elif named("green"):
+            say("\nThe green bed's calibration (--only green) runs in the pot's 535 mm height, in the full "
+                "suite only: add --full (about 2.5 h per seed on 2 cores, or seconds from the records).")
+        if wanted("mechanisms"):
+            D, H = (0.070, 0.200) if a.full else (0.050, 0.080)
+            results["mechanisms"] = mechanism_study(R, a.full, D, H)
+
+
+def run_kept(R, a, results):
+    """run_parts, keeping what was computed when a run fails or a file is bad: returns (the message a
+    failed run exited with, the file error), each None when there was none."""
     try:
-        if a.suite in ("glass-beads", "all"):
-            results["glass_beads"] = glass_beads(R, a)
-        if a.suite in ("calibration", "all"):
-            results["calibration"] = calibration(R, a)
-            if a.full and wanted("recovery"):
-                results["recovery"] = recovery(R, a)
-            if a.full and wanted("green"):
-                results["green"] = green_bed(R, a)
-            elif named("green"):
-                say("\nThe green bed's calibration (--only green) runs in the pot's 535 mm height, in the full "
-                    "suite only: add --full (about 2.5 h per seed on 2 cores, or seconds from the records).")
-            if wanted("mechanisms"):
-                D, H = (0.070, 0.200) if a.full else (0.050, 0.080)
-                results["mechanisms"] = mechanism_study(R, a.full, D, H)
+        run_parts(R, a, results)
     except SystemExit as e:
         # A run failed or a recorded bed lacks its flow case: keep what was computed up to there
         # (report, results), say where it stopped, and still exit with the message.
         if e.code in (None, 0):
             raise
-        stopped = str(e.code)
-        say()
-        say(f"## Stopped before the end\n\n{stopped}\n\nThe report above is what was computed until then; "
-            "the runs that finished are kept in the output folder and reused by the next call.")
+        say_stopped(str(e.code))
+        return str(e.code), None
     except EXPECTED as e:
         # A file the suite reads is missing or damaged: the same report of what came before, then
         # the one-line error (cli_errors.run_main).
-        error = e
-        say()
-        say(f"## Stopped before the end\n\nerror: {describe(e)}\n\nThe report above is what was computed until "
-            "then; the runs that finished are kept in the output folder and reused by the next call.")
+        say_stopped(f"error: {describe(e)}")
+        return None, e
+    return None, None
+
+
+def say_stopped(why):
+    say()
+    say(f"## Stopped before the end\n\n{why}\n\nThe report above is what was computed until "
+        "then; the runs that finished are kept in the output folder and reused by the next call.")
+
+
+def say_records(R):
+    """The recorded full-suite results this call reused, and those computed again."""
     if R.records_used:
         say()
         say("### Recorded results reused")
@@ -136,6 +148,18 @@ def main():
         say()
         say("Recorded but computed again, because their inputs (recipe or flow arguments) changed since they were "
             "recorded: " + ", ".join(f"{kind}/{name}" for kind, name in R.records_stale) + ".")
+
+
+def main():
+    a = parse_arguments()
+    t0 = time.time()
+    R = Runner(a)
+    report.configure(a.out, a.only)
+    say(f"# sinterbed validation: {a.suite} ({'full' if a.full else 'reduced CI'} suite)")
+    say()
+    results = {}
+    stopped, error = run_kept(R, a, results)
+    say_records(R)
     say()
     say(f"Run time {time.time() - t0:.0f} s; {len(report.failures)} failed check(s).")
     report.write_markdown()

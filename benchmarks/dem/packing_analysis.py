@@ -95,6 +95,15 @@ def main():
         res[c] = analyse(os.path.join(out, c, "xyzr.txt"), D)
     json.dump(res, open(os.path.join(out, "packing.json"), "w"), indent=1)
 
+    correlation_table(res)
+    flask_table(res)
+    plot_porosity_vs_Dd(res, out)
+    plot_radial_profiles(res, out)
+    print(f"\nplots: {out}/porosity_vs_Dd.png, {out}/radial_profiles.png")
+
+
+def correlation_table(res):
+    """Overall porosity against D/d beside the poured-sphere correlations, with the worst gap to each."""
     print("\n## Mean (overall) porosity vs D/d: measured vs correlations for poured spheres (diff = DEM - correlation)")
     print("| case | N | D/d | bed height/d | eps overall | eps core | Zou-Yu loose (diff) | Dixon (diff) | "
           "Benyahia-O'Neill (diff) | Zou-Yu dense | 1st min x/d (eps) |")
@@ -118,6 +127,9 @@ def main():
     fms = [s["first_min_x_d"] for c, s in res.items() if s["first_min_x_d"] is not None]
     print(f"first radial minimum: {min(fms):.2f} .. {max(fms):.2f} d from the wall (bin centres, bins of d/10)")
 
+
+def flask_table(res):
+    """The 60 mm flask beds' bulk densities against the measured ones."""
     print("\n## 60 mm flask: bulk density = (1 - eps_overall) x 2500 kg/m3")
     print("| case | N | D/d | bed height/d | eps overall | bulk density (kg/m3) | measured | deviation | "
           "porosity implied by measurement | eps without top d (density, deviation) |")
@@ -132,9 +144,16 @@ def main():
               f"{rb:.0f} | {rho_m:.0f} | {100 * (rb - rho_m) / rho_m:+.1f} % | {1 - rho_m / RHO_GLASS:.3f} | "
               f"{s['eps_below_top']:.4f} ({rl:.0f}, {100 * (rl - rho_m) / rho_m:+.1f} %) |")
 
+
+def pyplot():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    return plt
+
+
+def plot_porosity_vs_Dd(res, out):
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     Dd = np.linspace(4, 50, 300)
     ax.plot(Dd, zou_yu_loose(1 / Dd), "k-", label="Zou & Yu 1995, loose (poured)")
@@ -157,6 +176,9 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(out, "porosity_vs_Dd.png"), dpi=110)
 
+
+def plot_radial_profiles(res, out):
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for c, s in res.items():
         ax.plot(s["xmid_d"], s["eps_rad"], "-", lw=1, label=f"{c} (D/d {s['D']/s['d']:.0f})")
@@ -168,7 +190,6 @@ def main():
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "radial_profiles.png"), dpi=110)
-    print(f"\nplots: {out}/porosity_vs_Dd.png, {out}/radial_profiles.png")
 
 
 if __name__ == "__main__":

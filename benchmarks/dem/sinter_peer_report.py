@@ -112,38 +112,9 @@ def cmd_report(argv):
               f"{r['rate']:>11.4g}{r['cpu_s']:>8.1f}{r['rate_per_cpu_s']:>11.4g}{po['porosity_overall']:>9.4f}"
               f"{po['porosity_core']:>9.4f}{po['z_bed_top'] * 1e3:>8.1f}{po['pair_contacts']['mean_coordination']:>7.2f}"
               f"{po['pair_contacts']['max_overlap_over_d']:>9.4f}")
-    ratios = {}
-    t1 = f"sinterbed_t{a.threads[0]}"
+    ratios = speed_ratios(rows, a.threads)
     peers = [e for e in ("lammps", "liggghts") if e in rows]
-    if peers:
-        fast = max(peers, key=lambda e: rows[e]["rate"])
-        ratios["faster_peer"] = fast
-        ratios["ours_1thread_over_faster_peer"] = rows[t1]["rate"] / rows[fast]["rate"]
-        fastc = max(peers, key=lambda e: rows[e]["rate_per_cpu_s"])
-        ratios["ours_1thread_over_faster_peer_per_cpu_s"] = rows[t1]["rate_per_cpu_s"] / rows[fastc]["rate_per_cpu_s"]
-        for e in peers:
-            ratios[f"ours_1thread_over_{e}"] = rows[t1]["rate"] / rows[e]["rate"]
-        print(f"ratio sinterbed(1 thread) / {fast} (faster peer, 1 core) = {ratios['ours_1thread_over_faster_peer']:.2f}"
-              f"   (per CPU second, against {fastc}: {ratios['ours_1thread_over_faster_peer_per_cpu_s']:.2f})")
-        for e in peers:
-            print(f"ratio sinterbed(1 thread) / {e} = {ratios[f'ours_1thread_over_{e}']:.2f}")
-    if len(a.threads) > 1:
-        tn = f"sinterbed_t{a.threads[-1]}"
-        ratios[f"ours_{a.threads[-1]}threads_over_ours_1thread"] = rows[tn]["rate"] / rows[t1]["rate"]
-        print(f"ratio sinterbed({a.threads[-1]} threads) / sinterbed(1 thread) = "
-              f"{ratios[f'ours_{a.threads[-1]}threads_over_ours_1thread']:.2f}")
-    # sanity of every bed
-    checks = []
-    for name, r in rows.items():
-        po = r["porosity"]
-        ok_n = r["particles"] == p["N"]
-        ok_eps = 0.3 <= po["porosity_overall"] <= 0.5 and 0.3 <= po["porosity_core"] <= 0.5
-        ok_top = 0.7 * p["H_bed"] <= po["z_bed_top"] <= 1.3 * p["H_bed"]
-        ok_steps = abs(r["steps"] - p["steps_total"]) <= p["steps_per_batch"]
-        checks.append((name, ok_n, ok_eps, ok_top, ok_steps))
-        print(f"check {name:<14} N {'ok' if ok_n else 'MISMATCH %d' % r['particles']}, porosity in [0.3, 0.5] "
-              f"{'ok' if ok_eps else 'NO'}, bed top {po['z_bed_top'] * 1e3:.1f} mm {'ok' if ok_top else 'NO'} "
-              f"(target {p['H_bed'] * 1e3:g}), steps {r['steps']} {'ok' if ok_steps else 'NO'} (planned {p['steps_total']})")
+    checks = bed_checks(rows, p)
     beds = [(n, os.path.join(out, n, "xyzr.txt")) for n in rows if n.startswith("sinterbed")][:1]
     beds += [(e, os.path.join(out, e, "final.dump")) for e in peers]
     try:
@@ -165,3 +136,46 @@ def cmd_report(argv):
     with open(os.path.join(out, "figures.json"), "w") as f:
         json.dump(fig, f, indent=1)
     print(f"figures: {os.path.join(out, 'figures.json')}")
+
+
+def speed_ratios(rows, threads):
+    """Our speed against the faster peer on one core, and our threads against our one thread (printed)."""
+    ratios = {}
+    t1 = f"sinterbed_t{threads[0]}"
+    peers = [e for e in ("lammps", "liggghts") if e in rows]
+    if peers:
+        fast = max(peers, key=lambda e: rows[e]["rate"])
+        ratios["faster_peer"] = fast
+        ratios["ours_1thread_over_faster_peer"] = rows[t1]["rate"] / rows[fast]["rate"]
+        fastc = max(peers, key=lambda e: rows[e]["rate_per_cpu_s"])
+        ratios["ours_1thread_over_faster_peer_per_cpu_s"] = rows[t1]["rate_per_cpu_s"] / rows[fastc]["rate_per_cpu_s"]
+        for e in peers:
+            ratios[f"ours_1thread_over_{e}"] = rows[t1]["rate"] / rows[e]["rate"]
+        print(f"ratio sinterbed(1 thread) / {fast} (faster peer, 1 core) = {ratios['ours_1thread_over_faster_peer']:.2f}"
+              f"   (per CPU second, against {fastc}: {ratios['ours_1thread_over_faster_peer_per_cpu_s']:.2f})")
+        for e in peers:
+            print(f"ratio sinterbed(1 thread) / {e} = {ratios[f'ours_1thread_over_{e}']:.2f}")
+    if len(threads) > 1:
+        tn = f"sinterbed_t{threads[-1]}"
+        ratios[f"ours_{threads[-1]}threads_over_ours_1thread"] = rows[tn]["rate"] / rows[t1]["rate"]
+        print(f"ratio sinterbed({threads[-1]} threads) / sinterbed(1 thread) = "
+              f"{ratios[f'ours_{threads[-1]}threads_over_ours_1thread']:.2f}")
+    return ratios
+
+
+def bed_checks(rows, p):
+    """Each engine's bed against the protocol: particle count, porosity band, bed top, steps (printed)."""
+    checks = []
+    for name, r in rows.items():
+        po = r["porosity"]
+        ok_n = r["particles"] == p["N"]
+        ok_eps = 0.3 <= po["porosity_overall"] <= 0.5 and 0.3 <= po["porosity_core"] <= 0.5
+        ok_top = 0.7 * p["H_bed"] <= po["z_bed_top"] <= 1.3 * p["H_bed"]
+        ok_steps = abs(r["steps"] - p["steps_total"]) <= p["steps_per_batch"]
+        checks.append((name, ok_n, ok_eps, ok_top, ok_steps))
+        print(f"check {name:<14} N {'ok' if ok_n else 'MISMATCH %d' % r['particles']}, porosity in [0.3, 0.5] "
+              f"{'ok' if ok_eps else 'NO'}, bed top {po['z_bed_top'] * 1e3:.1f} mm {'ok' if ok_top else 'NO'} "
+              f"(target {p['H_bed'] * 1e3:g}), steps {r['steps']} {'ok' if ok_steps else 'NO'} (planned {p['steps_total']})")
+    return checks
+
+
