@@ -28,7 +28,8 @@ constexpr int kStopSignals[3] = {SIGINT, SIGTERM, SIGHUP};
 
 // In the child, between fork and exec: only async-signal-safe calls. A failure is reported to
 // the parent through the close-on-exec pipe as an errno and a stage code.
-[[noreturn]] void execChild(const std::vector<char*>& args, const ChildOptions& o, pid_t parent, int errPipe)
+[[noreturn]] void execChild(const std::vector<char*>& args, char* const* envp, const ChildOptions& o, pid_t parent,
+                           int errPipe)
 {
     auto fail = [errPipe](int stage) {
         const int report[2] = {errno, stage};
@@ -44,9 +45,25 @@ constexpr int kStopSignals[3] = {SIGINT, SIGTERM, SIGHUP};
         const int fd = open(o.logFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
         if (fd < 0 || dup2(fd, STDOUT_FILENO) < 0 || dup2(fd, STDERR_FILENO) < 0) fail(2);
     }
-    execvp(args[0], args.data());
+    execvpe(args[0], args.data(), envp);
     fail(3);
     _exit(127); // not reached (fail exits), but the compiler cannot see it through the lambda
+}
+
+// The child's environment: this process's, with options' variables set over it. Built before the
+// fork, as the child may not allocate.
+std::vector<std::string> childEnvironment(const ChildOptions& o)
+{
+    std::vector<std::string> env;
+    for (char** e = environ; *e != nullptr; ++e) {
+        const std::string entry(*e);
+        const std::string name = entry.substr(0, entry.find('='));
+        bool replaced = false;
+        for (const auto& [n, v] : o.environment) replaced = replaced || n == name;
+        if (!replaced) env.push_back(entry);
+    }
+    for (const auto& [n, v] : o.environment) env.push_back(n + "=" + v);
+    return env;
 }
 
 }  // namespace
@@ -75,6 +92,10 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildOptions& o
     std::vector<char*> args;
     for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
     args.push_back(nullptr);
+    const std::vector<std::string> envStrings = childEnvironment(options);
+    std::vector<char*> envp;
+    for (const auto& e : envStrings) envp.push_back(const_cast<char*>(e.c_str()));
+    envp.push_back(nullptr);
 
     int errPipe[2];
     if (pipe2(errPipe, O_CLOEXEC) != 0)
@@ -99,7 +120,7 @@ ChildResult runChild(const std::vector<std::string>& argv, const ChildOptions& o
     if (pid == 0) {
         sigprocmask(SIG_SETMASK, &previousMask, nullptr);
         close(errPipe[0]);
-        execChild(args, options, parent, errPipe[1]);
+        execChild(args, envp.data(), options, parent, errPipe[1]);
     }
     const int forkErrno = errno;
     close(errPipe[1]);

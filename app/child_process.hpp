@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sinterbed::app {
@@ -11,6 +12,8 @@ namespace sinterbed::app {
 struct ChildOptions {
     std::filesystem::path workingDir;  ///< empty: this process's
     std::filesystem::path logFile;     ///< empty: inherit stdout and stderr; else both go (truncated) to this file
+    /// Variables set in the child's environment over this process's own (NAME, value).
+    std::vector<std::pair<std::string, std::string>> environment;
 };
 
 /// The outcome of one child: its exit code, or the signal that ended it.

@@ -70,6 +70,6 @@ void addCalibrateCommand(CLI::App& app)
         if (height->count()) args.insert(args.end(), {"--measured-bed-height-m", fmt::format("{}", o->measuredHeightMm * 1e-3)});
         if (o->range.size() == 2)
             args.insert(args.end(), {"--range", fmt::format("{}", o->range[0]), fmt::format("{}", o->range[1])});
-        sinterbed::app::runPythonStage("validation/calibrate.py", args, "calibration failed (see " + o->out + ")");
+        sinterbed::app::runPythonStage("validation.calibrate", args, "calibration failed (see " + o->out + ")");
     });
 }

@@ -134,6 +134,6 @@ void addPredictCommand(CLI::App& app)
             std::ofstream(recipe) << text;
         }
         for (const auto& [name, recipe] : recipes) args.insert(args.end(), {"--blend", name, recipe});
-        sinterbed::app::runPythonStage("validation/predict.py", args, "prediction failed (see " + out.string() + ")");
+        sinterbed::app::runPythonStage("validation.predict", args, "prediction failed (see " + out.string() + ")");
     });
 }

@@ -23,6 +23,6 @@ void addReportCommand(CLI::App& app)
             if (!fs::exists(first / need))
                 throw std::runtime_error(
                     fmt::format("{}: no {} (is it the output folder of `sinterbed run`?)", first.string(), need));
-        sinterbed::app::runPythonStage("validation/plots/run_report.py", {*dir}, "the report failed");
+        sinterbed::app::runPythonStage("validation.plots.run_report", {*dir}, "the report failed");
     });
 }

@@ -60,7 +60,7 @@ void addValidateCommand(CLI::App& app)
         if (o->seeds > 0) args.insert(args.end(), {"--seeds", std::to_string(o->seeds)});
         if (o->pour != "peer") args.insert(args.end(), {"--pour", o->pour});
         if (!o->only.empty()) args.insert(args.end(), {"--only", o->only});
-        sinterbed::app::runPythonStage("validation/validate.py", args,
+        sinterbed::app::runPythonStage("validation.validate", args,
                                        "validation failed (see " + o->out + "/report.md)");
     });
 }

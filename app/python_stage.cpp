@@ -11,11 +11,15 @@
 
 namespace sinterbed::app {
 
-void runPythonStage(const std::string& script, const std::vector<std::string>& args, const std::string& failure)
+void runPythonStage(const std::string& module, const std::vector<std::string>& args, const std::string& failure)
 {
-    std::vector<std::string> argv{python(), (dataDir() / script).string()};
+    std::vector<std::string> argv{python(), "-m", module};
     argv.insert(argv.end(), args.begin(), args.end());
-    const ChildResult r = runChild(argv);
+    ChildOptions options;
+    std::string path = dataDir().string();
+    if (const char* own = std::getenv("PYTHONPATH"); own != nullptr && *own != '\0') path += ":" + std::string(own);
+    options.environment = {{"PYTHONPATH", path}};
+    const ChildResult r = runChild(argv, options);
     if (r.stopSignal != 0) std::exit(128 + r.stopSignal);
     if (!r.ok()) throw std::runtime_error(failure + " (" + displayCommand(argv) + ")");
 }

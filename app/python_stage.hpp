@@ -7,9 +7,11 @@
 
 namespace sinterbed::app {
 
-/// Runs dataDir()/SCRIPT with ARGS under python(); throws std::runtime_error with FAILURE (and
-/// the command, for a rerun by hand) when it does not exit 0. A stop signal ends this process.
-void runPythonStage(const std::string& script, const std::vector<std::string>& args, const std::string& failure);
+/// Runs MODULE of the validation package (e.g. "validation.calibrate") with ARGS under python(),
+/// as `python -m MODULE`, with dataDir() first on its PYTHONPATH; throws std::runtime_error with
+/// FAILURE (and the command, for a rerun by hand) when it does not exit 0. A stop signal ends this
+/// process.
+void runPythonStage(const std::string& module, const std::vector<std::string>& args, const std::string& failure);
 
 /// The validation suite's parts, in its order: validation/parts.json, the one list that the
 /// suite and this front end both read.

@@ -3,10 +3,10 @@
 and their statistics over seeds."""
 import os
 
-import calibrate
-from json_files import read_json
-from published import PUB
-from runner import inputs_key, mean_sd
+from . import calibrate
+from .json_files import read_json
+from .published import PUB
+from .runner import inputs_key, mean_sd
 
 
 def base_case_recipe(R, name, E=None, ff=None, cut=0.5, seed=1, D=None, H=None, law=None, fast_mass=None, flow=()):

@@ -4,13 +4,13 @@ adhesion force fraction, full versus truncated size distribution; each point bes
 published prediction."""
 import math
 
-from base_case_runs import run_base_case, run_stats
-from correlations import air, ergun
-from plots import plot_sweep
-from published import PUB
-from report import check, named, say, wanted
-from runner import mean_sd, with_sd
-from trend_stats import falls_with
+from .base_case_runs import run_base_case, run_stats
+from .correlations import air, ergun
+from .suite_figures import plot_sweep
+from .published import PUB
+from .report import check, named, say, wanted
+from .runner import mean_sd, with_sd
+from .trend_stats import falls_with
 
 # The size-distribution study's settle: what is still faster than 0.5 m/s may carry up to this
 # share of the bed's mass. A fine falling through the pores after the skeleton has stopped would

@@ -1,14 +1,14 @@
 #!/usr/bin/python3
 """What the unknown filling of the glass beads does: the 60 mm flask's bulk densities against the
 measured ones and against the pour's intensity, and the 6 mm pot bed poured at two intensities."""
-import bead_recipe
-from bead_recipe import RHO as GLASS_RHO
-from bead_runs import (GENTLE_SOLIDS_FRACTION, INTENSITY_FULL, INTENSITY_REDUCED, POURS, bead_bed_runs, case_air,
+from . import bead_recipe
+from .bead_recipe import RHO as GLASS_RHO
+from .bead_runs import (GENTLE_SOLIDS_FRACTION, INTENSITY_FULL, INTENSITY_REDUCED, POURS, bead_bed_runs, case_air,
                        flask_bed_name, pot_bed_name, set_point_flow)
-from correlations import dixon, ergun, zou_yu_dense, zou_yu_loose
-from plots import plot_pour_intensity
-from published import BEADS, FLASK_D, PUB, flask_porosity
-from report import check, say
+from .correlations import dixon, ergun, zou_yu_dense, zou_yu_loose
+from .suite_figures import plot_pour_intensity
+from .published import BEADS, FLASK_D, PUB, flask_porosity
+from .report import check, say
 
 
 def pot_pour_sensitivity(R, a, D, H):

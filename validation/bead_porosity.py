@@ -2,10 +2,10 @@
 """What the published glass-bead table asks of a bed's porosity: Ergun at the porosities the measured
 flask densities imply (both readings of the published velocities), the porosity Ergun needs for a
 measured pressure drop, the flask porosity carried to the pot, and the report's sentences on them."""
-from bead_recipe import RHO as GLASS_RHO
-from correlations import ergun, zou_yu_loose
-from published import BEADS, FLASK_D, PUB, flask_porosity
-from set_point import set_point_air
+from .bead_recipe import RHO as GLASS_RHO
+from .correlations import ergun, zou_yu_loose
+from .published import BEADS, FLASK_D, PUB, flask_porosity
+from .set_point import set_point_air
 
 
 def velocity_readings():

@@ -14,7 +14,7 @@ A mixture is one material whose friction and restitution are the beads' mass-wei
 import math
 import re
 
-from published import BEADS
+from .published import BEADS
 
 # The model's own inputs, where the study's are garbled (published-data.md): glass density,
 # Young's modulus, Poisson ratio.

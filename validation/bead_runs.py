@@ -3,10 +3,10 @@
 flowed at its velocities and at the set point, and its flow at the set point."""
 import math
 
-import bead_recipe
-from published import PUB, SET_POINT
-from runner import mean_sd
-from set_point import jpu, set_point_velocity
+from . import bead_recipe
+from .published import PUB, SET_POINT
+from .runner import mean_sd
+from .set_point import jpu, set_point_velocity
 
 # Pour intensities of the study, as the share of the zone each batch fills (the peer's 15 % first).
 # The full study runs both beads; the reduced one the 6 mm beads at the peer's and a quarter of it.

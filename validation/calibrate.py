@@ -2,9 +2,9 @@
 """Calibrate one granule parameter of a run recipe to a measured pressure drop or JPU
 (what `sinterbed calibrate` runs).
 
-  calibrate.py RECIPE --sinterbed BIN --out DIR (--target-dp-pa X [--measured-bed-height-m H] | --target-jpu J)
-               [--parameter young_modulus_pa|force_fraction|sphericity] [--range LO HI] [--seeds N]
-               [--tolerance 0.02] [--max-evaluations 8] [--threads 1]
+  python3 -m validation.calibrate RECIPE --sinterbed BIN --out DIR (--target-dp-pa X [--measured-bed-height-m H] | --target-jpu J)
+                                [--parameter young_modulus_pa|force_fraction|sphericity] [--range LO HI] [--seeds N]
+                                [--tolerance 0.02] [--max-evaluations 8] [--threads 1]
 
 Each evaluation packs the blend with every seed and runs the coupled flow (`sinterbed run`
 with the parameter overriding the recipe's); the answer is the mean over seeds. The search is
@@ -36,10 +36,10 @@ import subprocess
 import sys
 import tomllib
 
-from cli_errors import run_main
-from calibration_parameters import PARAMETERS
-from json_files import read_json
-from run_log import open_run_log
+from .cli_errors import run_main
+from .calibration_parameters import PARAMETERS
+from .json_files import read_json
+from .run_log import open_run_log
 
 
 def dump_toml(d):

@@ -2,8 +2,8 @@
 """The calibration command run backwards: does `sinterbed calibrate` recover a known Young's
 modulus from the pressure drop computed with it?"""
 
-from base_case_runs import base_case_recipe, run_base_case, run_stats
-from report import check, say
+from .base_case_runs import base_case_recipe, run_base_case, run_stats
+from .report import check, say
 
 
 def recovery(R, a):

@@ -2,18 +2,18 @@
 """The glass-bead part of the suite: the 3 mm, 6 mm and mixture beds against measurement, the
 published model, Ergun and Eisfeld-Schnitzlein, the evidence about the published velocities,
 and the 60 mm flask bulk densities."""
-import bead_recipe
-from bead_flask import flask, pot_pour_sensitivity
-from bead_porosity import (common_shift_window, flask_gap_sentence, flask_porosity_in_pot, judging_porosity,
+from . import bead_recipe
+from .bead_flask import flask, pot_pour_sensitivity
+from .bead_porosity import (common_shift_window, flask_gap_sentence, flask_porosity_in_pot, judging_porosity,
                            needed_porosity, velocity_readings, window_sentence)
-from bead_runs import POURS, bead_bed_runs, case_air, pot_bed_name, set_point_flow
-from correlations import eisfeld_schnitzlein, ergun
-from plots import plot_glass, plot_profiles
-from published import BEADS, FLASK_D, PUB, SET_POINT
-from report import check, say, wanted
-from runner import mean_sd, with_sd
-from set_point import set_point_air
-from wet_packing import wet_packing
+from .bead_runs import POURS, bead_bed_runs, case_air, pot_bed_name, set_point_flow
+from .correlations import eisfeld_schnitzlein, ergun
+from .suite_figures import plot_glass, plot_profiles
+from .published import BEADS, FLASK_D, PUB, SET_POINT
+from .report import check, say, wanted
+from .runner import mean_sd, with_sd
+from .set_point import set_point_air
+from .wet_packing import wet_packing
 
 
 def glass_beads(R, a):

@@ -2,10 +2,10 @@
 """The green base-case bed calibrated in the pot's own height: the plastic contact, Macdonald's
 rough-particle Ergun constants, and the granules' sphericity fitted to the measured pot."""
 
-from base_case_runs import base_case_recipe
-from calibration_parameters import PARAMETERS
-from published import PUB
-from report import check, say
+from .base_case_runs import base_case_recipe
+from .calibration_parameters import PARAMETERS
+from .published import PUB
+from .report import check, say
 
 
 def green_bed(R, a):

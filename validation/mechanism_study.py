@@ -8,12 +8,12 @@ the pot's whole height (its gradient times 535 mm). A two-way row's curve is tak
 the set point's suction left it."""
 import os
 
-from base_case_runs import base_case_recipe
-from json_files import read_json
-from published import PUB
-from report import check, say
-from runner import inputs_key
-from set_point import forchheimer_fit, power_exponent, set_point_root
+from .base_case_runs import base_case_recipe
+from .json_files import read_json
+from .published import PUB
+from .report import check, say
+from .runner import inputs_key
+from .set_point import forchheimer_fit, power_exponent, set_point_root
 
 POT_HEIGHT = PUB["bed_height_m"]
 SET_POINT = PUB["set_point_Pa"]

@@ -2,8 +2,8 @@
 """The runs and the table behind `sinterbed predict` (the C++ front end has already checked the
 calibration against each blend and written each blend's run recipe).
 
-  predict.py --sinterbed BIN --out DIR --calibration CAL --seeds N --threads T
-             --velocities U1 U2 ... --blend NAME RECIPE [--blend NAME RECIPE ...]
+  python3 -m validation.predict --sinterbed BIN --out DIR --calibration CAL --seeds N --threads T
+                               --velocities U1 U2 ... --blend NAME RECIPE [--blend NAME RECIPE ...]
 
 Per blend: `sinterbed run RECIPE --seeds N` packs N beds (OUT/blends/NAME/runs/seed-K) and runs
 the coupled flow at the recipe's velocity; then the flow is rerun on each bed at every velocity of
@@ -19,12 +19,12 @@ import os
 import subprocess
 import sys
 
-from cli_errors import run_main
-from json_files import read_json
-from published import PUB
-from run_log import open_run_log
-from seed_stats import spread
-from set_point import PA_PER_MM_H2O, forchheimer_fit, jpu, power_exponent, set_point_root
+from .cli_errors import run_main
+from .json_files import read_json
+from .published import PUB
+from .run_log import open_run_log
+from .seed_stats import spread
+from .set_point import PA_PER_MM_H2O, forchheimer_fit, jpu, power_exponent, set_point_root
 
 POT_HEIGHT = PUB["bed_height_m"]  # the pot-grate test's bed, 535 mm
 SET_POINT = PUB["set_point_Pa"]  # 1000 mm H2O

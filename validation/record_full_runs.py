@@ -3,7 +3,7 @@
 later `validate --full` on another machine reuses them (runner.py) instead of computing them
 again: a full-suite run takes hours, longer than a machine may be kept.
 
-  record_full_runs.py OUT --commit SHA [--dry-run] [--into DIR]
+  python3 -m validation.record_full_runs OUT --commit SHA [--dry-run] [--into DIR]
 
 OUT is a `validate --full` output folder; the suite wrote OUT/records/<kind>/<name>.json for
 every run it finished in the full geometry (beds, flow cases, base-case runs, the

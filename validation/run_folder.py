@@ -16,7 +16,7 @@ import tomllib
 import h5py
 import numpy as np
 
-from json_files import FolderError, read_json
+from .json_files import FolderError, read_json
 
 FLOW_SUMMARY = "case/postProcessing/potGrate/summary.json"
 AXIAL_PROFILE = "case/postProcessing/potGrate/axialProfile.csv"

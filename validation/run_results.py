@@ -6,9 +6,9 @@ blend, the published numbers beside ours. Also the quantities whose spread over 
 of a `run --seeds N` folder gives."""
 import math
 
-from correlations import AMBIENT_PA, air
-from published import PUB, SET_POINT
-from set_point import PA_PER_MM_H2O, ergun_split, jpu, set_point_air, set_point_root
+from .correlations import AMBIENT_PA, air
+from .published import PUB, SET_POINT
+from .set_point import PA_PER_MM_H2O, ergun_split, jpu, set_point_air, set_point_root
 
 POT_HEIGHT = PUB["bed_height_m"]  # the pot-grate test's bed, 535 mm
 BASE = PUB["base_case"]

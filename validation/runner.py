@@ -22,8 +22,8 @@ import subprocess
 import sys
 import time
 
-from json_files import FolderError, read_json
-from run_log import open_run_log
+from .json_files import FolderError, read_json
+from .run_log import open_run_log
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RECORDED = os.path.join(HERE, "recorded", "full")

@@ -7,8 +7,8 @@ reference; the table sets each predicted set-point velocity beside Ergun's at th
 mean and one fixed porosity (the porosity at which Ergun gives the reference blend's predicted
 velocity), so that the share of the change the packing makes is read off.
 
-  sensitivity.py --sinterbed BIN --calibration CAL --out DIR [--seeds 3] [--threads 0]
-                 [--velocities 0.3 0.68 1.2] [--only NAME,...]
+  python3 -m validation.sensitivity --sinterbed BIN --calibration CAL --out DIR [--seeds 3] [--threads 0]
+                                  [--velocities 0.3 0.68 1.2] [--only NAME,...]
 """
 import argparse
 import json
@@ -19,11 +19,11 @@ import subprocess
 import sys
 import tomllib
 
-from cli_errors import run_main
-from correlations import air
-from json_files import read_json
-from published import PUB
-from set_point import set_point_root
+from .cli_errors import run_main
+from .correlations import air
+from .json_files import read_json
+from .published import PUB
+from .set_point import set_point_root
 
 POT_HEIGHT = PUB["bed_height_m"]
 SET_POINT = PUB["set_point_Pa"]

@@ -7,8 +7,8 @@ one velocity, from that run's gradient split by Ergun's ratio of the two terms a
 porosity, Sauter diameter and gas (ergun_split)."""
 import math
 
-from correlations import AMBIENT_PA, air
-from published import SET_POINT
+from .correlations import AMBIENT_PA, air
+from .published import SET_POINT
 
 PA_PER_MM_H2O = 9.80665
 

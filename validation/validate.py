@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """The validation suite (what `sinterbed validate` runs).
 
-  validate.py glass-beads|calibration|all --sinterbed BIN --out DIR [--full] [--seeds N] [--threads N]
-              [--only PART,...] [--pour peer|gentle]
+  python3 -m validation.validate glass-beads|calibration|all --sinterbed BIN --out DIR [--full] [--seeds N] [--threads N]
+                                 [--only PART,...] [--pour peer|gentle]
 
 glass-beads  3 mm, 6 mm and the 75/25, 50/50, 25/75 mixtures (by mass), each poured with
              several seeds, run at the published air velocity (answer: pressure drop), at the
@@ -38,22 +38,19 @@ computed until then, with a last section naming the failed run.
 """
 import argparse
 import json
-import os
 import sys
 import time
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-import report  # noqa: E402
-from cli_errors import EXPECTED, describe, run_main  # noqa: E402
-from base_case_studies import calibration  # noqa: E402
-from calibration_recovery import recovery  # noqa: E402
-from green_bed import green_bed  # noqa: E402
-from mechanism_study import mechanism_study  # noqa: E402
-from glass_beads import POURS, glass_beads  # noqa: E402
-from report import named, say, wanted  # noqa: E402
-from runner import Runner  # noqa: E402
-from suite_parts import load_parts  # noqa: E402
+from . import report
+from .cli_errors import EXPECTED, describe, run_main
+from .base_case_studies import calibration
+from .calibration_recovery import recovery
+from .green_bed import green_bed
+from .mechanism_study import mechanism_study
+from .glass_beads import POURS, glass_beads
+from .report import named, say, wanted
+from .runner import Runner
+from .suite_parts import load_parts
 
 
 def parse_arguments():

@@ -16,10 +16,10 @@ import json
 import math
 import os
 
-from bead_recipe import BATCH_INTERVAL, E, NU, RELEASE_SPEED, RHO
-from published import BEADS
-from report import check, named, say
-from runner import mean_sd, with_sd
+from .bead_recipe import BATCH_INTERVAL, E, NU, RELEASE_SPEED, RHO
+from .published import BEADS
+from .report import check, named, say
+from .runner import mean_sd, with_sd
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REF = json.load(open(os.path.join(HERE, "reference", "wet_packing_feng_yu.json")))

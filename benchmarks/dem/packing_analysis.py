@@ -40,8 +40,8 @@ import numpy as np
 PEER = os.environ.get("PEER", "/work/shared/peers/liggghts")
 sys.path.insert(0, PEER)
 import porosity as P  # noqa: E402  (the peer's definitions and exact volumes)
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "validation"))
-from correlations import benyahia, dixon, zou_yu_dense, zou_yu_loose  # noqa: E402  (the suite's)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from validation.correlations import benyahia, dixon, zou_yu_dense, zou_yu_loose  # noqa: E402  (the suite's)
 
 RHO_GLASS = 2500.0
 MEASURED_BULK = {"flask_d3": (1540.0, "3 mm beads, 60 mm flask"), "flask_d594": (1510.0, "5.94 mm beads, 60 mm flask"),

@@ -33,7 +33,8 @@ def check(ok, what):
 r = subprocess.run([a.cmake, "--install", a.build, "--prefix", prefix], capture_output=True, text=True)
 check(r.returncode == 0, f"cmake --install (rc {r.returncode}) {r.stderr[-300:]}")
 for rel in ("bin/sinterbed", "bin/packedBedFoam", "lib/libsinterbedFoam.so",
-            "share/sinterbed/validation/plots/run_report.py", "share/sinterbed/validation/parts.json",
+            "share/sinterbed/validation/__init__.py", "share/sinterbed/validation/plots/run_report.py",
+            "share/sinterbed/validation/parts.json",
             "share/sinterbed/openfoam_case/recipes/base_case.toml",
             "share/sinterbed/granulation/materials/base_case_sinter.toml",
             "share/sinterbed/granulation/blends/base_case.toml"):

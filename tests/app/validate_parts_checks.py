@@ -42,7 +42,7 @@ for part in parts:
     r = subprocess.run([a.sinterbed, "validate", "--only", part, "-o", os.path.join(a.workdir, "out")],
                        capture_output=True, text=True, env=env)
     argv = json.load(open(record)) if os.path.exists(record) else []
-    check(r.returncode == 0 and argv[:1] and argv[0].endswith("validation/validate.py")
+    check(r.returncode == 0 and argv[:2] == ["-m", "validation.validate"]
           and argv[argv.index("--only") + 1] == part if "--only" in argv else False,
           f"--only {part} is accepted and reaches the suite as its own argument (rc {r.returncode}, {argv[-2:]})")
 r = subprocess.run([a.sinterbed, "validate", "--only", "3mm,nosuch"], capture_output=True, text=True, env=env)

@@ -19,8 +19,8 @@ import subprocess
 import sys
 
 # The correlations the validation suite reports (one implementation of each).
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "validation"))
-from correlations import eisfeld_schnitzlein, ergun  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from validation.correlations import eisfeld_schnitzlein, ergun  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "openfoam_case"))
 from case_runner import check, failures, tool_env  # noqa: E402

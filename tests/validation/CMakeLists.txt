@@ -7,7 +7,7 @@ foreach(suite_cost "glass-beads;1750" "calibration;1840")
   list(GET suite_cost 0 suite)
   list(GET suite_cost 1 cost)
   add_test(NAME validation.${suite}
-    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/validate.py ${suite}
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} /usr/bin/python3 -m validation.validate ${suite}
             --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/${suite} --threads 1)
   set_tests_properties(validation.${suite} PROPERTIES LABELS "validation" TIMEOUT 5400 COST ${cost})
 endforeach()
@@ -41,7 +41,7 @@ add_test(NAME validation.bad_pour_cli
 set_tests_properties(validation.bad_pour_cli PROPERTIES LABELS "app" TIMEOUT 60
   PASS_REGULAR_EXPRESSION "--pour: rough not in \\{peer,gentle\\}")
 add_test(NAME validation.bad_pour_script
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/validate.py glass-beads --pour rough
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} /usr/bin/python3 -m validation.validate glass-beads --pour rough
           --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/bad_pour)
 set_tests_properties(validation.bad_pour_script PROPERTIES LABELS "app" TIMEOUT 60
   PASS_REGULAR_EXPRESSION "argument --pour: invalid choice: 'rough' \\(choose from 'gentle', 'peer'\\)")
@@ -68,7 +68,7 @@ foreach(bad "seeds;-1;--seeds: -1 not in 1-100" "threads;0;--threads: 0 not in 1
   list(GET bad 1 value)
   list(GET bad 2 message)
   add_test(NAME validation.bad_${opt}_script
-    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/validate.py glass-beads --${opt} ${value}
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} /usr/bin/python3 -m validation.validate glass-beads --${opt} ${value}
             --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/bad_${opt})
   set_tests_properties(validation.bad_${opt}_script PROPERTIES LABELS "app" TIMEOUT 60
     PASS_REGULAR_EXPRESSION "${message}")
@@ -122,7 +122,7 @@ set_tests_properties(validation.script_errors PROPERTIES LABELS "app" TIMEOUT 30
 # spheres poured dry and with 0.1, 1 and 3 % of their volume in water (capillary bridges), in a
 # 24 mm column, against Feng and Yu's trend: looser when wet, then a plateau (about 2 min on one core).
 add_test(NAME validation.wet_packing
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/validation/validate.py glass-beads --only wet
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR} /usr/bin/python3 -m validation.validate glass-beads --only wet
           --sinterbed $<TARGET_FILE:sinterbed> --out ${CMAKE_CURRENT_BINARY_DIR}/wet_packing --threads 1)
 set_tests_properties(validation.wet_packing PROPERTIES LABELS "validation" TIMEOUT 900 COST 150)
 

@@ -20,7 +20,8 @@ import tempfile
 from standin import write_standin
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-CALIBRATE = os.path.join(HERE, "..", "..", "validation", "calibrate.py")
+ROOT = os.path.join(HERE, "..", "..")
+os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYTHONPATH")) if p)  # the package's parent, for python -m
 A, E0, S = 300.0, 3e5, -0.3
 SEED_FACTOR = {1: 0.97, 2: 1.03}
 
@@ -51,7 +52,7 @@ def check(label, ok, detail):
 
 def calibrate(tmp, target, name, *extra):
     out = os.path.join(tmp, name)
-    res = subprocess.run([sys.executable, CALIBRATE, recipe, "--sinterbed", standin, "--out", out,
+    res = subprocess.run([sys.executable, "-m", "validation.calibrate", recipe, "--sinterbed", standin, "--out", out,
                           "--target-dp-pa", str(target), "--range", "1e5", "1e6", "--seeds", "2", *extra],
                          capture_output=True, text=True)
     path = os.path.join(out, "calibration.json")

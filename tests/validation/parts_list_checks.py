@@ -18,7 +18,9 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 VAL = os.path.join(HERE, "..", "..", "validation")
-sys.path.insert(0, VAL)
+ROOT = os.path.join(VAL, "..")
+sys.path.insert(0, ROOT)
+os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYTHONPATH")) if p)  # the package's parent, for python -m
 ap = argparse.ArgumentParser()
 ap.add_argument("--sinterbed")
 a = ap.parse_args()
@@ -41,8 +43,8 @@ for path in glob.glob(os.path.join(VAL, "*.py")):
     asked |= set(re.findall(r"\b(?:wanted|named)\(\"([^\"]+)\"\)", open(path).read()))
 missing = sorted(asked - set(every))
 check("every literal wanted()/named() part is listed", not missing, f"missing {missing}" if missing else f"{sorted(asked)}")
-from base_case_studies import YOUNG_LAWS  # noqa: E402
-from published import PUB  # noqa: E402
+from validation.base_case_studies import YOUNG_LAWS  # noqa: E402
+from validation.published import PUB  # noqa: E402
 beds = [b["bed"] for b in PUB["glass_beads"]["beds"]]
 check("the published bead beds are glass-beads parts", all(b in listed.get("glass-beads", []) for b in beds), str(beds))
 laws = [spec["part"] for spec in YOUNG_LAWS]
@@ -52,7 +54,7 @@ check("the Young's-modulus laws' parts are calibration parts", all(p in listed.g
 
 def validate_py(suite, only):
     with tempfile.TemporaryDirectory() as out:
-        return subprocess.run([sys.executable, os.path.join(VAL, "validate.py"), suite, "--only", only,
+        return subprocess.run([sys.executable, "-m", "validation.validate", suite, "--only", only,
                                "--sinterbed", "/bin/false", "--out", out], capture_output=True, text=True, timeout=120)
 
 

@@ -13,11 +13,11 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "validation"))
-from correlations import air, ergun  # noqa: E402
-from bead_porosity import (common_shift_window, flask_gap_sentence, flask_porosity_in_pot, needed_porosity,  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", ".."))
+from validation.correlations import air, ergun  # noqa: E402
+from validation.bead_porosity import (common_shift_window, flask_gap_sentence, flask_porosity_in_pot, needed_porosity,  # noqa: E402
                            window_sentence)
-from published import FLASK_D  # noqa: E402
+from validation.published import FLASK_D  # noqa: E402
 
 mu, rho = air(p=101325.0 - 9806.65 / 2)
 H = 0.535

@@ -16,10 +16,10 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 VALIDATION = os.path.join(HERE, "..", "..", "validation")
-sys.path.insert(0, VALIDATION)
-import bead_recipe  # noqa: E402
-from published import FLASK_D, PUB  # noqa: E402
-from runner import inputs_key  # noqa: E402
+sys.path.insert(0, os.path.join(VALIDATION, ".."))
+from validation import bead_recipe  # noqa: E402
+from validation.published import FLASK_D, PUB  # noqa: E402
+from validation.runner import inputs_key  # noqa: E402
 
 BEDS = os.path.join(VALIDATION, "recorded", "full", "beds")
 SHARE_3MM = {b["bed"].replace("/", "_"): b["mass_fraction_3mm"] for b in PUB["glass_beads"]["beds"]}

@@ -29,9 +29,11 @@ import types
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 VALIDATION = os.path.join(HERE, "..", "..", "validation")
-sys.path.insert(0, VALIDATION)
-import base_case_runs  # noqa: E402
-from runner import RecordedBed, Runner, inputs_key  # noqa: E402
+ROOT = os.path.join(VALIDATION, "..")
+sys.path.insert(0, ROOT)
+os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYTHONPATH")) if p)  # the package's parent, for python -m
+from validation import base_case_runs  # noqa: E402
+from validation.runner import RecordedBed, Runner, inputs_key  # noqa: E402
 from standin import write_standin  # noqa: E402
 
 STANDIN = '''#!/usr/bin/python3
@@ -103,7 +105,7 @@ def main():
               rec.get("result") == s and rec.get("provenance", {}).get("binary") == "sinterbed 9.9.9-standin", rec)
 
         # 2. recorded with the commit, then reused on a fresh folder without calling the binary
-        record = [sys.executable, os.path.join(VALIDATION, "record_full_runs.py"), os.path.join(tmp, "first"),
+        record = [sys.executable, "-m", "validation.record_full_runs", os.path.join(tmp, "first"),
                   "--into", recorded]
         res = subprocess.run(record + ["--commit", "abc1234"], capture_output=True, text=True)
         check("record_full_runs.py records it", res.returncode == 0 and "1 new" in res.stdout, res.stdout + res.stderr)
@@ -177,7 +179,7 @@ def main():
         check("a full calibration is computed by the binary and recorded",
               c["value"] == 2.5e5 and sum(x.startswith("calibrate ") for x in calls(log)[n_before:]) == 1
               and os.path.exists(os.path.join(tmp, "cal", "records", "calibrations", "recovery.json")), c)
-        res = subprocess.run([sys.executable, os.path.join(VALIDATION, "record_full_runs.py"), os.path.join(tmp, "cal"),
+        res = subprocess.run([sys.executable, "-m", "validation.record_full_runs", os.path.join(tmp, "cal"),
                               "--into", recorded, "--commit", "abc1234"], capture_output=True, text=True)
         check("record_full_runs.py records the calibration", "new: calibrations/recovery.json" in res.stdout,
               res.stdout + res.stderr)

@@ -26,9 +26,10 @@ import h5py
 import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPORT = os.path.join(HERE, "..", "..", "validation", "plots", "run_report.py")
-sys.path.insert(0, os.path.join(HERE, "..", "..", "validation"))
-from seed_stats import spread  # noqa: E402
+ROOT = os.path.join(HERE, "..", "..")
+os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYTHONPATH")) if p)  # the package's parent, for python -m
+sys.path.insert(0, os.path.join(HERE, "..", ".."))
+from validation.seed_stats import spread  # noqa: E402
 
 failures = []
 
@@ -128,7 +129,7 @@ def expected_set_point(radii, u, dp, eps, mu, rho):
 
 
 def report(folder, env=None):
-    return subprocess.run([sys.executable, REPORT, folder], capture_output=True, text=True, timeout=300,
+    return subprocess.run([sys.executable, "-m", "validation.plots.run_report", folder], capture_output=True, text=True, timeout=300,
                           env=dict(os.environ, **(env or {})))
 
 

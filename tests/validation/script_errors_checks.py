@@ -12,7 +12,8 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-VAL = os.path.join(HERE, "..", "..", "validation")
+ROOT = os.path.join(HERE, "..", "..")
+os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYTHONPATH")) if p)  # the package's parent, for python -m
 sys.path.insert(0, HERE)
 from standin import write_standin  # noqa: E402
 
@@ -33,7 +34,8 @@ def one_line_error(label, r, prog, *names):
 
 
 def script(name, *args, env=None):
-    return subprocess.run([sys.executable, os.path.join(VAL, name), *args], capture_output=True, text=True,
+    """Runs the validation module of script NAME (calibrate.py: validation.calibrate)."""
+    return subprocess.run([sys.executable, "-m", "validation." + name.removesuffix(".py"), *args], capture_output=True, text=True,
                           timeout=300, env=dict(os.environ, **(env or {})))
 
 

@@ -10,11 +10,11 @@ import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "validation"))
-from correlations import air, ergun  # noqa: E402
-from bead_runs import set_point_flow  # noqa: E402
-from set_point import set_point_velocity  # noqa: E402
-from published import SET_POINT  # noqa: E402
+sys.path.insert(0, os.path.join(HERE, "..", ".."))
+from validation.correlations import air, ergun  # noqa: E402
+from validation.bead_runs import set_point_flow  # noqa: E402
+from validation.set_point import set_point_velocity  # noqa: E402
+from validation.published import SET_POINT  # noqa: E402
 
 mu, rho = air()
 d, eps, H = 0.00594, 0.38, 0.535

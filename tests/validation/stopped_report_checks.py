@@ -9,7 +9,8 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-VALIDATE = os.path.join(HERE, "..", "..", "validation", "validate.py")
+ROOT = os.path.join(HERE, "..", "..")
+os.environ["PYTHONPATH"] = os.pathsep.join(p for p in (ROOT, os.environ.get("PYTHONPATH")) if p)  # the package's parent, for python -m
 failures = []
 
 
@@ -20,7 +21,7 @@ def check(label, ok, detail=""):
 
 
 with tempfile.TemporaryDirectory() as out:
-    res = subprocess.run([sys.executable, VALIDATE, "glass-beads", "--only", "6mm", "--seeds", "1",
+    res = subprocess.run([sys.executable, "-m", "validation.validate", "glass-beads", "--only", "6mm", "--seeds", "1",
                           "--sinterbed", "/bin/false", "--out", out], capture_output=True, text=True)
     check("exits non-zero", res.returncode != 0, f"rc {res.returncode}")
     check("names the failed command on stderr", "FAIL: sinterbed pack" in res.stderr, res.stderr.strip()[-200:])

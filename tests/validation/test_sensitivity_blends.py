@@ -5,8 +5,8 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "validation"))
-from sensitivity import sieve_variants  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+from validation.sensitivity import sieve_variants  # noqa: E402
 
 # The base blend's sieve table (granulation/blends/base_case.toml), coarsest first, pan last, and
 # its classes' bounds in mm (top 10 mm, pan down to 0.125 mm).

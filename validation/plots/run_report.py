@@ -10,21 +10,18 @@ complete run; OUTDIR/seeds.json {"folders": [...]}, when present, lists them): t
 folder gets its own report, and OUTDIR's gives the mean, sample standard deviation, min and max
 over the seeds beside each seed's numbers.
 A missing or damaged file is one line naming it, exit code 2 (validation/cli_errors.py).
-    run_report.py OUTDIR
+    python3 -m validation.plots.run_report OUTDIR
 """
 import json
 import os
 import re
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, ".."))
-sys.path.insert(0, HERE)
-from cli_errors import run_main  # noqa: E402
-from json_files import read_json  # noqa: E402
-from run_folder import FolderError, read_run  # noqa: E402
-from run_results import POT_HEIGHT, SEED_QUANTITIES, granule_inputs, single_results  # noqa: E402
-from seed_stats import spread  # noqa: E402
+from ..cli_errors import run_main
+from ..json_files import read_json
+from ..run_folder import FolderError, read_run
+from ..run_results import POT_HEIGHT, SEED_QUANTITIES, granule_inputs, single_results
+from ..seed_stats import spread
 
 FIGURES = ("pressure.png", "porosity.png", "sizes.png")
 
@@ -170,7 +167,7 @@ def single_report(out, r, s, has_published_fig):
 
 def one_run(folder):
     """Reads one run folder, writes its summary.json, report.md and figures; returns (run, summary, lines)."""
-    import run_figures
+    from . import run_figures
     r = read_run(folder)
     s = single_results(r)
     for fig in (run_figures.pressure, run_figures.porosity, run_figures.sizes):
@@ -230,7 +227,7 @@ def seeds_report(out, folders, summaries, has_pub):
 
 def main():
     if len(sys.argv) != 2:
-        print("usage: run_report.py OUTDIR", file=sys.stderr)
+        print("usage: python3 -m validation.plots.run_report OUTDIR", file=sys.stderr)
         sys.exit(2)
     out = sys.argv[1]
     if not os.path.isdir(out):
@@ -240,7 +237,7 @@ def main():
         _, _, lines, has_pub = one_run(out)
         figures = (("published.png",) if has_pub else ()) + FIGURES
     else:
-        import run_figures
+        from . import run_figures
         results = [one_run(f) for f in folders]
         summaries = [s for _, s, _, _ in results]
         has_pub = run_figures.published(os.path.join(out, "published.png"), summaries)

@@ -3,9 +3,9 @@
 parity for the bead beds, porosity profiles, and the calibration sweeps."""
 import math
 
-from correlations import eisfeld_schnitzlein, ergun
-from published import SET_POINT
-from report import out_path, say
+from .correlations import eisfeld_schnitzlein, ergun
+from .published import SET_POINT
+from .report import out_path, say
 
 
 def pyplot():
