@@ -14,25 +14,25 @@ endforeach()
 
 # The search of `sinterbed calibrate` against an analytic law (a stand-in simulator; seconds).
 add_test(NAME validation.calibrate_search
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibrate_search_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate_search.py)
 set_tests_properties(validation.calibrate_search PROPERTIES LABELS "app" TIMEOUT 120)
 
 # The statistics behind the E sweep's granule-count check (validation/trend_stats.py) against
 # numpy's least squares, the t density and series built with a known fall and scatter (seconds).
 add_test(NAME validation.trend_stats
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/trend_stats_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_trend_stats.py)
 set_tests_properties(validation.trend_stats PROPERTIES LABELS "app" TIMEOUT 120)
 
 # The full suite's recorded results: reused by a later --full call, never by the reduced suite
 # (validation/runner.py, record_full_runs.py; a stand-in simulator; seconds).
 add_test(NAME validation.recorded_runs
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded_runs_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_recorded_runs.py)
 set_tests_properties(validation.recorded_runs PROPERTIES LABELS "app" TIMEOUT 120)
 
 # Every recorded bead bed is still the bed the suite would pour: its stored inputs digest equals
 # that of the recipe validation/bead_recipe.py writes for its name now (seconds).
 add_test(NAME validation.recorded_bead_recipes
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/recorded_bead_recipes_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_recorded_bead_recipes.py)
 set_tests_properties(validation.recorded_bead_recipes PROPERTIES LABELS "app" TIMEOUT 120)
 
 # An unknown --pour is refused by both front ends, naming the option, the value and the allowed ones.
@@ -76,25 +76,25 @@ endforeach()
 
 # The set-point velocity of a bead bed read off its flow cases (Forchheimer fit) against a closed form.
 add_test(NAME validation.set_point_velocity
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/set_point_velocity_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_set_point_velocity.py)
 set_tests_properties(validation.set_point_velocity PROPERTIES LABELS "app" TIMEOUT 60)
 
 # The porosity Ergun needs for a measured pressure drop, the flask porosity carried to the pot, and the
 # window of porosity changes that would bring every bed within 10 % (forward Ergun as the judge).
 add_test(NAME validation.porosity_window
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/porosity_window_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_porosity_window.py)
 set_tests_properties(validation.porosity_window PROPERTIES LABELS "app" TIMEOUT 60)
 
 # A suite stopped by a failed run still writes its report so far and says where it stopped
 # (a simulator that always fails; seconds).
 add_test(NAME validation.stopped_report
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stopped_report_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_stopped_report.py)
 set_tests_properties(validation.stopped_report PROPERTIES LABELS "app" TIMEOUT 120)
 
 # validation/parts.json is the one list of the suite's parts: it holds every part the suite's code
 # asks for, validate.py and `sinterbed validate` allow the same names (seconds).
 add_test(NAME validation.parts_list
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/parts_list_checks.py --sinterbed $<TARGET_FILE:sinterbed>)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_parts_list.py --sinterbed $<TARGET_FILE:sinterbed>)
 set_tests_properties(validation.parts_list PROPERTIES LABELS "app" TIMEOUT 120)
 
 # The report of a run folder (validation/plots/run_report.py) on folders written with h5py: the
@@ -102,20 +102,20 @@ set_tests_properties(validation.parts_list PROPERTIES LABELS "app" TIMEOUT 120)
 # density, the material as packed, the spread over seeds against numpy, and damaged folders
 # (one line naming the file, exit 2, no traceback) (seconds).
 add_test(NAME validation.run_report
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_report_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_run_report.py)
 set_tests_properties(validation.run_report PROPERTIES LABELS "app" TIMEOUT 300)
 
 # `sinterbed run` of a tiny base-blend recipe through its report: velocity and suction drives give
 # the same set-point velocity, the suction and pack-recipe reports name what they ran, --seeds 2.
 add_test(NAME validation.run_report_pipeline
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_report_pipeline_checks.py
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_run_report_pipeline.py
           --sinterbed $<TARGET_FILE:sinterbed> --workdir ${CMAKE_CURRENT_BINARY_DIR}/run_report_pipeline)
 set_tests_properties(validation.run_report_pipeline PROPERTIES LABELS "app" TIMEOUT 900)
 
 # validate.py and calibrate.py on damaged input: one line naming the file, exit 2, no traceback;
 # validate.py still writes the report of what came before (stand-in simulator; seconds).
 add_test(NAME validation.script_errors
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/script_errors_checks.py)
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_script_errors.py)
 set_tests_properties(validation.script_errors PROPERTIES LABELS "app" TIMEOUT 300)
 
 # Wet packing, reduced (validation/wet_packing.py: `validate.py glass-beads --only wet`): 2 mm glass
