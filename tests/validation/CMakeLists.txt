@@ -14,13 +14,13 @@ endforeach()
 
 # The search of `sinterbed calibrate` against an analytic law (a stand-in simulator; seconds).
 add_test(NAME validation.calibrate_search
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate_search.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate_search.py)
 set_tests_properties(validation.calibrate_search PROPERTIES LABELS "app" TIMEOUT 120)
 
 # The statistics behind the E sweep's granule-count check (validation/trend_stats.py) against
 # numpy's least squares, the t density and series built with a known fall and scatter (seconds).
 add_test(NAME validation.trend_stats
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_trend_stats.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_trend_stats.py)
 set_tests_properties(validation.trend_stats PROPERTIES LABELS "app" TIMEOUT 120)
 
 # The full suite's recorded results: reused by a later --full call, never by the reduced suite
@@ -76,19 +76,19 @@ endforeach()
 
 # The set-point velocity of a bead bed read off its flow cases (Forchheimer fit) against a closed form.
 add_test(NAME validation.set_point_velocity
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_set_point_velocity.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_set_point_velocity.py)
 set_tests_properties(validation.set_point_velocity PROPERTIES LABELS "app" TIMEOUT 60)
 
 # The porosity Ergun needs for a measured pressure drop, the flask porosity carried to the pot, and the
 # window of porosity changes that would bring every bed within 10 % (forward Ergun as the judge).
 add_test(NAME validation.porosity_window
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_porosity_window.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_porosity_window.py)
 set_tests_properties(validation.porosity_window PROPERTIES LABELS "app" TIMEOUT 60)
 
 # A suite stopped by a failed run still writes its report so far and says where it stopped
 # (a simulator that always fails; seconds).
 add_test(NAME validation.stopped_report
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_stopped_report.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_stopped_report.py)
 set_tests_properties(validation.stopped_report PROPERTIES LABELS "app" TIMEOUT 120)
 
 # validation/parts.json is the one list of the suite's parts: it holds every part the suite's code
