@@ -32,7 +32,7 @@ set_tests_properties(validation.recorded_runs PROPERTIES LABELS "app" TIMEOUT 12
 # Every recorded bead bed is still the bed the suite would pour: its stored inputs digest equals
 # that of the recipe validation/bead_recipe.py writes for its name now (seconds).
 add_test(NAME validation.recorded_bead_recipes
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_recorded_bead_recipes.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_recorded_bead_recipes.py)
 set_tests_properties(validation.recorded_bead_recipes PROPERTIES LABELS "app" TIMEOUT 120)
 
 # An unknown --pour is refused by both front ends, naming the option, the value and the allowed ones.
@@ -94,8 +94,9 @@ set_tests_properties(validation.stopped_report PROPERTIES LABELS "app" TIMEOUT 1
 # validation/parts.json is the one list of the suite's parts: it holds every part the suite's code
 # asks for, validate.py and `sinterbed validate` allow the same names (seconds).
 add_test(NAME validation.parts_list
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_parts_list.py --sinterbed $<TARGET_FILE:sinterbed>)
-set_tests_properties(validation.parts_list PROPERTIES LABELS "app" TIMEOUT 120)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_parts_list.py)
+set_tests_properties(validation.parts_list PROPERTIES LABELS "app" TIMEOUT 120
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>")
 
 # The report of a run folder (validation/plots/run_report.py) on folders written with h5py: the
 # set-point JPU over 535 mm against the Ergun-split quadratic solved here, bed mass and bulk
@@ -115,7 +116,7 @@ set_tests_properties(validation.run_report_pipeline PROPERTIES LABELS "app" TIME
 # validate.py and calibrate.py on damaged input: one line naming the file, exit 2, no traceback;
 # validate.py still writes the report of what came before (stand-in simulator; seconds).
 add_test(NAME validation.script_errors
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_script_errors.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_script_errors.py)
 set_tests_properties(validation.script_errors PROPERTIES LABELS "app" TIMEOUT 300)
 
 # Wet packing, reduced (validation/wet_packing.py: `validate.py glass-beads --only wet`): 2 mm glass

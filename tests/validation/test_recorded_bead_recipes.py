@@ -1,4 +1,3 @@
-#!/usr/bin/python3
 """Every recorded bead bed (validation/recorded/full/beds) is still the bed the suite would pour.
 
 A record is reused when the digest of the recipe that computed it equals the digest of the recipe
@@ -12,19 +11,19 @@ poured from other inputs.
 import json
 import os
 import re
-import sys
+
+import pytest
+
+from validation import bead_recipe
+from validation.published import FLASK_D, PUB
+from validation.runner import inputs_key
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-VALIDATION = os.path.join(HERE, "..", "..", "validation")
-sys.path.insert(0, os.path.join(VALIDATION, ".."))
-from validation import bead_recipe  # noqa: E402
-from validation.published import FLASK_D, PUB  # noqa: E402
-from validation.runner import inputs_key  # noqa: E402
-
-BEDS = os.path.join(VALIDATION, "recorded", "full", "beds")
+BEDS = os.path.join(HERE, "..", "..", "validation", "recorded", "full", "beds")
 SHARE_3MM = {b["bed"].replace("/", "_"): b["mass_fraction_3mm"] for b in PUB["glass_beads"]["beds"]}
 POT = re.compile(r"^glass_(?P<bed>[0-9a-z_]+?)_D(?P<D>[0-9.]+)_H(?P<H>[0-9.]+)_s(?P<seed>[0-9]+)(_sf(?P<sf>[0-9.]+))?$")
 FLASK = re.compile(r"^flask_(?P<bed>3mm|6mm)_H(?P<H>[0-9.]+)(_sf(?P<sf>[0-9.]+))?$")
+RECORDS = sorted(os.listdir(BEDS)) if os.path.isdir(BEDS) else []
 
 
 def suite_recipe(name):
@@ -41,28 +40,16 @@ def suite_recipe(name):
     return None
 
 
-def main():
-    failures, checked = [], 0
-    for fn in sorted(os.listdir(BEDS)):
-        name = fn[:-len(".json")]
-        text = suite_recipe(name)
-        if text is None:
-            failures.append(f"{name}: not a bead-bed name this check knows (glass_BED_D.._H.._sN[_sfX] or flask_BED_H..[_sfX])")
-            continue
-        stored = json.load(open(os.path.join(BEDS, fn)))["inputs"]
-        now = inputs_key(text)
-        checked += 1
-        if now != stored:
-            failures.append(f"{name}: recorded from inputs {stored}, the suite's recipe now gives {now}")
-        else:
-            print(f"ok {name}: {now}")
-    if checked == 0:
-        failures.append(f"no recorded bead beds in {BEDS}")
-    for f in failures:
-        print("FAIL", f)
-    print(f"{checked} recorded bead bed(s) checked, {len(failures)} failure(s)")
-    sys.exit(1 if failures else 0)
+def test_there_are_recorded_bead_beds():
+    assert RECORDS, f"no recorded bead beds in {BEDS}"
 
 
-if __name__ == "__main__":
-    main()
+@pytest.mark.parametrize("fn", RECORDS)
+def test_a_recorded_bead_bed_was_poured_from_the_recipe_the_suite_writes_now(fn):
+    name = fn[:-len(".json")]
+    text = suite_recipe(name)
+    assert text is not None, \
+        f"{name}: not a bead-bed name this check knows (glass_BED_D.._H.._sN[_sfX] or flask_BED_H..[_sfX])"
+    stored = json.load(open(os.path.join(BEDS, fn)))["inputs"]
+    now = inputs_key(text)
+    assert now == stored, f"{name}: recorded from inputs {stored}, the suite's recipe now gives {now}"
