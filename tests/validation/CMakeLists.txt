@@ -26,7 +26,7 @@ set_tests_properties(validation.trend_stats PROPERTIES LABELS "app" TIMEOUT 120)
 # The full suite's recorded results: reused by a later --full call, never by the reduced suite
 # (validation/runner.py, record_full_runs.py; a stand-in simulator; seconds).
 add_test(NAME validation.recorded_runs
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_recorded_runs.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_recorded_runs.py)
 set_tests_properties(validation.recorded_runs PROPERTIES LABELS "app" TIMEOUT 120)
 
 # Every recorded bead bed is still the bed the suite would pour: its stored inputs digest equals

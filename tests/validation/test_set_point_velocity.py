@@ -47,7 +47,7 @@ def test_a_case_off_the_law_moves_the_answer():
 
 @pytest.mark.parametrize("run", [dict(pub=CASES[0], alt=CASES[1], set=CASES[2]),
                                  dict(pub=CASES[0], alt=CASES[0], set=CASES[2])],
-                         ids=["three cases", "no other reading"])
+                         ids=["three-cases", "no-other-reading"])
 def test_set_point_flow_gives_the_pots_flow_and_jpu(run):
     u, flow, jpu = set_point_flow(run, D)
     assert abs(u / EXACT - 1) < 1e-9 and abs(flow / FLOW_EXACT - 1) < 1e-9 and abs(jpu / JPU_EXACT - 1) < 1e-9, \
