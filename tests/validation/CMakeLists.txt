@@ -103,7 +103,7 @@ set_tests_properties(validation.parts_list PROPERTIES LABELS "app" TIMEOUT 120
 # density, the material as packed, the spread over seeds against numpy, and damaged folders
 # (one line naming the file, exit 2, no traceback) (seconds).
 add_test(NAME validation.run_report
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_run_report.py)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_run_report.py)
 set_tests_properties(validation.run_report PROPERTIES LABELS "app" TIMEOUT 300)
 
 # `sinterbed run` of a tiny base-blend recipe through its report: velocity and suction drives give
