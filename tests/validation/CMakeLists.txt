@@ -109,9 +109,9 @@ set_tests_properties(validation.run_report PROPERTIES LABELS "app" TIMEOUT 300)
 # `sinterbed run` of a tiny base-blend recipe through its report: velocity and suction drives give
 # the same set-point velocity, the suction and pack-recipe reports name what they ran, --seeds 2.
 add_test(NAME validation.run_report_pipeline
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_run_report_pipeline.py
-          --sinterbed $<TARGET_FILE:sinterbed> --workdir ${CMAKE_CURRENT_BINARY_DIR}/run_report_pipeline)
-set_tests_properties(validation.run_report_pipeline PROPERTIES LABELS "app" TIMEOUT 900)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_run_report_pipeline.py)
+set_tests_properties(validation.run_report_pipeline PROPERTIES LABELS "app" TIMEOUT 900
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;SINTERBED_WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_report_pipeline")
 
 # validate.py and calibrate.py on damaged input: one line naming the file, exit 2, no traceback;
 # validate.py still writes the report of what came before (stand-in simulator; seconds).
