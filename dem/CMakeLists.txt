@@ -46,6 +46,11 @@ add_library(sinterbed_dem
   src/io/vtp_writer.cpp
   src/io/pour_snapshots.cpp
   src/recipe/recipe.cpp
+  src/recipe/recipe_materials.cpp
+  src/recipe/recipe_walls.cpp
+  src/recipe/recipe_interactions.cpp
+  src/recipe/recipe_pour.cpp
+  src/recipe/recipe_run_controls.cpp
   src/lammps/lammps_mapping.cpp
   src/lammps/lammps_deck.cpp
   src/lammps/lammps_dump.cpp
