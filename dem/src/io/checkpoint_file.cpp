@@ -9,6 +9,7 @@
 
 #include <fmt/core.h>
 
+#include <optional>
 #include <sstream>
 
 #ifndef SINTERBED_DEM_VERSION
@@ -92,141 +93,225 @@ void writeCheckpoint(const std::string& path, const DemSystem& sys, const PourSt
     }
 }
 
+namespace {
+
+// What a checkpoint holds, as read and checked against its checksum, before any of it
+// reaches the system: the arrays flat, the counters in the order the writer lists them.
+struct CheckpointContents {
+    ParticleStore p;
+    std::vector<double> x, v, w, force, torque, xAtBuild;
+    bool oriented = false;
+    std::vector<double> orientation, principal;
+    NeighborList nl;
+    std::vector<double> wallHistory;
+    std::vector<std::uint8_t> wallActive, wallNear;
+    double d[6] = {};        // time, dt, last_max_overlap, mass_owed, mass_inserted, embedded_mass
+    std::uint64_t u[11] = {}; // step_count ... embedded_count, as the writer's list
+    std::string rng, recipe;
+    std::optional<std::string> walls;
+    std::optional<double> wallTime;
+    bool rebuildPending = false;
+};
+
+void requireCheckpointSchema(const H5File& f)
+{
+    std::string schema;
+    try {
+        schema = f.attrString("/", "schema");
+    } catch (const DemError&) {
+    }
+    if (schema != kCheckpointSchema)
+        throw DemError(fmt::format("schema is \"{}\", expected \"{}\"", schema, kCheckpointSchema));
+}
+
+void readParticleArrays(const H5File& f, CheckpointContents& c, Checksum& cs)
+{
+    ParticleStore& p = c.p;
+    p.id = f.read<std::uint32_t>("/particles/id");
+    p.material = f.read<std::uint16_t>("/particles/material");
+    p.radius = f.read<double>("/particles/radius");
+    p.liquid = f.read<double>("/particles/liquid");
+    c.x = f.read<double>("/particles/position", 3);
+    c.v = f.read<double>("/particles/velocity", 3);
+    c.w = f.read<double>("/particles/angular_velocity", 3);
+    p.mass = f.read<double>("/particles/mass");
+    p.invMass = f.read<double>("/particles/inv_mass");
+    p.invInertia = f.read<double>("/particles/inv_inertia");
+    c.force = f.read<double>("/particles/force", 3);
+    c.torque = f.read<double>("/particles/torque", 3);
+    c.xAtBuild = f.read<double>("/particles/position_at_list_build", 3);
+    cs.add(p.id), cs.add(p.material), cs.add(p.radius), cs.add(p.liquid), cs.add(c.x), cs.add(c.v), cs.add(c.w),
+        cs.add(p.mass), cs.add(p.invMass), cs.add(p.invInertia), cs.add(c.force), cs.add(c.torque), cs.add(c.xAtBuild);
+    c.oriented = f.exists("/particles/orientation");
+    if (c.oriented) {
+        c.orientation = f.read<double>("/particles/orientation", 4);
+        c.principal = f.read<double>("/particles/principal_inertia", 3);
+        p.scale = f.read<double>("/particles/scale");
+        cs.add(c.orientation), cs.add(c.principal), cs.add(p.scale);
+    }
+}
+
+void readContactArrays(const H5File& f, CheckpointContents& c, Checksum& cs)
+{
+    NeighborList& nl = c.nl;
+    nl.offset = f.read<std::uint32_t>("/contacts/offset");
+    nl.partner = f.read<std::uint32_t>("/contacts/partner");
+    nl.inter = f.read<std::uint16_t>("/contacts/interaction");
+    nl.history = f.read<double>("/contacts/history");
+    nl.active = f.read<std::uint8_t>("/contacts/active");
+    nl.blockStart = f.read<std::uint32_t>("/contacts/block_start");
+    c.wallHistory = f.read<double>("/contacts/wall_history");
+    c.wallActive = f.read<std::uint8_t>("/contacts/wall_active");
+    c.wallNear = f.read<std::uint8_t>("/contacts/wall_near");
+    cs.add(nl.offset), cs.add(nl.partner), cs.add(nl.inter), cs.add(nl.history), cs.add(nl.active),
+        cs.add(nl.blockStart), cs.add(c.wallHistory), cs.add(c.wallActive), cs.add(c.wallNear);
+}
+
+// An attribute that older checkpoints lack: nothing then.
+template <class T, class Read>
+std::optional<T> optionalAttr(Read read)
+{
+    try {
+        return read();
+    } catch (const DemError&) {
+        return std::nullopt;
+    }
+}
+
+// The counters, the generator's state and the texts the run was made from.
+void readRunState(const H5File& f, CheckpointContents& c, Checksum& cs)
+{
+    const char* dn[6] = {"time", "dt", "last_max_overlap", "mass_owed", "mass_inserted", "embedded_mass"};
+    for (int k = 0; k < 6; ++k) cs.add(c.d[k] = f.attrDouble("/", dn[k]));
+    const char* un[11] = {"step_count", "rebuilds", "next_id", "particle_steps", "list_rows",
+                          "phase", "next_batch_step", "phase_start_step", "batches", "failed_placements",
+                          "embedded_count"};
+    for (int k = 0; k < 11; ++k) cs.add(c.u[k] = f.attrUint("/", un[k]));
+    c.rng = f.attrString("/", "rng");
+    const std::optional<std::string> storedRecipe = storedText(f, "recipe");
+    if (!storedRecipe) throw DemError("it stores no recipe (/metadata/recipe)");
+    c.recipe = *storedRecipe;
+    cs.add(c.rng);
+    cs.add(c.recipe);
+    // Checkpoints written before walls were recorded have no "walls": the recipe text alone decides there.
+    c.walls = storedText(f, "walls");
+    if (c.walls) cs.add(*c.walls);
+    // ... and none before the pack's wall time was: 0 s then, unchecked.
+    c.wallTime = optionalAttr<double>([&] { return f.attrDouble("/", "wall_time"); });
+    if (c.wallTime) cs.add(*c.wallTime);
+    // ... and none before a pending rebuild was: none was pending then, or the restart was refused.
+    const std::optional<std::uint64_t> needRebuild =
+        optionalAttr<std::uint64_t>([&] { return f.attrUint("/", "need_rebuild"); });
+    if (needRebuild) cs.add(*needRebuild);
+    c.rebuildPending = needRebuild.value_or(0) != 0;
+}
+
+// Everything the file holds, refused when its checksum does not match.
+CheckpointContents readContents(const H5File& f)
+{
+    requireCheckpointSchema(f);
+    CheckpointContents c;
+    Checksum cs;
+    readParticleArrays(f, c, cs);
+    readContactArrays(f, c, cs);
+    readRunState(f, c, cs);
+    if (cs.h != f.attrUint("/", "checksum")) throw DemError("checksum mismatch: the file is corrupted");
+    return c;
+}
+
+// The arrays' lengths against the particle count and the recipe's NW walls; a pending
+// rebuild sets the wall flags anew, so their old length does not count.
+void requireConsistentSizes(CheckpointContents& c, std::size_t nw)
+{
+    const std::size_t n = c.p.id.size();
+    const NeighborList& nl = c.nl;
+    if (c.p.material.size() != n || c.p.radius.size() != n || c.x.size() != 3 * n || nl.offset.size() != n + 1 ||
+        nl.partner.size() != nl.offset.back() || nl.inter.size() != nl.partner.size() ||
+        c.wallActive.size() != n * nw || (c.wallNear.size() != n * nw && !c.rebuildPending))
+        throw DemError("inconsistent array sizes");
+    if (c.rebuildPending) c.wallNear.assign(n * nw, 0); // rebuilt before any use
+}
+
+void requireSameInputs(const CheckpointContents& c, const DemSystem& sys, const std::string& recipeText)
+{
+    // Compared as parsed TOML: `sinterbed run` writes the user's recipe path into a comment of the
+    // pack recipe, so the same run started from another working directory must still resume.
+    if (!sameRecipeInputs(c.recipe, recipeText))
+        throw DemError("it was written from a different recipe (restart with the recipe it was made from)");
+    if (c.walls && *c.walls != wallSignatures(sys))
+        throw DemError("it was written with other walls (an STL file of the recipe has changed since)");
+}
+
+// A shaped bed's orientations and principal moments, once the recipe is known to pack one.
+void restoreRigidBodies(CheckpointContents& c, const DemSystem& sys)
+{
+    const std::size_t n = c.p.id.size();
+    if (c.oriented != sys.shape->oriented())
+        throw DemError(c.oriented ? "it holds shaped granules and the recipe packs spheres"
+                                  : "it holds spheres and the recipe packs shaped granules");
+    if (c.oriented && (c.orientation.size() != 4 * n || c.principal.size() != 3 * n || c.p.scale.size() != n))
+        throw DemError("inconsistent array sizes");
+    const std::vector<double>& q = c.orientation;
+    const std::vector<double>& principal = c.principal;
+    for (std::size_t i = 0; c.oriented && i < n; ++i) {
+        c.p.orientation.emplace_back(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+        c.p.principalInertia.emplace_back(principal[3 * i], principal[3 * i + 1], principal[3 * i + 2]);
+    }
+}
+
+// The counters that the system and the pour keep in public.
+void restoreCounters(const CheckpointContents& c, DemSystem& sys, PourState& pour)
+{
+    sys.time = c.d[0];
+    sys.dt = c.d[1];
+    pour.massOwed = c.d[3];
+    pour.massInserted = c.d[4];
+    sys.embeddedMass = c.d[5];
+    sys.embeddedCount = c.u[10];
+    sys.stepCount = c.u[0];
+    sys.rebuilds = c.u[1];
+    sys.nextId = static_cast<std::uint32_t>(c.u[2]);
+    sys.particleSteps = c.u[3];
+    pour.phase = static_cast<PourPhase>(c.u[5]);
+    pour.nextBatchStep = c.u[6];
+    pour.phaseStartStep = c.u[7];
+    pour.batches = c.u[8];
+    pour.failedPlacements = c.u[9];
+    std::istringstream rs(c.rng);
+    rs >> pour.rng;
+    if (!rs) throw DemError("random generator state is unreadable");
+}
+
+} // namespace
+
 double readCheckpoint(const std::string& path, DemSystem& sys, PourState& pour, const std::string& recipeText)
 {
     try {
-        H5File f = H5File::open(path);
-        std::string schema;
-        try {
-            schema = f.attrString("/", "schema");
-        } catch (const DemError&) {
-        }
-        if (schema != kCheckpointSchema)
-            throw DemError(fmt::format("schema is \"{}\", expected \"{}\"", schema, kCheckpointSchema));
-        Checksum cs;
-        ParticleStore p;
-        p.id = f.read<std::uint32_t>("/particles/id");
-        p.material = f.read<std::uint16_t>("/particles/material");
-        p.radius = f.read<double>("/particles/radius");
-        p.liquid = f.read<double>("/particles/liquid");
-        const auto x = f.read<double>("/particles/position", 3), v = f.read<double>("/particles/velocity", 3),
-                   w = f.read<double>("/particles/angular_velocity", 3);
-        p.mass = f.read<double>("/particles/mass");
-        p.invMass = f.read<double>("/particles/inv_mass");
-        p.invInertia = f.read<double>("/particles/inv_inertia");
-        const auto fo = f.read<double>("/particles/force", 3), to = f.read<double>("/particles/torque", 3),
-                   xb = f.read<double>("/particles/position_at_list_build", 3);
-        cs.add(p.id), cs.add(p.material), cs.add(p.radius), cs.add(p.liquid), cs.add(x), cs.add(v), cs.add(w),
-            cs.add(p.mass), cs.add(p.invMass), cs.add(p.invInertia), cs.add(fo), cs.add(to), cs.add(xb);
-        std::vector<double> q, principal;
-        const bool oriented = f.exists("/particles/orientation");
-        if (oriented) {
-            q = f.read<double>("/particles/orientation", 4);
-            principal = f.read<double>("/particles/principal_inertia", 3);
-            p.scale = f.read<double>("/particles/scale");
-            cs.add(q), cs.add(principal), cs.add(p.scale);
-        }
-        NeighborList nl;
-        nl.offset = f.read<std::uint32_t>("/contacts/offset");
-        nl.partner = f.read<std::uint32_t>("/contacts/partner");
-        nl.inter = f.read<std::uint16_t>("/contacts/interaction");
-        nl.history = f.read<double>("/contacts/history");
-        nl.active = f.read<std::uint8_t>("/contacts/active");
-        nl.blockStart = f.read<std::uint32_t>("/contacts/block_start");
-        auto wh = f.read<double>("/contacts/wall_history");
-        auto wa = f.read<std::uint8_t>("/contacts/wall_active");
-        auto wn = f.read<std::uint8_t>("/contacts/wall_near");
-        cs.add(nl.offset), cs.add(nl.partner), cs.add(nl.inter), cs.add(nl.history), cs.add(nl.active),
-            cs.add(nl.blockStart), cs.add(wh), cs.add(wa), cs.add(wn);
-        double d[6];
-        const char* dn[6] = {"time", "dt", "last_max_overlap", "mass_owed", "mass_inserted", "embedded_mass"};
-        for (int k = 0; k < 6; ++k) cs.add(d[k] = f.attrDouble("/", dn[k]));
-        std::uint64_t u[11];
-        const char* un[11] = {"step_count", "rebuilds", "next_id", "particle_steps", "list_rows",
-                              "phase", "next_batch_step", "phase_start_step", "batches", "failed_placements",
-                              "embedded_count"};
-        for (int k = 0; k < 11; ++k) cs.add(u[k] = f.attrUint("/", un[k]));
-        const std::string rng = f.attrString("/", "rng");
-        const std::optional<std::string> storedRecipe = storedText(f, "recipe");
-        if (!storedRecipe) throw DemError("it stores no recipe (/metadata/recipe)");
-        const std::string& recipe = *storedRecipe;
-        cs.add(rng);
-        cs.add(recipe);
-        // Checkpoints written before walls were recorded have no "walls": the recipe text alone decides there.
-        const std::optional<std::string> walls = storedText(f, "walls");
-        if (walls) cs.add(*walls);
-        // ... and none before the pack's wall time was: 0 s then, unchecked.
-        std::optional<double> wallTime;
-        try {
-            wallTime = f.attrDouble("/", "wall_time");
-        } catch (const DemError&) {
-        }
-        if (wallTime) cs.add(*wallTime);
-        // ... and none before a pending rebuild was: none was pending then, or the restart was refused.
-        std::optional<std::uint64_t> needRebuild;
-        try {
-            needRebuild = f.attrUint("/", "need_rebuild");
-        } catch (const DemError&) {
-        }
-        if (needRebuild) cs.add(*needRebuild);
-        const bool rebuildPending = needRebuild.value_or(0) != 0;
-        if (cs.h != f.attrUint("/", "checksum")) throw DemError("checksum mismatch: the file is corrupted");
-        const std::size_t n = p.id.size();
+        CheckpointContents c = readContents(H5File::open(path));
+        const std::size_t n = c.p.id.size();
         const std::size_t nw = sys.walls.size();
-        if (p.material.size() != n || p.radius.size() != n || x.size() != 3 * n || nl.offset.size() != n + 1 ||
-            nl.partner.size() != nl.offset.back() || nl.inter.size() != nl.partner.size() ||
-            wa.size() != n * nw || (wn.size() != n * nw && !rebuildPending))
-            throw DemError("inconsistent array sizes");
-        if (rebuildPending) wn.assign(n * nw, 0); // rebuilt before any use
-        // Compared as parsed TOML: `sinterbed run` writes the user's recipe path into a comment of the
-        // pack recipe, so the same run started from another working directory must still resume.
-        if (!sameRecipeInputs(recipe, recipeText))
-            throw DemError("it was written from a different recipe (restart with the recipe it was made from)");
-        if (walls && *walls != wallSignatures(sys))
-            throw DemError("it was written with other walls (an STL file of the recipe has changed since)");
+        requireConsistentSizes(c, nw);
+        requireSameInputs(c, sys, recipeText);
         sys.prepare();
-        if (oriented != sys.shape->oriented())
-            throw DemError(oriented ? "it holds shaped granules and the recipe packs spheres"
-                                    : "it holds spheres and the recipe packs shaped granules");
-        if (oriented && (q.size() != 4 * n || principal.size() != 3 * n || p.scale.size() != n))
-            throw DemError("inconsistent array sizes");
-        for (std::size_t i = 0; oriented && i < n; ++i) {
-            p.orientation.emplace_back(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
-            p.principalInertia.emplace_back(principal[3 * i], principal[3 * i + 1], principal[3 * i + 2]);
-        }
-        if (nl.history.size() != nl.partner.size() * sys.stride_ || wh.size() != n * nw * sys.wallStride_)
+        restoreRigidBodies(c, sys);
+        if (c.nl.history.size() != c.nl.partner.size() * sys.stride_ || c.wallHistory.size() != n * nw * sys.wallStride_)
             throw DemError("contact history does not match the recipe's contact laws");
-        p.x = unflat(x), p.v = unflat(v), p.w = unflat(w), p.f = unflat(fo), p.t = unflat(to), p.xAtBuild = unflat(xb);
-        nl.stride = sys.stride_;
+        ParticleStore& p = c.p;
+        p.x = unflat(c.x), p.v = unflat(c.v), p.w = unflat(c.w), p.f = unflat(c.force), p.t = unflat(c.torque),
+        p.xAtBuild = unflat(c.xAtBuild);
+        c.nl.stride = sys.stride_;
         sys.p = std::move(p);
-        sys.nl = std::move(nl);
-        sys.wallHistory = std::move(wh);
-        sys.wallActive = std::move(wa);
-        sys.wallNear_ = std::move(wn);
-        sys.time = d[0];
-        sys.dt = d[1];
-        sys.lastMaxOverlapRatio_ = d[2];
-        pour.massOwed = d[3];
-        pour.massInserted = d[4];
-        sys.embeddedMass = d[5];
-        sys.embeddedCount = u[10];
-        sys.stepCount = u[0];
-        sys.rebuilds = u[1];
-        sys.nextId = static_cast<std::uint32_t>(u[2]);
-        sys.particleSteps = u[3];
-        sys.listRows_ = u[4];
-        pour.phase = static_cast<PourPhase>(u[5]);
-        pour.nextBatchStep = u[6];
-        pour.phaseStartStep = u[7];
-        pour.batches = u[8];
-        pour.failedPlacements = u[9];
-        std::istringstream rs(rng);
-        rs >> pour.rng;
-        if (!rs) throw DemError("random generator state is unreadable");
-        sys.needRebuild_ = rebuildPending;
+        sys.nl = std::move(c.nl);
+        sys.wallHistory = std::move(c.wallHistory);
+        sys.wallActive = std::move(c.wallActive);
+        sys.wallNear_ = std::move(c.wallNear);
+        sys.lastMaxOverlapRatio_ = c.d[2];
+        sys.listRows_ = c.u[4];
+        restoreCounters(c, sys, pour);
+        sys.needRebuild_ = c.rebuildPending;
         sys.forcesValid_ = true;
         sys.uniformKnown_ = false;
-        return wallTime.value_or(0.0);
+        return c.wallTime.value_or(0.0);
     } catch (const DemError& e) {
         throw DemError(fmt::format("refusing checkpoint {}: {}", path, e.what()));
     }
