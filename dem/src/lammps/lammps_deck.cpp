@@ -165,24 +165,10 @@ void printCheckpoint(fmt::ostream& f, const std::string& loop, std::uint64_t eve
             loop, every, phase);
 }
 
-// The deck itself: from scratch (start.resume false) or from a checkpoint's restart file.
-void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, const std::filesystem::path& path,
-                   const DeckStart& start)
+// The deck's head: where it comes from, and the box, from scratch or from a restart file.
+void printDeckStart(fmt::ostream& f, const Recipe& r, const DeckStart& start, double dmax)
 {
-    const PourSpec& P = r.pour;
-    const SettleSpec& S = r.settle;
-    const auto sampler = r.sampler();
-    const double dmax = sampler->maxDiameter(), dmin = sampler->minDiameter();
-    const double timeStep = s.timeStep;
-    const std::uint64_t stepsPerBatch = cad.stepsPerBatch, settleChunk = cad.settleChunk;
-    const double R = 0.5 * r.potDiameter;
-    const double bx = R + dmax, bz = r.potHeight + dmax;
-    const auto pp = coefficientsOf(interactionWith(r, r.particleMaterial, PairKind::ParticleParticle));
-    const auto grid = coefficientsOf(interactionWith(r, r.gridMaterial, PairKind::ParticleWall));
-    const auto wall = coefficientsOf(interactionWith(r, r.wallMaterial, PairKind::ParticleWall));
-    const std::string gap = fmt::format("{:.17g}", P.followGap);
-
-    auto f = fmt::output_file(path.string());
+    const double bx = 0.5 * r.potDiameter + dmax, bz = r.potHeight + dmax;
     f.print("# LAMMPS deck of the pack recipe {} (written by sinterbed pack; rerun by hand with\n"
             "#   lmp -in in.pack   or   mpirun -np N lmp -in in.pack\n"
             "# in this folder). SI units. Contact laws: Hertz with Mindlin's tangential spring, explicit\n"
@@ -203,6 +189,15 @@ void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, co
                 -dmax, bz);
         f.print("create_box      1 box\n");
     }
+}
+
+// The neighbour lists, the contact laws of the granules, the grid, the cylinder and the lid,
+// gravity and the integrator.
+void printContactModel(fmt::ostream& f, const Recipe& r, double timeStep, double dmin)
+{
+    const auto pp = coefficientsOf(interactionWith(r, r.particleMaterial, PairKind::ParticleParticle));
+    const auto grid = coefficientsOf(interactionWith(r, r.gridMaterial, PairKind::ParticleWall));
+    const auto wall = coefficientsOf(interactionWith(r, r.wallMaterial, PairKind::ParticleWall));
     f.print("neighbor        {:.17g} bin\nneigh_modify    delay 0 every 1 check yes\n", r.skinFraction * dmin);
     // LAMMPS 2022's restart file does not bring the granular pair style back: it is given again.
     f.print("pair_style      granular\n# granule-granule: e = {:g}, mu = {:g}\npair_coeff      * * {}\n", pp.restitution,
@@ -211,12 +206,19 @@ void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, co
     f.print("# grid (e = {:g}, mu = {:g}), cylinder (e = {:g}, mu = {:g})\n", grid.restitution, grid.friction,
             wall.restitution, wall.friction);
     f.print("fix grid all wall/gran granular {} zplane 0.0 NULL\n", grid.lammpsArgs());
-    f.print("fix cylinder all wall/gran granular {} zcylinder {:.17g}\n", wall.lammpsArgs(), R);
+    f.print("fix cylinder all wall/gran granular {} zcylinder {:.17g}\n", wall.lammpsArgs(), 0.5 * r.potDiameter);
     if (r.topPlane) {
         const auto top = coefficientsOf(interactionWith(r, r.topMaterial, PairKind::ParticleWall));
         f.print("fix lid all wall/gran granular {} zplane NULL {:.17g}\n", top.lammpsArgs(), r.potHeight);
     }
     f.print("fix integrate all nve/sphere\n");
+}
+
+// The bed top, the fastest particle and the thermo line that computes them every batch.
+void printBedMeasures(fmt::ostream& f, const Recipe& r, const DeckStart& start, double dmax,
+                      std::uint64_t stepsPerBatch)
+{
+    const PourSpec& P = r.pour;
     // The bed top, as this engine's pour finds it: particles at rest below the zone (slower
     // than 0.5 m/s, 0.2 m/s within 1 cm of it, so that one just released is not taken for the
     // bed), binned by centre into slabs one largest diameter thick; the top is the highest
@@ -242,11 +244,17 @@ void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, co
             "c_stillslabtop[1] v_bedtop c_vmax cpu\n"
             "thermo          {}\nthermo_modify   lost warn norm no flush yes\n",
             stepsPerBatch);
-    // The pour: a batch, then the zone follows the bed (never downwards).
+}
+
+// The pour: a batch, then the zone follows the bed (never downwards), until a target is reached.
+void printPourLoop(fmt::ostream& f, const Recipe& r, const DeckSummary& s, const Cadence& cad, const DeckStart& start)
+{
+    const PourSpec& P = r.pour;
+    const std::string gap = fmt::format("{:.17g}", P.followGap);
     if (start.settling) f.print("jump            SELF settle\n");
     f.print("variable        b loop {} {}\nlabel           pour\n", start.nextBatch, s.batches);
     f.print("read_data       batches/batch_${{b}}.data add append shift 0.0 0.0 ${{dz}}\n");
-    f.print("run             {} post no\n", stepsPerBatch);
+    f.print("run             {} post no\n", cad.stepsPerBatch);
     if (P.followGap > 0) {
         // At the end of a block of batches (the zone is then clear of falling particles) the
         // zone moves to the bed top plus the gap, never downwards. LAMMPS 2022 has neither
@@ -274,8 +282,14 @@ void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, co
     if (cad.batchesPerCheckpoint) printCheckpoint(f, "b", cad.batchesPerCheckpoint, "pour");
     f.print("next            b\njump            SELF pour\n");
     f.print("print           \"SINTERBED pour ran out of batches\"\n");
-    // The settle: after min_time, until the kinetic energy per particle and the fastest
-    // particle are below the recipe's thresholds, or max_time.
+}
+
+// The settle: after min_time, until the kinetic energy per particle and the fastest particle
+// are below the recipe's thresholds, or max_time; then the bed's dump and the last restart.
+void printSettleLoop(fmt::ostream& f, const Recipe& r, const Cadence& cad, const DeckStart& start, double timeStep)
+{
+    const SettleSpec& S = r.settle;
+    const std::uint64_t settleChunk = cad.settleChunk;
     const std::uint64_t minChunks = static_cast<std::uint64_t>(std::ceil(S.minTime / (settleChunk * timeStep) - 1e-9));
     const std::uint64_t maxChunks =
         std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::ceil(S.maxTime / (settleChunk * timeStep) - 1e-9)));
@@ -296,6 +310,20 @@ void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, co
     f.print("write_restart   final.restart\njump            SELF finished\n");
     f.print("label           zonefull\nprint           \"SINTERBED the bed reached the pour zone at batch ${{b}}\"\n"
             "quit            3\nlabel           finished\n");
+}
+
+// The deck itself: from scratch (start.resume false) or from a checkpoint's restart file.
+void writeDeckFile(const Recipe& r, const DeckSummary& s, const Cadence& cad, const std::filesystem::path& path,
+                   const DeckStart& start)
+{
+    const auto sampler = r.sampler();
+    const double dmax = sampler->maxDiameter(), dmin = sampler->minDiameter();
+    auto f = fmt::output_file(path.string());
+    printDeckStart(f, r, start, dmax);
+    printContactModel(f, r, s.timeStep, dmin);
+    printBedMeasures(f, r, start, dmax, cad.stepsPerBatch);
+    printPourLoop(f, r, s, cad, start);
+    printSettleLoop(f, r, cad, start, s.timeStep);
 }
 
 std::size_t countBatchFiles(const std::filesystem::path& dir)
