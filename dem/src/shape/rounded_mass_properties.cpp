@@ -48,38 +48,56 @@ double angleBetween(const Vec3& a, const Vec3& b) { return std::atan2(a.cross(b)
 struct EdgeFaces {
     int first = -1, second = -1; // the triangles on either side
 };
-} // namespace
 
-RoundedMassProperties roundedMassProperties(const HullMesh& core, double r)
+// Each triangle's outward unit normal and area.
+struct FaceGeometry {
+    std::vector<Vec3> normal;
+    std::vector<double> area;
+};
+
+FaceGeometry faceGeometry(const HullMesh& core)
 {
     const auto& P = core.vertices;
     const auto& T = core.triangles;
-    std::vector<Vec3> normal(T.size());
-    std::vector<double> area(T.size());
+    FaceGeometry g;
+    g.normal.resize(T.size());
+    g.area.resize(T.size());
     for (std::size_t t = 0; t < T.size(); ++t) {
         const Vec3 c = (P[T[t][1]] - P[T[t][0]]).cross(P[T[t][2]] - P[T[t][0]]);
-        area[t] = 0.5 * c.norm();
-        normal[t] = c.normalized();
+        g.area[t] = 0.5 * c.norm();
+        g.normal[t] = c.normalized();
     }
+    return g;
+}
+
+// The core, as tetrahedra from its vertices' mean, and the prism over each face; returns the
+// core's surface.
+double addCoreAndFacePrisms(Moments& m, const HullMesh& core, const FaceGeometry& faces, double r)
+{
+    const auto& P = core.vertices;
+    const auto& T = core.triangles;
     Vec3 inside = Vec3::Zero();
     for (const Vec3& p : P) inside += p;
     inside /= static_cast<double>(P.size());
-
-    Moments m;
     double faceArea = 0;
     for (std::size_t t = 0; t < T.size(); ++t) {
         const Vec3 &a = P[T[t][0]], &b = P[T[t][1]], &c = P[T[t][2]];
         m.addTetrahedron(inside, a, b, c, false);
-        faceArea += area[t];
+        faceArea += faces.area[t];
         if (r > 0.0) {
-            const Vec3 h = r * normal[t];
+            const Vec3 h = r * faces.normal[t];
             m.addTetrahedron(a, b, c, a + h, true);
             m.addTetrahedron(b, c, a + h, b + h, true);
             m.addTetrahedron(c, a + h, b + h, c + h, true);
         }
     }
+    return faceArea;
+}
 
-    // Edges: each undirected edge with its two triangles.
+// Each undirected edge with its two triangles.
+std::map<std::pair<int, int>, EdgeFaces> edgesOf(const HullMesh& core)
+{
+    const auto& T = core.triangles;
     std::map<std::pair<int, int>, EdgeFaces> edges;
     for (std::size_t t = 0; t < T.size(); ++t)
         for (int k = 0; k < 3; ++k) {
@@ -87,15 +105,23 @@ RoundedMassProperties roundedMassProperties(const HullMesh& core, double r)
             EdgeFaces& e = edges[{std::min(i, j), std::max(i, j)}];
             (e.first < 0 ? e.first : e.second) = static_cast<int>(t);
         }
-    double meanWidthTerm = 0; // sum over edges of L phi
-    for (const auto& [ij, faces] : edges) {
-        if (faces.second < 0) throw DemError("roundedMassProperties: the core's mesh is not closed");
+    return edges;
+}
+
+// The cylinder wedge of radius r along each edge, between its faces' normals; returns the sum
+// over the edges of L phi (the mean width's term of the surface).
+double addEdgeWedges(Moments& m, const HullMesh& core, const FaceGeometry& faces, double r)
+{
+    const auto& P = core.vertices;
+    double meanWidthTerm = 0;
+    for (const auto& [ij, sides] : edgesOf(core)) {
+        if (sides.second < 0) throw DemError("roundedMassProperties: the core's mesh is not closed");
         const Vec3 a = P[ij.first];
         const Vec3 d = P[ij.second] - a;
         const double L = d.norm();
         const Vec3 e = d / L;
-        const Vec3 p = normal[faces.first];
-        const Vec3 n2 = normal[faces.second];
+        const Vec3 p = faces.normal[sides.first];
+        const Vec3 n2 = faces.normal[sides.second];
         const double phi = angleBetween(p, n2);
         meanWidthTerm += L * phi;
         if (!(r > 0.0) || phi < 1e-14) continue; // coplanar triangles: no wedge
@@ -113,51 +139,81 @@ RoundedMassProperties roundedMassProperties(const HullMesh& core, double r)
                      L * L * L / 3.0 * e * e.transpose()) +
                 g * y1.transpose() + y1 * g.transpose() + L * y2;
     }
+    return meanWidthTerm;
+}
 
-    // Corners: the faces around each one in turn, their normals the normal cone's corners.
-    if (r > 0.0) {
-        std::vector<std::map<int, int>> around(P.size()); // vertex -> (next vertex b -> triangle v b c)
-        for (std::size_t t = 0; t < T.size(); ++t)
-            for (int k = 0; k < 3; ++k) around[T[t][k]][T[t][(k + 1) % 3]] = static_cast<int>(t);
-        for (std::size_t v = 0; v < P.size(); ++v) {
-            if (around[v].empty()) continue;
-            std::vector<Vec3> cone;
-            int t = around[v].begin()->second;
-            for (std::size_t guard = 0; guard <= around[v].size(); ++guard) {
-                cone.push_back(normal[t]);
-                int k = 0;
-                while (T[t][k] != static_cast<int>(v)) ++k;
-                const int c = T[t][(k + 2) % 3]; // the next triangle around v starts at v c
-                t = around[v].at(c);
-                if (t == around[v].begin()->second) break;
-            }
-            Vec3 mid = Vec3::Zero();
-            for (const Vec3& n : cone) mid += n;
-            double omega = 0;
-            Vec3 unitIntegral = Vec3::Zero();
-            const std::size_t nc = cone.size();
-            for (std::size_t k = 0; k < nc; ++k) {
-                const Vec3 &nk = cone[k], &nl = cone[(k + 1) % nc];
-                if (k >= 1 && k + 1 < nc) {
-                    const Vec3& n0 = cone[0];
-                    omega += 2.0 * std::atan2(std::abs(n0.dot(nk.cross(nl))), 1.0 + n0.dot(nk) + nk.dot(nl) + nl.dot(n0));
-                }
-                const Vec3 side = nk.cross(nl);
-                const double sn = side.norm();
-                if (sn < 1e-15) continue;
-                Vec3 inward = side / sn;
-                if (inward.dot(mid) < 0.0) inward = -inward;
-                unitIntegral += 0.5 * angleBetween(nk, nl) * inward;
-            }
-            const Vec3 x = P[v];
-            const double vol = r * r * r / 3.0 * omega;
-            const Vec3 y1 = std::pow(r, 4) / 4.0 * unitIntegral;
-            m.v += vol;
-            m.m1 += vol * x + y1;
-            m.m2 += vol * x * x.transpose() + x * y1.transpose() + y1 * x.transpose();
-        }
-        m.m2 += 4.0 * M_PI * std::pow(r, 5) / 15.0 * Mat3::Identity();
+// The normal cone of corner V: the normals of the faces around it, in turn. AROUND maps each
+// next vertex b to the triangle v b c.
+std::vector<Vec3> normalCone(const HullMesh& core, const FaceGeometry& faces, const std::map<int, int>& around,
+                             std::size_t v)
+{
+    const auto& T = core.triangles;
+    std::vector<Vec3> cone;
+    int t = around.begin()->second;
+    for (std::size_t guard = 0; guard <= around.size(); ++guard) {
+        cone.push_back(faces.normal[t]);
+        int k = 0;
+        while (T[t][k] != static_cast<int>(v)) ++k;
+        const int c = T[t][(k + 2) % 3]; // the next triangle around v starts at v c
+        t = around.at(c);
+        if (t == around.begin()->second) break;
     }
+    return cone;
+}
+
+// The ball sector of radius r at corner X over its normal cone: its volume and first moment
+// from the cone's solid angle and the integral of the unit vector over it.
+void addCornerSector(Moments& m, const Vec3& x, const std::vector<Vec3>& cone, double r)
+{
+    Vec3 mid = Vec3::Zero();
+    for (const Vec3& n : cone) mid += n;
+    double omega = 0;
+    Vec3 unitIntegral = Vec3::Zero();
+    const std::size_t nc = cone.size();
+    for (std::size_t k = 0; k < nc; ++k) {
+        const Vec3 &nk = cone[k], &nl = cone[(k + 1) % nc];
+        if (k >= 1 && k + 1 < nc) {
+            const Vec3& n0 = cone[0];
+            omega += 2.0 * std::atan2(std::abs(n0.dot(nk.cross(nl))), 1.0 + n0.dot(nk) + nk.dot(nl) + nl.dot(n0));
+        }
+        const Vec3 side = nk.cross(nl);
+        const double sn = side.norm();
+        if (sn < 1e-15) continue;
+        Vec3 inward = side / sn;
+        if (inward.dot(mid) < 0.0) inward = -inward;
+        unitIntegral += 0.5 * angleBetween(nk, nl) * inward;
+    }
+    const double vol = r * r * r / 3.0 * omega;
+    const Vec3 y1 = std::pow(r, 4) / 4.0 * unitIntegral;
+    m.v += vol;
+    m.m1 += vol * x + y1;
+    m.m2 += vol * x * x.transpose() + x * y1.transpose() + y1 * x.transpose();
+}
+
+// Every corner's sector, and their second moments about their corners, which add up to one
+// ball's.
+void addCornerSectors(Moments& m, const HullMesh& core, const FaceGeometry& faces, double r)
+{
+    const auto& P = core.vertices;
+    const auto& T = core.triangles;
+    std::vector<std::map<int, int>> around(P.size()); // vertex -> (next vertex b -> triangle v b c)
+    for (std::size_t t = 0; t < T.size(); ++t)
+        for (int k = 0; k < 3; ++k) around[T[t][k]][T[t][(k + 1) % 3]] = static_cast<int>(t);
+    for (std::size_t v = 0; v < P.size(); ++v) {
+        if (around[v].empty()) continue;
+        addCornerSector(m, P[v], normalCone(core, faces, around[v], v), r);
+    }
+    m.m2 += 4.0 * M_PI * std::pow(r, 5) / 15.0 * Mat3::Identity();
+}
+} // namespace
+
+RoundedMassProperties roundedMassProperties(const HullMesh& core, double r)
+{
+    const FaceGeometry faces = faceGeometry(core);
+    Moments m;
+    const double faceArea = addCoreAndFacePrisms(m, core, faces, r);
+    const double meanWidthTerm = addEdgeWedges(m, core, faces, r);
+    if (r > 0.0) addCornerSectors(m, core, faces, r);
 
     RoundedMassProperties out;
     out.volume = m.v;
