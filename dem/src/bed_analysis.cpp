@@ -77,52 +77,26 @@ double sphereVolumeInCylinderSlab(double rho, double zc, double r, double Rc, do
     return 0.5 * (hi - lo) * s;
 }
 
-BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, double z0)
-{
-    BedReport rep;
-    const std::size_t n = p.size();
-    rep.particles = n;
-    if (n == 0) return rep;
-    double rsum = 0, r2sum = 0, r3sum = 0, zmax = z0;
-    std::vector<double> rho(n);
-    // A shaped granule counts as its equal-volume sphere at its centroid: its volume and its
-    // sieve size are exact, its spread over slabs and annuli smeared by its shape.
-    const std::vector<double> radius = p.equalVolumeRadii();
-    for (std::size_t i = 0; i < n; ++i) {
-        const double r = radius[i];
-        rsum += r;
-        r2sum += r * r;
-        r3sum += r * r * r;
-        zmax = std::max(zmax, p.x[i].z() + r);
-        rho[i] = std::hypot(p.x[i].x() - cx, p.x[i].y() - cy);
-    }
-    rep.meanDiameter = 2 * rsum / n;
-    if (!(r2sum > 0)) return rep; // no particle of positive size: nothing to measure
-    rep.sauterDiameter = 2 * r3sum / r2sum;
-    // Every length of the analysis (slab and annulus widths, the core's
-    // margins, the profile's reach) is in units of d32, not of the number
-    // mean: fines of little volume are most of a sinter bed's count and would
-    // shrink the margins below the wall layer of the granules that carry it.
-    const double d = rep.sauterDiameter;
-    // Axial profile over the full section (spheres are inside the pot).
-    const double dz = d / 10;
-    const std::size_t nz = static_cast<std::size_t>(std::ceil((zmax + dz - z0) / dz));
-    std::vector<double> below(nz + 1, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        const double zc = p.x[i].z(), r = radius[i];
-        const std::size_t k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r - z0) / dz)));
-        for (std::size_t k = k0; k <= nz; ++k) {
-            const double e = z0 + k * dz;
-            below[k] += capBelow(e - zc, r);
-        }
-    }
-    std::vector<double> zc(nz), phi(nz);
-    for (std::size_t k = 0; k < nz; ++k) {
-        zc[k] = z0 + (k + 0.5) * dz;
-        phi[k] = (below[k + 1] - below[k]) / (M_PI * R * R * dz);
-        rep.axial.push_back({zc[k], 1 - phi[k]});
-    }
-    auto findTop = [&](double thr, double zstart) {
+namespace {
+
+// Each granule's equal-volume radius and its distance from the pot's axis, and the bed's
+// highest particle top (at least z0).
+struct BedGranules {
+    const ParticleStore& p;
+    std::vector<double> radius, rho;
+    double zmax;
+};
+
+// The axial profile of the solid fraction, slabs of dz from z0 over the full section
+// (spheres are inside the pot).
+struct AxialProfile {
+    std::vector<double> zc, phi;
+
+    // The first height from zstart up where the solid fraction falls below thr, between the
+    // slabs' centres.
+    double topBelow(double thr, double zstart) const
+    {
+        const std::size_t nz = zc.size();
         std::size_t k0 = std::lower_bound(zc.begin(), zc.end(), zstart) - zc.begin();
         for (std::size_t k = std::max<std::size_t>(k0, 1); k < nz; ++k) {
             if (phi[k] < thr && thr <= phi[k - 1]) {
@@ -132,46 +106,64 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
             if (phi[k] < thr && phi[k - 1] < thr) return zc[k - 1];
         }
         return zc.back();
-    };
-    auto solidIn = [&](double Rc, double z1, double z2) {
-        double v = 0;
-        for (std::size_t i = 0; i < n; ++i)
-            v += sphereVolumeInCylinderSlab(rho[i], p.x[i].z(), radius[i], Rc, z1, z2);
-        return v;
-    };
+    }
+};
+
+AxialProfile axialProfile(const BedGranules& g, double R, double z0, double dz)
+{
+    const std::size_t n = g.radius.size();
+    const std::size_t nz = static_cast<std::size_t>(std::ceil((g.zmax + dz - z0) / dz));
+    std::vector<double> below(nz + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double zc = g.p.x[i].z(), r = g.radius[i];
+        const std::size_t k0 = static_cast<std::size_t>(std::max(0.0, std::floor((zc - r - z0) / dz)));
+        for (std::size_t k = k0; k <= nz; ++k) {
+            const double e = z0 + k * dz;
+            below[k] += capBelow(e - zc, r);
+        }
+    }
+    AxialProfile a;
+    a.zc.resize(nz);
+    a.phi.resize(nz);
+    for (std::size_t k = 0; k < nz; ++k) {
+        a.zc[k] = z0 + (k + 0.5) * dz;
+        a.phi[k] = (below[k + 1] - below[k]) / (M_PI * R * R * dz);
+    }
+    return a;
+}
+
+// The solid volume of the granules inside the cylinder of radius Rc between z1 and z2.
+double solidIn(const BedGranules& g, double Rc, double z1, double z2)
+{
+    double v = 0;
+    for (std::size_t i = 0; i < g.radius.size(); ++i)
+        v += sphereVolumeInCylinderSlab(g.rho[i], g.p.x[i].z(), g.radius[i], Rc, z1, z2);
+    return v;
+}
+
+// The median solid fraction of the slabs from 2 d above the floor to half the bed's height
+// (0.6 when there are none).
+double plateauSolidFraction(const AxialProfile& a, double z0, double zmax, double d)
+{
     std::vector<double> plateau;
-    for (std::size_t k = 0; k < nz; ++k)
-        if (zc[k] > z0 + 2 * d && zc[k] < z0 + 0.5 * (zmax - z0)) plateau.push_back(phi[k]);
+    for (std::size_t k = 0; k < a.zc.size(); ++k)
+        if (a.zc[k] > z0 + 2 * d && a.zc[k] < z0 + 0.5 * (zmax - z0)) plateau.push_back(a.phi[k]);
     double phiRef = 0.6;
     if (!plateau.empty()) {
         std::nth_element(plateau.begin(), plateau.begin() + plateau.size() / 2, plateau.end());
         phiRef = plateau[plateau.size() / 2];
     }
-    const double zmid = z0 + 0.5 * (zmax - z0);
-    double ztop = findTop(0.5 * phiRef, zmid), phiCore = phiRef;
-    // A pot at most 2 d wide has no core; its top is found from the plateau.
-    const double Rcore = R - d;
-    const bool hasCore = Rcore > 0;
-    for (int it = 0; it < 20 && hasCore; ++it) {
-        const double z1 = z0 + d, z2 = ztop - d;
-        phiCore = z2 > z1 ? solidIn(Rcore, z1, z2) / (M_PI * Rcore * Rcore * (z2 - z1)) : phiRef;
-        const double zn = findTop(0.5 * phiCore, zmid);
-        if (std::abs(zn - ztop) < 1e-9) break;
-        ztop = zn;
-    }
-    const double z1 = z0 + d, z2 = ztop - d;
-    rep.bedHeight = ztop - z0;
-    rep.porosityCore = hasCore ? 1 - phiCore : std::numeric_limits<double>::quiet_NaN();
-    rep.porosityOverall = 1 - solidIn(R, z0, ztop) / (M_PI * R * R * (ztop - z0));
-    // Radial profile over the core heights (the whole bed's where it is too
-    // shallow to have them), annuli of d/10 inwards from the wall, out to 5 d
-    // or to the axis of a narrower pot.
-    const double zr1 = z2 > z1 ? z1 : z0, zr2 = z2 > z1 ? z2 : ztop;
-    if (!(zr2 > zr1)) return rep;
+    return phiRef;
+}
+
+// The radial profile between zr1 and zr2: annuli of d/10 inwards from the wall, out to 5 d
+// or to the axis of a narrower pot; and the first minimum of its porosity from the wall.
+void radialProfile(BedReport& rep, const BedGranules& g, double R, double d, double zr1, double zr2)
+{
     const double dr = d / 10;
     const int nb = static_cast<int>(std::clamp(std::floor(R / dr * (1 + 1e-12)), 1.0, 50.0));
     std::vector<double> vin(nb + 1);
-    for (int k = 0; k <= nb; ++k) vin[k] = solidIn(R - k * dr, zr1, zr2);
+    for (int k = 0; k <= nb; ++k) vin[k] = solidIn(g, R - k * dr, zr1, zr2);
     for (int k = 0; k < nb; ++k) {
         const double ro = R - k * dr, ri = R - (k + 1) * dr;
         const double area = M_PI * (ro * ro - ri * ri) * (zr2 - zr1);
@@ -182,6 +174,61 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
             rep.firstMinimumFromWall = rep.radial[k].position;
             break;
         }
+}
+
+} // namespace
+
+BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, double z0)
+{
+    BedReport rep;
+    const std::size_t n = p.size();
+    rep.particles = n;
+    if (n == 0) return rep;
+    double rsum = 0, r2sum = 0, r3sum = 0;
+    // A shaped granule counts as its equal-volume sphere at its centroid: its volume and its
+    // sieve size are exact, its spread over slabs and annuli smeared by its shape.
+    BedGranules g{p, p.equalVolumeRadii(), std::vector<double>(n), z0};
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = g.radius[i];
+        rsum += r;
+        r2sum += r * r;
+        r3sum += r * r * r;
+        g.zmax = std::max(g.zmax, p.x[i].z() + r);
+        g.rho[i] = std::hypot(p.x[i].x() - cx, p.x[i].y() - cy);
+    }
+    rep.meanDiameter = 2 * rsum / n;
+    if (!(r2sum > 0)) return rep; // no particle of positive size: nothing to measure
+    rep.sauterDiameter = 2 * r3sum / r2sum;
+    // Every length of the analysis (slab and annulus widths, the core's
+    // margins, the profile's reach) is in units of d32, not of the number
+    // mean: fines of little volume are most of a sinter bed's count and would
+    // shrink the margins below the wall layer of the granules that carry it.
+    const double d = rep.sauterDiameter;
+    const double zmax = g.zmax;
+    const AxialProfile axial = axialProfile(g, R, z0, d / 10);
+    for (std::size_t k = 0; k < axial.zc.size(); ++k) rep.axial.push_back({axial.zc[k], 1 - axial.phi[k]});
+    const double phiRef = plateauSolidFraction(axial, z0, zmax, d);
+    const double zmid = z0 + 0.5 * (zmax - z0);
+    double ztop = axial.topBelow(0.5 * phiRef, zmid), phiCore = phiRef;
+    // A pot at most 2 d wide has no core; its top is found from the plateau.
+    const double Rcore = R - d;
+    const bool hasCore = Rcore > 0;
+    for (int it = 0; it < 20 && hasCore; ++it) {
+        const double z1 = z0 + d, z2 = ztop - d;
+        phiCore = z2 > z1 ? solidIn(g, Rcore, z1, z2) / (M_PI * Rcore * Rcore * (z2 - z1)) : phiRef;
+        const double zn = axial.topBelow(0.5 * phiCore, zmid);
+        if (std::abs(zn - ztop) < 1e-9) break;
+        ztop = zn;
+    }
+    const double z1 = z0 + d, z2 = ztop - d;
+    rep.bedHeight = ztop - z0;
+    rep.porosityCore = hasCore ? 1 - phiCore : std::numeric_limits<double>::quiet_NaN();
+    rep.porosityOverall = 1 - solidIn(g, R, z0, ztop) / (M_PI * R * R * (ztop - z0));
+    // The radial profile over the core heights (the whole bed's where it is too shallow to
+    // have them).
+    const double zr1 = z2 > z1 ? z1 : z0, zr2 = z2 > z1 ? z2 : ztop;
+    if (!(zr2 > zr1)) return rep;
+    radialProfile(rep, g, R, d, zr1, zr2);
     return rep;
 }
 
