@@ -15,7 +15,6 @@
 #include <optional>
 #include <sstream>
 
-
 #ifndef SINTERBED_DEM_VERSION
 #define SINTERBED_DEM_VERSION "unknown"
 #endif
@@ -28,11 +27,6 @@ using namespace bed_layout;
 namespace {
 
 constexpr const char* kBedSchema = "sinterbed-bed/1";
-
-
-
-
-
 
 // A profile of K rows (position, porosity), its columns named with their units.
 void writeProfile(H5File& f, const std::string& name, const std::vector<ProfilePoint>& q, const char* position)
@@ -66,8 +60,6 @@ std::vector<std::string> materialNames(const DemSystem& sys)
     for (const auto& m : sys.materials) names.push_back(m.name);
     return names;
 }
-
-
 
 // Each material's body at unit equal-volume diameter (its core's corners in the principal
 // frame, the rounding radius), so that a reader rebuilds every granule from its position,
@@ -260,41 +252,10 @@ void readShapes(const H5File& f, StoredBed& b, const std::string& path)
     }
 }
 
-} // namespace
-
-void checkBedFitsPot(const ParticleStore& p, double potDiameter, std::optional<double> potHeight,
-                     const std::string& path)
+// /particles: one row per particle in every dataset, each radius positive and each position and
+// velocity finite; what a bed file does not store (forces, masses, liquid) is zero.
+void readStoredParticles(const H5File& f, StoredBed& b, const std::string& path)
 {
-    const double R = 0.5 * potDiameter;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const double r = p.radius[i], rho = std::hypot(p.x[i].x(), p.x[i].y()), z = p.x[i].z();
-        if (2.0 * r >= potDiameter)
-            throw DemError(fmt::format("{}: particle {} has diameter {:.6g} mm, not smaller than the pot's {:.6g} mm",
-                                       path, i, 2e3 * r, 1e3 * potDiameter));
-        if (rho > R + r)
-            throw DemError(fmt::format("{}: particle {} (radius {:.6g} mm) lies wholly outside the pot: its centre is "
-                                       "{:.6g} mm from the axis, the wall {:.6g} mm",
-                                       path, i, 1e3 * r, 1e3 * rho, 1e3 * R));
-        if (z < -r)
-            throw DemError(fmt::format("{}: particle {} (radius {:.6g} mm) lies wholly below the pot's floor (z = 0): "
-                                       "its centre is at z = {:.6g} mm",
-                                       path, i, 1e3 * r, 1e3 * z));
-        if (potHeight && z > *potHeight + r)
-            throw DemError(fmt::format("{}: particle {} (radius {:.6g} mm) lies wholly above the pot's top (z = {:.6g} "
-                                       "mm): its centre is at z = {:.6g} mm",
-                                       path, i, 1e3 * r, 1e3 * *potHeight, 1e3 * z));
-    }
-}
-
-StoredBed readBedFile(const std::string& path)
-{
-    H5File f = H5File::open(path);
-    requireBedSchema(f);
-    StoredBed b;
-    b.schema = kBedSchema;
-    b.recipeText = storedText(f, "recipe").value_or(std::string());
-    b.codeVersion = f.hasAttr("/", "code_version") ? f.attrString("/", "code_version") : std::string("unknown");
-    potFromRecipe(b, path);
     const std::vector<double> r = f.read<double>("/particles/radius");
     const std::size_t n = r.size();
     // Every dataset of /particles has one row per particle (those this reader does not use too:
@@ -332,12 +293,13 @@ StoredBed readBedFile(const std::string& path)
             throw DemError(fmt::format("{}: particle {} has velocity {} m/s; a velocity must be finite", path, i,
                                        triple(p.v[i])));
     }
-    requireExtent(p, path);
-    readShapes(f, b, path);
-    if (b.potDiameter) checkBedFitsPot(p, *b.potDiameter, b.potHeight, path);
-    // The stored report is only shown beside the new analysis, so a damaged or missing
-    // one is no reason to refuse the bed: what cannot be read is NaN (or no profile).
-    BedReport& rep = b.report;
+}
+
+// The stored report is only shown beside the new analysis, so a damaged or missing
+// one is no reason to refuse the bed: what cannot be read is NaN (or no profile).
+BedReport readStoredReport(const H5File& f, std::size_t n)
+{
+    BedReport rep;
     rep.particles = n;
     const bool hasReport = f.exists("/report");
     auto stored = [&](const char* name) {
@@ -366,6 +328,49 @@ StoredBed readBedFile(const std::string& path)
     };
     rep.radial = profile("/report/radial_porosity");
     rep.axial = profile("/report/axial_porosity");
+    return rep;
+}
+
+} // namespace
+
+void checkBedFitsPot(const ParticleStore& p, double potDiameter, std::optional<double> potHeight,
+                     const std::string& path)
+{
+    const double R = 0.5 * potDiameter;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        const double r = p.radius[i], rho = std::hypot(p.x[i].x(), p.x[i].y()), z = p.x[i].z();
+        if (2.0 * r >= potDiameter)
+            throw DemError(fmt::format("{}: particle {} has diameter {:.6g} mm, not smaller than the pot's {:.6g} mm",
+                                       path, i, 2e3 * r, 1e3 * potDiameter));
+        if (rho > R + r)
+            throw DemError(fmt::format("{}: particle {} (radius {:.6g} mm) lies wholly outside the pot: its centre is "
+                                       "{:.6g} mm from the axis, the wall {:.6g} mm",
+                                       path, i, 1e3 * r, 1e3 * rho, 1e3 * R));
+        if (z < -r)
+            throw DemError(fmt::format("{}: particle {} (radius {:.6g} mm) lies wholly below the pot's floor (z = 0): "
+                                       "its centre is at z = {:.6g} mm",
+                                       path, i, 1e3 * r, 1e3 * z));
+        if (potHeight && z > *potHeight + r)
+            throw DemError(fmt::format("{}: particle {} (radius {:.6g} mm) lies wholly above the pot's top (z = {:.6g} "
+                                       "mm): its centre is at z = {:.6g} mm",
+                                       path, i, 1e3 * r, 1e3 * *potHeight, 1e3 * z));
+    }
+}
+
+StoredBed readBedFile(const std::string& path)
+{
+    H5File f = H5File::open(path);
+    requireBedSchema(f);
+    StoredBed b;
+    b.schema = kBedSchema;
+    b.recipeText = storedText(f, "recipe").value_or(std::string());
+    b.codeVersion = f.hasAttr("/", "code_version") ? f.attrString("/", "code_version") : std::string("unknown");
+    potFromRecipe(b, path);
+    readStoredParticles(f, b, path);
+    requireExtent(b.particles, path);
+    readShapes(f, b, path);
+    if (b.potDiameter) checkBedFitsPot(b.particles, *b.potDiameter, b.potHeight, path);
+    b.report = readStoredReport(f, b.particles.size());
     return b;
 }
 
