@@ -35,7 +35,7 @@ def set_point_flow(run, D):
 
 def with_pour(name, sf):
     """A bead bed's run name: a pour other than the peer's is named by its solids fraction (the names
-    tests/validation/recorded_bead_recipes_checks.py reads the recipe from)."""
+    tests/validation/test_recorded_bead_recipes.py reads the recipe from)."""
     return name if sf == bead_recipe.PEER_SOLIDS_FRACTION else f"{name}_sf{sf:g}"
 
 

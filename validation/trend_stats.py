@@ -17,7 +17,7 @@ With one seed there is no scatter to pool: then no step may rise (the strict for
 import math
 
 # Two-sided 95 % quantiles of Student's t (0.975) for 1..30 degrees of freedom (standard tables;
-# tests/validation/trend_stats_checks.py integrates the t density at each to 0.975). Beyond 30
+# tests/validation/test_trend_stats.py integrates the t density at each to 0.975). Beyond 30
 # the value at 30 is used, which is conservative (the limit is 1.960).
 _T975 = (12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
          2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
