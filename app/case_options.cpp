@@ -58,91 +58,123 @@ void CaseOptions::addTo(CLI::App& cmd)
     cmd.add_flag("--transient", transient, "transient (PIMPLE) instead of steady (SIMPLE)");
 }
 
+namespace {
+
+using sinterbed::foamcase::CaseSpec;
+
+constexpr double mm = 1e-3;
+
+void overridePotAndMesh(const CaseOptions& o, CaseSpec& c)
+{
+    if (o.diameterMm) c.pot.diameter = mm * *o.diameterMm;
+    if (o.bedHeightMm) c.pot.bedHeight = mm * *o.bedHeightMm;
+    if (o.freeboardMm) c.pot.freeboard = mm * *o.freeboardMm;
+    if (o.plenumMm) c.pot.plenum = mm * *o.plenumMm;
+    if (o.cellSizeMm) c.mesh.cellSize = mm * *o.cellSizeMm;
+    if (o.axialCellSizeMm) c.mesh.axialCellSize = mm * *o.axialCellSizeMm;
+    if (o.wallGrading) c.mesh.wallGrading = *o.wallGrading;
+}
+
+void overrideBed(const CaseOptions& o, CaseSpec& c)
+{
+    if (o.source) c.bed.source = *o.source;
+    if (o.porosity) c.bed.porosity = *o.porosity;
+    if (o.particleDiameterMm) c.bed.particleDiameter = mm * *o.particleDiameterMm;
+    if (o.sphericity) c.bed.sphericity = *o.sphericity;
+    if (o.radialProfile) c.bed.radialProfile = *o.radialProfile;
+    if (o.wallPorosity) c.bed.wallPorosity = *o.wallPorosity;
+    if (o.decayLengthMm) c.bed.decayLength = mm * *o.decayLengthMm;
+    if (o.endCells) c.bed.endCells = *o.endCells;
+    if (o.switching) c.bed.switching = *o.switching;
+    if (o.smoothingWidth) c.bed.smoothingWidth = *o.smoothingWidth;
+    if (o.samplesPerParticle) c.bed.samplesPerParticle = *o.samplesPerParticle;
+    if (o.coupling) c.bed.coupling = *o.coupling;
+    if (o.demTimePerExchange) c.bed.demTimePerExchange = *o.demTimePerExchange;
+    if (o.couplingInterval) c.bed.couplingInterval = *o.couplingInterval;
+    if (o.maxExchanges) c.bed.maxExchanges = *o.maxExchanges;
+}
+
+void overrideFlowAndSolver(const CaseOptions& o, CaseSpec& c)
+{
+    using sinterbed::foamcase::Drive;
+    if (o.drive) c.flow.drive = *o.drive == "suction" ? Drive::Suction : Drive::Velocity;
+    if (o.velocity) c.flow.superficialVelocity = *o.velocity;
+    if (o.suctionMmH2O) c.flow.suction = 9.80665 * *o.suctionMmH2O;
+    if (o.drag) c.flow.drag = *o.drag;
+    if (o.ergunPreset) c.flow.ergunPreset = *o.ergunPreset;
+    if (o.ergunA) c.flow.ergunA = *o.ergunA;
+    if (o.ergunB) c.flow.ergunB = *o.ergunB;
+    if (o.density) c.flow.density = *o.density;
+    if (o.temperature) c.flow.temperature = *o.temperature;
+    if (o.np) c.solver.np = *o.np;
+    if (o.maxIterations) c.solver.maxIterations = *o.maxIterations;
+    if (o.tolerance) c.solver.pressureDropTolerance = *o.tolerance;
+    if (o.transient) c.solver.steady = false;
+}
+
+// Every particle of the DEM bed in FILE inside the case's pot; returns their mean diameter.
+double meanDiameterInPot(const sinterbed::coupling::ParticleBed& bed, const std::string& file, double potDiameter)
+{
+    double dsum = 0;
+    for (std::size_t i = 0; i < bed.radius.size(); ++i) {
+        const auto& x = bed.position[i];
+        dsum += 2 * bed.radius[i];
+        // The bed's reader checks the pot the bed was packed in; this case's pot (--diameter-mm
+        // or the case recipe) may be narrower, and a particle as wide as it blocks the pot.
+        if (!(2 * bed.radius[i] < potDiameter))
+            throw std::invalid_argument(fmt::format(
+                "--bed-file {}: particle {} has diameter {:.6g} mm, not smaller than the case's pot "
+                "diameter {:.6g} mm (the bed was packed in another pot?)",
+                file, i, 2e3 * bed.radius[i], 1e3 * potDiameter));
+        // Soft contacts press particles into the wall (a soft fine granule under coarse
+        // ones by half its radius and more): only a centre outside the pot is refused;
+        // the mapping moves samples beyond the wall back inside (no solid volume lost).
+        if (std::hypot(x[0], x[1]) > 0.5 * potDiameter)
+            throw std::invalid_argument(fmt::format(
+                "--bed-file: particle {} (radius {} m) at r = {} m does not fit the pot of diameter {} m",
+                i, bed.radius[i], std::hypot(x[0], x[1]), potDiameter));
+    }
+    return dsum / double(bed.radius.size());
+}
+
+// A DEM bed (--bed-file): the mesh gets a face layer at its top, the solver its fields.
+void takeDemBed(const CaseOptions& o, CaseSpec& c)
+{
+    const std::string& file = *o.bedFile;
+    const auto bed = sinterbed::coupling::readParticleBed(file);
+    if (bed.shaped() && o.sphericity && *o.sphericity != 1)
+        throw std::invalid_argument(fmt::format(
+            "--sphericity {}: the DEM bed in {} holds shaped granules, and the flow takes each cell's "
+            "sphericity from their bodies; leave --sphericity out",
+            *o.sphericity, file));
+    c.bed.source = "registry";
+    c.bed.bedFile = std::filesystem::absolute(file).string();
+    if (!o.bedHeightMm) c.pot.bedHeight = bed.bedHeight;
+    else if (bed.bedHeight > c.pot.bedHeight * (1 + 1e-6))
+        throw std::invalid_argument(fmt::format(
+            "--bed-height-mm {}: the DEM bed in {} is {:.2f} mm tall, taller than the pot's bed section; "
+            "leave --bed-height-mm out to take the DEM bed's height",
+            *o.bedHeightMm, file, 1e3 * bed.bedHeight));
+    c.bed.particleDiameter = meanDiameterInPot(bed, file, c.pot.diameter);
+    if (c.bed.coupling == "two-way") {
+        const auto ckpt = std::filesystem::absolute(file).parent_path() / "checkpoint.h5";
+        if (!std::filesystem::exists(ckpt))
+            throw std::invalid_argument(fmt::format("--coupling two-way: no packer checkpoint {} beside the bed file "
+                                                    "(two-way restarts the DEM from it)", ckpt.string()));
+        c.bed.checkpointFile = ckpt.string();
+    }
+}
+
+}  // namespace
+
 sinterbed::foamcase::CaseSpec CaseOptions::spec() const
 {
-    using namespace sinterbed::foamcase;
-    CaseSpec c = recipe.empty() ? CaseSpec{} : loadCaseRecipe(recipe);
-    const double mm = 1e-3;
-    if (drive) c.flow.drive = *drive == "suction" ? Drive::Suction : Drive::Velocity;
-    if (velocity) c.flow.superficialVelocity = *velocity;
-    if (suctionMmH2O) c.flow.suction = 9.80665 * *suctionMmH2O;
-    if (diameterMm) c.pot.diameter = mm * *diameterMm;
-    if (bedHeightMm) c.pot.bedHeight = mm * *bedHeightMm;
-    if (freeboardMm) c.pot.freeboard = mm * *freeboardMm;
-    if (plenumMm) c.pot.plenum = mm * *plenumMm;
-    if (cellSizeMm) c.mesh.cellSize = mm * *cellSizeMm;
-    if (axialCellSizeMm) c.mesh.axialCellSize = mm * *axialCellSizeMm;
-    if (wallGrading) c.mesh.wallGrading = *wallGrading;
-    if (source) c.bed.source = *source;
-    if (porosity) c.bed.porosity = *porosity;
-    if (particleDiameterMm) c.bed.particleDiameter = mm * *particleDiameterMm;
-    if (sphericity) c.bed.sphericity = *sphericity;
-    if (radialProfile) c.bed.radialProfile = *radialProfile;
-    if (wallPorosity) c.bed.wallPorosity = *wallPorosity;
-    if (decayLengthMm) c.bed.decayLength = mm * *decayLengthMm;
-    if (endCells) c.bed.endCells = *endCells;
-    if (switching) c.bed.switching = *switching;
-    if (drag) c.flow.drag = *drag;
-    if (ergunPreset) c.flow.ergunPreset = *ergunPreset;
-    if (ergunA) c.flow.ergunA = *ergunA;
-    if (ergunB) c.flow.ergunB = *ergunB;
-    if (density) c.flow.density = *density;
-    if (smoothingWidth) c.bed.smoothingWidth = *smoothingWidth;
-    if (samplesPerParticle) c.bed.samplesPerParticle = *samplesPerParticle;
-    if (coupling) c.bed.coupling = *coupling;
-    if (demTimePerExchange) c.bed.demTimePerExchange = *demTimePerExchange;
-    if (couplingInterval) c.bed.couplingInterval = *couplingInterval;
-    if (maxExchanges) c.bed.maxExchanges = *maxExchanges;
-    if (bedFile) {
-        // A DEM bed: the mesh gets a face layer at its top, the solver its fields.
-        const auto bed = sinterbed::coupling::readParticleBed(*bedFile);
-        if (bed.shaped() && sphericity && *sphericity != 1)
-            throw std::invalid_argument(fmt::format(
-                "--sphericity {}: the DEM bed in {} holds shaped granules, and the flow takes each cell's "
-                "sphericity from their bodies; leave --sphericity out",
-                *sphericity, *bedFile));
-        c.bed.source = "registry";
-        c.bed.bedFile = std::filesystem::absolute(*bedFile).string();
-        if (!bedHeightMm) c.pot.bedHeight = bed.bedHeight;
-        else if (bed.bedHeight > c.pot.bedHeight * (1 + 1e-6))
-            throw std::invalid_argument(fmt::format(
-                "--bed-height-mm {}: the DEM bed in {} is {:.2f} mm tall, taller than the pot's bed section; "
-                "leave --bed-height-mm out to take the DEM bed's height",
-                *bedHeightMm, *bedFile, 1e3 * bed.bedHeight));
-        double dsum = 0;
-        for (std::size_t i = 0; i < bed.radius.size(); ++i) {
-            const auto& x = bed.position[i];
-            dsum += 2 * bed.radius[i];
-            // The bed's reader checks the pot the bed was packed in; this case's pot (--diameter-mm
-            // or the case recipe) may be narrower, and a particle as wide as it blocks the pot.
-            if (!(2 * bed.radius[i] < c.pot.diameter))
-                throw std::invalid_argument(fmt::format(
-                    "--bed-file {}: particle {} has diameter {:.6g} mm, not smaller than the case's pot "
-                    "diameter {:.6g} mm (the bed was packed in another pot?)",
-                    *bedFile, i, 2e3 * bed.radius[i], 1e3 * c.pot.diameter));
-            // Soft contacts press particles into the wall (a soft fine granule under coarse
-            // ones by half its radius and more): only a centre outside the pot is refused;
-            // the mapping moves samples beyond the wall back inside (no solid volume lost).
-            if (std::hypot(x[0], x[1]) > 0.5 * c.pot.diameter)
-                throw std::invalid_argument(fmt::format(
-                    "--bed-file: particle {} (radius {} m) at r = {} m does not fit the pot of diameter {} m",
-                    i, bed.radius[i], std::hypot(x[0], x[1]), c.pot.diameter));
-        }
-        c.bed.particleDiameter = dsum / double(bed.radius.size());
-        if (c.bed.coupling == "two-way") {
-            const auto ckpt = std::filesystem::absolute(*bedFile).parent_path() / "checkpoint.h5";
-            if (!std::filesystem::exists(ckpt))
-                throw std::invalid_argument(fmt::format("--coupling two-way: no packer checkpoint {} beside the bed file "
-                                                        "(two-way restarts the DEM from it)", ckpt.string()));
-            c.bed.checkpointFile = ckpt.string();
-        }
-    }
-    if (temperature) c.flow.temperature = *temperature;
-    if (np) c.solver.np = *np;
-    if (maxIterations) c.solver.maxIterations = *maxIterations;
-    if (tolerance) c.solver.pressureDropTolerance = *tolerance;
-    if (transient) c.solver.steady = false;
+    CaseSpec c = recipe.empty() ? CaseSpec{} : sinterbed::foamcase::loadCaseRecipe(recipe);
+    overridePotAndMesh(*this, c);
+    overrideBed(*this, c);
+    overrideFlowAndSolver(*this, c);
+    if (bedFile) takeDemBed(*this, c);
     c.buildDir = sinterbed::app::toolDir();
-    validate(c);
+    sinterbed::foamcase::validate(c);
     return c;
 }
