@@ -10,7 +10,7 @@ foreach(cmd granulate pack analyse case flow run report validate calibrate predi
   endif()
 endforeach()
 target_sources(sinterbed PRIVATE case_options.cpp run_recipe.cpp run_inputs.cpp app_paths.cpp child_process.cpp
-  output_lock.cpp python_stage.cpp calibration_file.cpp lammps_pack.cpp
+  output_lock.cpp python_stage.cpp calibration_file.cpp lammps_pack.cpp pack_summary.cpp
   prepare_granules.cpp pack_recipe_writer.cpp)
 target_link_libraries(sinterbed PRIVATE PkgConfig::TOMLPP)
 foreach(lib sinterbed_granulation sinterbed_dem sinterbed_case sinterbed_particle_bed)

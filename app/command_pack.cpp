@@ -7,7 +7,7 @@
 // refuses a damaged one or one of another recipe unless --fresh is given.
 #include "lammps_pack.hpp"
 #include "output_lock.hpp"
-#include "sinterbed/dem/shape/rounded_solid.hpp"
+#include "pack_summary.hpp"
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/io/pour_snapshots.hpp"
@@ -25,7 +25,6 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
-#include <numeric>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -96,6 +95,185 @@ void printFastParticles(const DemSystem& sys, double maxSpeed)
                            "(dem.settle_fast_mass_fraction in a run recipe) lets such fines end the settle\n");
 }
 
+// Where the pack starts: afresh, from OUTDIR's checkpoint (--resume) or from --restart's.
+struct StartingPoint {
+    std::string checkpoint; ///< the checkpoint read; empty afresh
+    double wallBefore = 0;  ///< wall seconds of the pack's parts before that checkpoint
+};
+
+StartingPoint startingPoint(const PackOptions& o, const Recipe& recipe, const std::string& ckpt, DemSystem& sys,
+                            PourSettle& pour)
+{
+    StartingPoint start{o.restart};
+    if (o.fresh && start.checkpoint.empty() && std::filesystem::exists(ckpt)) {
+        // Kept, not deleted: a checkpoint refused by mistake can still be resumed by hand.
+        const std::string aside = ckpt + ".discarded";
+        std::filesystem::rename(ckpt, aside);
+        fmt::print("packing afresh; the earlier checkpoint was moved to {}\n", aside);
+    } else if (o.resume && start.checkpoint.empty() && std::filesystem::exists(ckpt)) {
+        try {
+            start.wallBefore = readCheckpoint(ckpt, sys, pour.state(), recipe.text);
+            start.checkpoint = ckpt;
+        } catch (const DemError& e) {
+            // Hours of packing are not thrown away on a guess: a damaged checkpoint, or one of
+            // another recipe, is a question for the user.
+            throw DemError(fmt::format("cannot resume from {}: {}. Add --fresh to pack afresh (the checkpoint is then "
+                                       "kept as {}.discarded), or choose another output folder",
+                                       ckpt, e.what(), ckpt));
+        }
+    } else if (!start.checkpoint.empty()) {
+        start.wallBefore = readCheckpoint(start.checkpoint, sys, pour.state(), recipe.text);
+    } else if (std::filesystem::exists(ckpt)) {
+        throw DemError(fmt::format("{} exists (the checkpoint of an earlier pack in this folder): add --resume to "
+                                   "continue it, or --fresh to pack afresh",
+                                   ckpt));
+    }
+    return start;
+}
+
+// A stop signal during the pour: the state goes to a checkpoint and the process ends with
+// 128 + the signal, saying how to resume.
+[[noreturn]] void checkpointAndExit(const std::string& ckpt, const DemSystem& sys, const PourSettle& pour,
+                                    RunMetadata& meta, double wallSeconds)
+{
+    meta.wallSeconds = wallSeconds;
+    writeCheckpoint(ckpt, sys, pour.state(), meta);
+    const int sig = g_signal.load();
+    fmt::print(stderr, "\n{} at t = {:.6g} s (step {}): checkpoint written to {}; resume with "
+                       "--restart {} (or --resume)\n",
+               sig == SIGTERM ? "terminated (SIGTERM)" : "interrupted", sys.time, sys.stepCount, ckpt, ckpt);
+    catchStopSignals(false);
+    std::exit(128 + sig);
+}
+
+// Pours and settles to the end, with a checkpoint every recipe checkpoint_interval and the
+// pour's snapshots; returns the wall seconds this part took.
+double pourAndSettle(const PackOptions& o, const Recipe& recipe, DemSystem& sys, PourSettle& pour, RunMetadata& meta,
+                     const std::string& ckpt, double wallBefore)
+{
+    catchStopSignals(true);
+    const auto t0 = std::chrono::steady_clock::now();
+    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    const std::uint64_t ckptSteps =
+        recipe.checkpointInterval > 0 ? std::max<std::uint64_t>(1, std::llround(recipe.checkpointInterval / sys.dt)) : 0;
+    // The pour as a ParaView time series (recipe [output] snapshot_interval); a resumed pack
+    // continues the frames of the part before its checkpoint.
+    PourSnapshots snapshots(std::filesystem::path(o.output) / "pour", recipe.snapshotInterval, sys);
+    EtaEstimate eta;
+    bool done = false;
+    while (!done) {
+        const std::uint64_t nextCheckpoint = ckptSteps ? (sys.stepCount / ckptSteps + 1) * ckptSteps : ~0ull;
+        done = pour.run(&g_interrupted,
+                        o.quiet ? std::function<void(const Progress&)>{}
+                                : [&](const Progress& pr) { printProgress(pr, elapsed(), eta); },
+                        0.5, std::min(nextCheckpoint, snapshots.nextStep(sys)));
+        snapshots.atStep(sys);
+        if (g_interrupted.load()) checkpointAndExit(ckpt, sys, pour, meta, wallBefore + elapsed());
+        if (!done && sys.stepCount == nextCheckpoint) {
+            meta.wallSeconds = wallBefore + elapsed();
+            writeCheckpoint(ckpt, sys, pour.state(), meta);
+        }
+    }
+    snapshots.finish(sys);
+    catchStopSignals(false);
+    const double wall = elapsed();
+    if (!o.quiet) std::fprintf(stderr, "\n");
+    return wall;
+}
+
+// A settle cut off by max_time leaves a bed still moving: said here, and marked in bed.h5.
+void warnUnsettled(const Recipe& recipe, const DemSystem& sys)
+{
+    fmt::print(stderr,
+               "warning: the bed did not settle within settle.max_time = {:g} s: kinetic energy per particle "
+               "{:.3g} J (settle.kinetic_energy_per_particle {:.3g}), largest speed {:.3g} m/s (settle.max_speed "
+               "{:.3g}); bed.h5 marks it unsettled (/report settled = 0). Raise settle.max_time.\n",
+               recipe.settle.maxTime, sys.kineticEnergy() / std::max<std::size_t>(1, sys.p.size()),
+               recipe.settle.kineticEnergyPerParticle, sys.maxSpeed(), recipe.settle.maxSpeed);
+    printFastParticles(sys, recipe.settle.maxSpeed);
+}
+
+// bed.h5, bed.vtp, the shaped granules' surfaces and the STL walls.
+void writeBedFiles(const PackOptions& o, const Recipe& recipe, const DemSystem& sys, const BedReport& rep,
+                   const ContactStats& cs, const RunMetadata& meta)
+{
+    writeBedHdf5((std::filesystem::path(o.output) / "bed.h5").string(), sys, rep, cs, meta);
+    if (recipe.writeVtp) writeParticleVtp((std::filesystem::path(o.output) / "bed.vtp").string(), sys);
+    // Shaped granules drawn as their bodies too (bed.vtp's points are their centres only), finely
+    // enough to see the shape; a large bed coarser, to keep the file near 10 kB a granule or less.
+    if (recipe.writeVtp && sys.p.oriented())
+        writeGranuleSurfacesVtp((std::filesystem::path(o.output) / "bed_surfaces.vtp").string(), sys,
+                                sys.p.size() <= 20000 ? 2 : 1);
+    // Each STL wall beside the bed, in metres as the engine used it, for ParaView.
+    for (std::size_t k = 0; k < recipe.meshWalls.size(); ++k)
+        writeStlAscii((std::filesystem::path(o.output) / fmt::format("wall_{}.stl", k)).string(),
+                      recipe.meshWalls[k].mesh->facets, fmt::format("walls_{}", k));
+}
+
+// Where this engine's wall time went (neighbour lists, forces, threads) and its memory.
+void printEngineTimes(DemSystem& sys)
+{
+    fmt::print("force loop             {}\n", sys.forceLoop());
+    fmt::print("wall time by phase     neighbour lists {:.1f} s ({} rebuilds), forces {:.1f} s, integration {:.1f} s, "
+               "checks {:.1f} s\n",
+               sys.phaseTimes.rebuild, sys.rebuilds, sys.phaseTimes.forces, sys.phaseTimes.integrate,
+               sys.phaseTimes.checks);
+    if (sys.phaseTimes.forceBusy.size() > 1) {
+        std::string busy;
+        for (double b : sys.phaseTimes.forceBusy) busy += fmt::format("{}{:.1f}", busy.empty() ? "" : " / ", b);
+        fmt::print("force pass balance     {:.3f} (threads busy {} s of the pass's {:.1f} s)\n",
+                   sys.phaseTimes.forceBalance(), busy, sys.phaseTimes.forces);
+    }
+    fmt::print("memory (engine)        {:.1f} MB ({:.0f} B/particle)\n", sys.memoryBytes() / 1e6,
+               sys.memoryBytes() / std::max<double>(1, sys.p.size()));
+}
+
+void printRadialProfile(const BedReport& rep)
+{
+    fmt::print("radial porosity profile (distance from wall / d32, porosity):\n");
+    for (std::size_t k = 0; k < rep.radial.size(); k += 5)
+        fmt::print("  {:.2f} {:.4f}\n", rep.radial[k].position / rep.sauterDiameter, rep.radial[k].porosity);
+}
+
+// A recipe with this engine: build the system, start or resume, pour and settle, write the
+// bed's files, print the summary.
+void runNativePack(const PackOptions& o, const Recipe& recipe)
+{
+    const std::string ckpt = (std::filesystem::path(o.output) / "checkpoint.h5").string();
+    const auto sysp = std::make_unique<DemSystem>();
+    DemSystem& sys = *sysp;
+    const std::string dtInfo = buildSystem(recipe, sys);
+    const auto pourp = std::make_unique<PourSettle>(sys, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
+    PourSettle& pour = *pourp;
+    RunMetadata meta{recipe.text, o.recipe, recipe.seed, 0.0, omp_get_max_threads()};
+    // A resumed pack counts its wall time on from the checkpoint's: bed.h5 gives the whole pack's.
+    const StartingPoint start = startingPoint(o, recipe, ckpt, sys, pour);
+    const double wallBefore = start.wallBefore;
+    if (!start.checkpoint.empty())
+        fmt::print("restarted from {} at t = {:.6g} s (step {}, {} particles; {:.2f} s of wall time before)\n",
+                   start.checkpoint, sys.time, sys.stepCount, sys.p.size(), wallBefore);
+    std::filesystem::create_directories(o.output);
+    fmt::print("sinterbed pack: {} -> {}/ with {} thread(s); {}\n", o.recipe, o.output, omp_get_max_threads(), dtInfo);
+    const std::uint64_t steps0 = sys.particleSteps;
+    const double wall = pourAndSettle(o, recipe, sys, pour, meta, ckpt, wallBefore);
+    meta.wallSeconds = wallBefore + wall;
+    meta.settled = pour.settleCriteriaMet();
+    if (!meta.settled) warnUnsettled(recipe, sys);
+    writeCheckpoint(ckpt, sys, pour.state(), meta);
+    const BedReport rep = analyseBed(sys.p, 0.0, 0.0, 0.5 * recipe.potDiameter, 0.0);
+    const ContactStats cs = sys.contactStats();
+    writeBedFiles(o, recipe, sys, rep, cs, meta);
+    const int threads = omp_get_max_threads();
+    const std::string wallTime =
+        wallBefore > 0 ? fmt::format("{:.2f} s ({} thread(s)); {:.2f} s with the parts before the restart", wall,
+                                     threads, wallBefore + wall)
+                       : fmt::format("{:.2f} s ({} thread(s))", wall, threads);
+    sinterbed::app::printPackSummary(
+        {sys, recipe, rep, cs, meta.settled, wallTime, (sys.particleSteps - steps0) / std::max(wall, 1e-9)});
+    printEngineTimes(sys);
+    printRadialProfile(rep);
+}
+
 void runPack(const PackOptions& o)
 {
     const sinterbed::app::OutputLock lock(o.output);
@@ -111,161 +289,7 @@ void runPack(const PackOptions& o)
         sinterbed::app::runLammpsPack(recipe, {o.recipe, o.output, o.quiet, o.fresh, o.resume, o.deckOnly});
         return;
     }
-    const std::string ckpt = (std::filesystem::path(o.output) / "checkpoint.h5").string();
-    std::unique_ptr<DemSystem> sysp;
-    std::unique_ptr<PourSettle> pourp;
-    std::string dtInfo;
-    auto buildFresh = [&] {
-        pourp.reset(); // it refers to the old system
-        sysp = std::make_unique<DemSystem>();
-        dtInfo = buildSystem(recipe, *sysp);
-        pourp = std::make_unique<PourSettle>(*sysp, recipe.pour, recipe.settle, recipe.sampler(), recipe.seed);
-    };
-    buildFresh();
-    RunMetadata meta{recipe.text, o.recipe, recipe.seed, 0.0, omp_get_max_threads()};
-    std::string restart = o.restart;
-    // A resumed pack counts its wall time on from the checkpoint's: bed.h5 gives the whole pack's.
-    double wallBefore = 0.0;
-    if (o.fresh && restart.empty() && std::filesystem::exists(ckpt)) {
-        // Kept, not deleted: a checkpoint refused by mistake can still be resumed by hand.
-        const std::string aside = ckpt + ".discarded";
-        std::filesystem::rename(ckpt, aside);
-        fmt::print("packing afresh; the earlier checkpoint was moved to {}\n", aside);
-    } else if (o.resume && restart.empty() && std::filesystem::exists(ckpt)) {
-        try {
-            wallBefore = readCheckpoint(ckpt, *sysp, pourp->state(), recipe.text);
-            restart = ckpt;
-        } catch (const DemError& e) {
-            // Hours of packing are not thrown away on a guess: a damaged checkpoint, or one of
-            // another recipe, is a question for the user.
-            throw DemError(fmt::format("cannot resume from {}: {}. Add --fresh to pack afresh (the checkpoint is then "
-                                       "kept as {}.discarded), or choose another output folder",
-                                       ckpt, e.what(), ckpt));
-        }
-    } else if (!restart.empty()) {
-        wallBefore = readCheckpoint(restart, *sysp, pourp->state(), recipe.text);
-    } else if (std::filesystem::exists(ckpt)) {
-        throw DemError(fmt::format("{} exists (the checkpoint of an earlier pack in this folder): add --resume to "
-                                   "continue it, or --fresh to pack afresh",
-                                   ckpt));
-    }
-    DemSystem& sys = *sysp;
-    PourSettle& pour = *pourp;
-    if (!restart.empty())
-        fmt::print("restarted from {} at t = {:.6g} s (step {}, {} particles; {:.2f} s of wall time before)\n", restart,
-                   sys.time, sys.stepCount, sys.p.size(), wallBefore);
-    std::filesystem::create_directories(o.output);
-    fmt::print("sinterbed pack: {} -> {}/ with {} thread(s); {}\n", o.recipe, o.output, omp_get_max_threads(), dtInfo);
-    catchStopSignals(true);
-    const auto t0 = std::chrono::steady_clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
-    auto elapsedTotal = [&] { return wallBefore + elapsed(); };
-    const std::uint64_t ckptSteps =
-        recipe.checkpointInterval > 0 ? std::max<std::uint64_t>(1, std::llround(recipe.checkpointInterval / sys.dt)) : 0;
-    const std::uint64_t steps0 = sys.particleSteps;
-    // The pour as a ParaView time series (recipe [output] snapshot_interval); a resumed pack
-    // continues the frames of the part before its checkpoint.
-    PourSnapshots snapshots(std::filesystem::path(o.output) / "pour", recipe.snapshotInterval, sys);
-    EtaEstimate eta;
-    bool done = false;
-    while (!done) {
-        const std::uint64_t nextCheckpoint = ckptSteps ? (sys.stepCount / ckptSteps + 1) * ckptSteps : ~0ull;
-        done = pour.run(&g_interrupted,
-                        o.quiet ? std::function<void(const Progress&)>{}
-                                : [&](const Progress& pr) { printProgress(pr, elapsed(), eta); },
-                        0.5, std::min(nextCheckpoint, snapshots.nextStep(sys)));
-        snapshots.atStep(sys);
-        if (g_interrupted.load()) {
-            meta.wallSeconds = elapsedTotal();
-            writeCheckpoint(ckpt, sys, pour.state(), meta);
-            const int sig = g_signal.load();
-            fmt::print(stderr, "\n{} at t = {:.6g} s (step {}): checkpoint written to {}; resume with "
-                               "--restart {} (or --resume)\n",
-                       sig == SIGTERM ? "terminated (SIGTERM)" : "interrupted", sys.time, sys.stepCount, ckpt, ckpt);
-            catchStopSignals(false);
-            std::exit(128 + sig);
-        }
-        if (!done && sys.stepCount == nextCheckpoint) {
-            meta.wallSeconds = elapsedTotal();
-            writeCheckpoint(ckpt, sys, pour.state(), meta);
-        }
-    }
-    snapshots.finish(sys);
-    catchStopSignals(false);
-    const double wall = elapsed();
-    if (!o.quiet) std::fprintf(stderr, "\n");
-    meta.wallSeconds = wallBefore + wall;
-    // A settle cut off by max_time leaves a bed still moving: said, and marked in bed.h5.
-    meta.settled = pour.settleCriteriaMet();
-    if (!meta.settled) {
-        fmt::print(stderr,
-                   "warning: the bed did not settle within settle.max_time = {:g} s: kinetic energy per particle "
-                   "{:.3g} J (settle.kinetic_energy_per_particle {:.3g}), largest speed {:.3g} m/s (settle.max_speed "
-                   "{:.3g}); bed.h5 marks it unsettled (/report settled = 0). Raise settle.max_time.\n",
-                   recipe.settle.maxTime, sys.kineticEnergy() / std::max<std::size_t>(1, sys.p.size()),
-                   recipe.settle.kineticEnergyPerParticle, sys.maxSpeed(), recipe.settle.maxSpeed);
-        printFastParticles(sys, recipe.settle.maxSpeed);
-    }
-    writeCheckpoint(ckpt, sys, pour.state(), meta);
-    const BedReport rep = analyseBed(sys.p, 0.0, 0.0, 0.5 * recipe.potDiameter, 0.0);
-    const ContactStats cs = sys.contactStats();
-    writeBedHdf5((std::filesystem::path(o.output) / "bed.h5").string(), sys, rep, cs, meta);
-    if (recipe.writeVtp) writeParticleVtp((std::filesystem::path(o.output) / "bed.vtp").string(), sys);
-    // Shaped granules drawn as their bodies too (bed.vtp's points are their centres only), finely
-    // enough to see the shape; a large bed coarser, to keep the file near 10 kB a granule or less.
-    if (recipe.writeVtp && sys.p.oriented())
-        writeGranuleSurfacesVtp((std::filesystem::path(o.output) / "bed_surfaces.vtp").string(), sys,
-                                sys.p.size() <= 20000 ? 2 : 1);
-    // Each STL wall beside the bed, in metres as the engine used it, for ParaView.
-    for (std::size_t k = 0; k < recipe.meshWalls.size(); ++k)
-        writeStlAscii((std::filesystem::path(o.output) / fmt::format("wall_{}.stl", k)).string(),
-                      recipe.meshWalls[k].mesh->facets, fmt::format("walls_{}", k));
-    const double d = rep.meanDiameter;
-    fmt::print("particles              {}\n", sys.p.size());
-    if (sys.embedding.enabled)
-        fmt::print("embedded fines         {} ({:.4g} g, {:.3f} % of the bed's mass), joined to larger granules\n",
-                   sys.embeddedCount, 1e3 * sys.embeddedMass,
-                   100 * sys.embeddedMass / std::max(1e-300, std::accumulate(sys.p.mass.begin(), sys.p.mass.end(), 0.0)));
-    fmt::print("bed height             {:.2f} mm\n", 1e3 * rep.bedHeight);
-    fmt::print("porosity (whole bed)   {:.4f}\n", rep.porosityOverall);
-    fmt::print("porosity (core)        {:.4f}\n", rep.porosityCore);
-    fmt::print("radial first minimum   {:.3f} d32 from the wall\n",
-               rep.sauterDiameter > 0 ? rep.firstMinimumFromWall / rep.sauterDiameter : 0.0);
-    for (std::size_t m = 0; m < sys.materials.size(); ++m)
-        if (const RoundedSolid* s = sys.shape->solid(static_cast<std::uint16_t>(m)); s && s->kind != ShapeKind::Sphere)
-            fmt::print("shape                  {}: {}, {} corners, rounding {:.3g} of the equal-volume radius, sphericity "
-                       "{:.4f}, widths {:.3f} x {:.3f} x {:.3f} of the equal-volume diameter\n",
-                       sys.materials[m].name, recipe.shapes[m].kind == ShapeKind::Platonic ? recipe.shapes[m].platonic
-                                                                                          : shapeKindName(s->kind),
-                       s->corners, 2.0 * s->rounding, s->sphericity, s->extents[0], s->extents[1], s->extents[2]);
-    fmt::print("coordination number    {:.3f}\n", cs.coordination);
-    fmt::print("overlap mean / max     {:.4f} / {:.4f} % of the number-mean d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
-               d > 0 ? 100 * cs.maxOverlap / d : 0.0);
-    fmt::print("kinetic energy         {:.4g} J\n", sys.kineticEnergy());
-    fmt::print("simulated time         {:.6g} s in {} steps of {:.5g} s\n", sys.time, sys.stepCount, sys.dt);
-    if (wallBefore > 0)
-        fmt::print("wall time              {:.2f} s ({} thread(s)); {:.2f} s with the parts before the restart\n", wall,
-                   omp_get_max_threads(), wallBefore + wall);
-    else
-        fmt::print("wall time              {:.2f} s ({} thread(s))\n", wall, omp_get_max_threads());
-    fmt::print("settled                {}\n", meta.settled ? "yes (below the settle thresholds)" : "NO (stopped at settle.max_time)");
-    fmt::print("particle-steps/s       {:.4g}\n", (sys.particleSteps - steps0) / std::max(wall, 1e-9));
-    fmt::print("force loop             {}\n", sys.forceLoop());
-    fmt::print("wall time by phase     neighbour lists {:.1f} s ({} rebuilds), forces {:.1f} s, integration {:.1f} s, "
-               "checks {:.1f} s\n",
-               sys.phaseTimes.rebuild, sys.rebuilds, sys.phaseTimes.forces, sys.phaseTimes.integrate,
-               sys.phaseTimes.checks);
-    if (sys.phaseTimes.forceBusy.size() > 1) {
-        std::string busy;
-        for (double b : sys.phaseTimes.forceBusy) busy += fmt::format("{}{:.1f}", busy.empty() ? "" : " / ", b);
-        fmt::print("force pass balance     {:.3f} (threads busy {} s of the pass's {:.1f} s)\n",
-                   sys.phaseTimes.forceBalance(), busy, sys.phaseTimes.forces);
-    }
-    fmt::print("memory (engine)        {:.1f} MB ({:.0f} B/particle)\n", sys.memoryBytes() / 1e6,
-               sys.memoryBytes() / std::max<double>(1, sys.p.size()));
-    fmt::print("radial porosity profile (distance from wall / d32, porosity):\n");
-    for (std::size_t k = 0; k < rep.radial.size(); k += 5)
-        fmt::print("  {:.2f} {:.4f}\n", rep.radial[k].position / rep.sauterDiameter, rep.radial[k].porosity);
+    runNativePack(o, recipe);
 }
 
 } // namespace

@@ -1,6 +1,7 @@
 #include "lammps_pack.hpp"
 
 #include "child_process.hpp"
+#include "pack_summary.hpp"
 #include "sinterbed/dem/bed_analysis.hpp"
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/io/vtp_writer.hpp"
@@ -24,6 +25,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace sinterbed::dem;
+
+// In OUTDIR/lammps/: the recipe the pack was made from, and its wall time when run from here.
+const char* const recipeCopy = "recipe.toml";
+const char* const wallSecondsFile = "wall_seconds.txt";
 
 // The LAMMPS output as it is written: the deck's "SINTERBED ..." lines become the progress
 // line, and the time-stepping wall time ("Loop time of") and particle-steps are summed.
@@ -181,23 +186,9 @@ double runPart(const std::vector<std::string>& argv, const fs::path& dir, const 
     return wall;
 }
 
-// The bed LAMMPS left in DIR/bed.dump as this engine's bed.h5, bed.vtp and summary.
-void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir,
-               const LammpsOutput& output, double wall)
+// The particles of DIR/bed.dump into SYS, at the dump's step.
+void addDumpedBed(const Recipe& r, DemSystem& sys, const fs::path& dir, double particleSteps)
 {
-    // output: the part that wrote bed.dump (log.lammps of a deck run by hand); the time
-    // stepping and particle-steps are every part's.
-    auto [loopSeconds, particleSteps] = summedParts(dir);
-    if (loopSeconds == 0) loopSeconds = output.loopSeconds(), particleSteps = output.particleSteps();
-    // The batches hold a count or mass target exactly, so using them all is that target reached
-    // (less any atoms LAMMPS lost); a height target not reached by then is a failure.
-    if (output.ranOutOfBatches() && r.pour.targetCount == 0 && r.pour.targetMass == 0)
-        throw DemError(fmt::format("the LAMMPS pour in {} used all its batches without reaching pour.target_height = "
-                                   "{:g} m: the bed holds more than {:g} of solid per volume",
-                                   dir.string(), r.pour.targetHeight, 0.75));
-    if (output.lostAtoms() > 0)
-        fmt::print(stderr, "warning: LAMMPS lost {} atom(s) out of the box during the pack (through a wall)\n",
-                   output.lostAtoms());
     const lammps::Dump dump = lammps::readDump(dir / "bed.dump");
     const auto mat = static_cast<std::uint16_t>(r.particleMaterial);
     for (const auto& a : dump.atoms) {
@@ -215,6 +206,26 @@ void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, cons
     sys.time = dump.timestep * sys.dt;
     sys.particleSteps = static_cast<std::uint64_t>(particleSteps);
     sys.rebuildNeighbors();
+}
+
+// The bed LAMMPS left in DIR/bed.dump as this engine's bed.h5, bed.vtp and summary.
+void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir,
+               const LammpsOutput& output, double wall)
+{
+    // output: the part that wrote bed.dump (log.lammps of a deck run by hand); the time
+    // stepping and particle-steps are every part's.
+    auto [loopSeconds, particleSteps] = summedParts(dir);
+    if (loopSeconds == 0) loopSeconds = output.loopSeconds(), particleSteps = output.particleSteps();
+    // The batches hold a count or mass target exactly, so using them all is that target reached
+    // (less any atoms LAMMPS lost); a height target not reached by then is a failure.
+    if (output.ranOutOfBatches() && r.pour.targetCount == 0 && r.pour.targetMass == 0)
+        throw DemError(fmt::format("the LAMMPS pour in {} used all its batches without reaching pour.target_height = "
+                                   "{:g} m: the bed holds more than {:g} of solid per volume",
+                                   dir.string(), r.pour.targetHeight, 0.75));
+    if (output.lostAtoms() > 0)
+        fmt::print(stderr, "warning: LAMMPS lost {} atom(s) out of the box during the pack (through a wall)\n",
+                   output.lostAtoms());
+    addDumpedBed(r, sys, dir, particleSteps);
 
     RunMetadata meta{r.text, o.recipePath, r.seed, wall, r.engine.ranks};
     meta.settled = !output.reachedMaxTime();
@@ -226,88 +237,91 @@ void importBed(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, cons
         fmt::print(stderr, "warning: the LAMMPS settle did not get below its thresholds within settle.max_time = {:g} s; "
                            "bed.h5 marks the bed unsettled\n",
                    r.settle.maxTime);
-    const double d = rep.meanDiameter;
     fmt::print("engine                 LAMMPS ({} MPI rank(s)), deck {}\n", r.engine.ranks, (dir / "in.pack").string());
-    fmt::print("particles              {}\n", sys.p.size());
-    fmt::print("bed height             {:.2f} mm\n", 1e3 * rep.bedHeight);
-    fmt::print("porosity (whole bed)   {:.4f}\n", rep.porosityOverall);
-    fmt::print("porosity (core)        {:.4f}\n", rep.porosityCore);
-    fmt::print("coordination number    {:.3f}\n", cs.coordination);
-    fmt::print("overlap mean / max     {:.4f} / {:.4f} % of the number-mean d\n", d > 0 ? 100 * cs.meanOverlap / d : 0.0,
-               d > 0 ? 100 * cs.maxOverlap / d : 0.0);
-    fmt::print("kinetic energy         {:.4g} J\n", sys.kineticEnergy());
-    fmt::print("simulated time         {:.6g} s in {} steps of {:.5g} s\n", sys.time, sys.stepCount, sys.dt);
-    fmt::print("wall time              {:.2f} s (LAMMPS' time stepping {:.2f} s)\n", wall, loopSeconds);
-    fmt::print("settled                {}\n", meta.settled ? "yes (below the settle thresholds)" : "NO (stopped at settle.max_time)");
-    fmt::print("particle-steps/s       {:.4g}\n", particleSteps / std::max(loopSeconds, 1e-9));
+    printPackSummary({sys, r, rep, cs, meta.settled,
+                      fmt::format("{:.2f} s (LAMMPS' time stepping {:.2f} s)", wall, loopSeconds),
+                      particleSteps / std::max(loopSeconds, 1e-9), false});
 }
 
-} // namespace
-
-void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
+// A finished pack in DIR (run here, or by hand from --deck-only) read back without running again.
+void readBackFinished(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir)
 {
-    lammps::requireLammpsSupport(r); // before any work: every refusal, by name
-    DemSystem sys;
-    const std::string dtInfo = buildSystem(r, sys);
-    const fs::path dir = fs::absolute(o.output / "lammps");
-    const fs::path recipeCopy = dir / "recipe.toml", wallFile = dir / "wall_seconds.txt";
-    if (fs::exists(dir)) {
-        std::ifstream in(recipeCopy);
-        std::stringstream earlier;
-        earlier << in.rdbuf();
-        const bool same = in && sameRecipeInputs(earlier.str(), r.text);
-        if (!o.resume && !o.fresh)
-            throw DemError(fmt::format("{} holds an earlier LAMMPS pack: add --resume to continue it or read a finished "
-                                       "one back, or --fresh to pack afresh",
-                                       dir.string()));
-        if (!same && !o.fresh)
-            throw DemError(fmt::format("{} holds a LAMMPS pack of another recipe: add --fresh to pack afresh, or choose "
-                                       "another output folder",
-                                       dir.string()));
-        if (!o.fresh && fs::exists(dir / "bed.dump") && !o.deckOnly) {
-            // Finished here (lmp.out, wall_seconds.txt) or by hand (log.lammps, its own wall time).
-            fmt::print("reading back the finished LAMMPS pack in {}\n", dir.string());
-            const bool here = fs::exists(wallFile);
-            const auto parts = outputParts(dir);
-            LammpsOutput output(here && !parts.empty() ? parts.back() : dir / "log.lammps");
-            output.poll(true);
-            double wall = here ? 0 : output.totalWallSeconds();
-            if (here) std::ifstream(wallFile) >> wall;
-            importBed(r, o, sys, dir, output, wall);
-            return;
-        }
-        const auto checkpoint = lammps::readCheckpoint(dir);
-        if (!o.fresh && !o.deckOnly && checkpoint) {
-            // Continue from the last checkpoint; the parts before it count their time stepping.
-            const auto parts = outputParts(dir);
-            const double before = summedParts(dir).first;
-            const auto deck = lammps::writeLammpsResumeDeck(r, sys.dt, dir, *checkpoint);
-            fmt::print("resuming the LAMMPS pack in {} from {} at {} {}\n", dir.string(), checkpoint->restartFile,
-                       checkpoint->settling ? "settle chunk" : "pour batch",
-                       checkpoint->settling ? checkpoint->nextChunk : checkpoint->nextBatch);
-            const fs::path screen = dir / fmt::format("lmp.{}.out", parts.size());
-            LammpsOutput output(screen);
-            const double wall = before + runPart(lammpsCommand(r.engine.ranks, "in.resume",
-                                                               fmt::format("log.{}.lammps", parts.size())),
-                                                 dir, screen, o.quiet, output);
-            std::ofstream(wallFile) << fmt::format("{:.17g}\n", wall);
-            importBed(r, o, sys, dir, output, wall);
-            return;
-        }
-        if (!o.fresh && fs::exists(dir / "in.pack") && !fs::exists(dir / "lmp.out")) {
-            if (!o.deckOnly)
-                throw DemError(fmt::format("{} holds a LAMMPS deck written by --deck-only without a finished bed.dump: run "
-                                           "it there (lmp -in in.pack, or mpirun -np N lmp -in in.pack) and read it back "
-                                           "with --resume, or add --fresh to pack here",
-                                           dir.string()));
-        } else if (!o.fresh) {
-            fmt::print("the LAMMPS pack in {} stopped before its first checkpoint; it is packed again from the start\n",
-                       dir.string());
-        }
-        fs::remove_all(dir);
+    // Finished here (lmp.out, wall_seconds.txt) or by hand (log.lammps, its own wall time).
+    fmt::print("reading back the finished LAMMPS pack in {}\n", dir.string());
+    const fs::path wallFile = dir / wallSecondsFile;
+    const bool here = fs::exists(wallFile);
+    const auto parts = outputParts(dir);
+    LammpsOutput output(here && !parts.empty() ? parts.back() : dir / "log.lammps");
+    output.poll(true);
+    double wall = here ? 0 : output.totalWallSeconds();
+    if (here) std::ifstream(wallFile) >> wall;
+    importBed(r, o, sys, dir, output, wall);
+}
+
+// Continues the pack in DIR from its last checkpoint; the parts before it count their time stepping.
+void resumeFromCheckpoint(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir,
+                          const lammps::DeckStart& checkpoint)
+{
+    const auto parts = outputParts(dir);
+    const double before = summedParts(dir).first;
+    const auto deck = lammps::writeLammpsResumeDeck(r, sys.dt, dir, checkpoint);
+    fmt::print("resuming the LAMMPS pack in {} from {} at {} {}\n", dir.string(), checkpoint.restartFile,
+               checkpoint.settling ? "settle chunk" : "pour batch",
+               checkpoint.settling ? checkpoint.nextChunk : checkpoint.nextBatch);
+    const fs::path screen = dir / fmt::format("lmp.{}.out", parts.size());
+    LammpsOutput output(screen);
+    const double wall =
+        before + runPart(lammpsCommand(r.engine.ranks, "in.resume", fmt::format("log.{}.lammps", parts.size())), dir,
+                         screen, o.quiet, output);
+    std::ofstream(dir / wallSecondsFile) << fmt::format("{:.17g}\n", wall);
+    importBed(r, o, sys, dir, output, wall);
+}
+
+// An earlier pack in DIR: refused, read back, resumed, or cleared to pack afresh. Returns
+// whether it finished the pack.
+bool continueEarlierPack(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir)
+{
+    std::ifstream in(dir / recipeCopy);
+    std::stringstream earlier;
+    earlier << in.rdbuf();
+    const bool same = in && sameRecipeInputs(earlier.str(), r.text);
+    if (!o.resume && !o.fresh)
+        throw DemError(fmt::format("{} holds an earlier LAMMPS pack: add --resume to continue it or read a finished "
+                                   "one back, or --fresh to pack afresh",
+                                   dir.string()));
+    if (!same && !o.fresh)
+        throw DemError(fmt::format("{} holds a LAMMPS pack of another recipe: add --fresh to pack afresh, or choose "
+                                   "another output folder",
+                                   dir.string()));
+    if (!o.fresh && fs::exists(dir / "bed.dump") && !o.deckOnly) {
+        readBackFinished(r, o, sys, dir);
+        return true;
     }
+    const auto checkpoint = lammps::readCheckpoint(dir);
+    if (!o.fresh && !o.deckOnly && checkpoint) {
+        resumeFromCheckpoint(r, o, sys, dir, *checkpoint);
+        return true;
+    }
+    if (!o.fresh && fs::exists(dir / "in.pack") && !fs::exists(dir / "lmp.out")) {
+        if (!o.deckOnly)
+            throw DemError(fmt::format("{} holds a LAMMPS deck written by --deck-only without a finished bed.dump: run "
+                                       "it there (lmp -in in.pack, or mpirun -np N lmp -in in.pack) and read it back "
+                                       "with --resume, or add --fresh to pack here",
+                                       dir.string()));
+    } else if (!o.fresh) {
+        fmt::print("the LAMMPS pack in {} stopped before its first checkpoint; it is packed again from the start\n",
+                   dir.string());
+    }
+    fs::remove_all(dir);
+    return false;
+}
+
+// A new pack in DIR: the recipe's copy and the deck, then LAMMPS run on it (unless --deck-only).
+void packAfresh(const Recipe& r, const LammpsPackOptions& o, DemSystem& sys, const fs::path& dir,
+                const std::string& dtInfo)
+{
     fs::create_directories(dir);
-    std::ofstream(recipeCopy) << r.text;
+    std::ofstream(dir / recipeCopy) << r.text;
     const auto deck = lammps::writeLammpsDeck(r, sys.dt, dir);
     fmt::print("sinterbed pack: {} -> {}/ with LAMMPS on {} MPI rank(s); {}\n", o.recipePath, o.output.string(),
                r.engine.ranks, dtInfo);
@@ -325,8 +339,20 @@ void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
     const fs::path screen = dir / "lmp.out";
     LammpsOutput output(screen);
     const double wall = runPart(argv, dir, screen, o.quiet, output);
-    std::ofstream(wallFile) << fmt::format("{:.17g}\n", wall);
+    std::ofstream(dir / wallSecondsFile) << fmt::format("{:.17g}\n", wall);
     importBed(r, o, sys, dir, output, wall);
+}
+
+} // namespace
+
+void runLammpsPack(const Recipe& r, const LammpsPackOptions& o)
+{
+    lammps::requireLammpsSupport(r); // before any work: every refusal, by name
+    DemSystem sys;
+    const std::string dtInfo = buildSystem(r, sys);
+    const fs::path dir = fs::absolute(o.output / "lammps");
+    if (fs::exists(dir) && continueEarlierPack(r, o, sys, dir)) return;
+    packAfresh(r, o, sys, dir, dtInfo);
 }
 
 }  // namespace sinterbed::app
