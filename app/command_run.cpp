@@ -27,6 +27,8 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace {
 
@@ -85,140 +87,173 @@ std::vector<std::string> splitWords(const std::string& s)
 
 void writeJson(const fs::path& file, const nlohmann::json& j) { std::ofstream(file) << j.dump(2) << "\n"; }
 
-// One complete run (pack, flow) into OUT, with the run recipe's seed replaced by SEED when given.
-void runOne(const RunOptions& o, const fs::path& out, std::optional<std::uint64_t> seed)
-{
-    const sinterbed::app::OutputLock lock(out);
-    std::string packRecipe = o.recipe;
-    double velocity = o.velocity, cellSize = 0;
-    std::vector<std::string> dragArgs, twoWayArgs;
-    bool suction = o.suction;
+// What the granulation hands on to the pack and flow stages (from the command line for a DEM
+// pack recipe).
+struct RunPlan {
+    std::string packRecipe;
+    double velocity = 0, cellSize = 0;
+    bool suction = false;
     std::optional<double> suctionPa;
-    auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::string> dragArgs, twoWayArgs;
     nlohmann::json runJson;  // the inputs, for the report
-    runJson["recipe"] = fs::absolute(o.recipe).string();
-    if (sinterbed::app::isRunRecipe(o.recipe)) {
-        auto run = sinterbed::app::loadRunRecipe(o.recipe);  // validates, names bad fields
-        if (seed) run.seed = *seed;
-        if (!run.drag.empty()) dragArgs.insert(dragArgs.end(), {"--drag", run.drag});
-        if (!run.ergunPreset.empty()) dragArgs.insert(dragArgs.end(), {"--ergun-preset", run.ergunPreset});
-        if (run.sphericity) dragArgs.insert(dragArgs.end(), {"--sphericity", fmt::format("{}", *run.sphericity)});
-        if (!dragArgs.empty()) {
-            // The flow's drag settings are checked now, by the case's own rules, not after the pack.
-            sinterbed::foamcase::CaseSpec flowCheck;
-            if (!run.drag.empty()) flowCheck.flow.drag = run.drag;
-            flowCheck.flow.ergunPreset = run.ergunPreset;
-            try {
-                sinterbed::foamcase::validate(flowCheck);
-            } catch (const std::invalid_argument& e) {
-                throw std::invalid_argument(o.recipe + ": " + e.what());
-            }
-        }
-        const auto granules = sinterbed::app::prepareGranules(run);
-        packRecipe = (out / "pack_recipe.toml").string();
-        std::ofstream(packRecipe) << sinterbed::app::packRecipeToml(run, granules);
-        fmt::print("[0/3] granulation: blend {}, material {}{}: Sauter mean {:.3f} mm (blend) -> {:.3f} mm packed; "
-                   "DEM recipe {}\n",
-                   run.blend, granules.material.name,
-                   run.cutSize > 0 ? fmt::format(", cut at {:g} mm", run.cutSize * 1e3) : std::string(),
-                   granules.sauterFull * 1e3, granules.sauterUsed * 1e3, packRecipe);
-        if (!o.suction && !(o.velocity > 0)) {
-            suction = run.suction;
-            velocity = run.suction ? 0 : run.velocity;
-        }
-        cellSize = run.cellSize;
-        suctionPa = run.suctionPa;
-        if (run.twoWay) {
-            twoWayArgs = {"--coupling", "two-way"};
-            if (run.demTimePerExchange)
-                twoWayArgs.insert(twoWayArgs.end(), {"--dem-time-per-exchange", fmt::format("{}", *run.demTimePerExchange)});
-            if (run.maxExchanges) twoWayArgs.insert(twoWayArgs.end(), {"--max-exchanges", std::to_string(*run.maxExchanges)});
-        }
-        runJson["coupling"] = run.twoWay ? "two-way" : "one-way";
-        runJson["blend"] = run.blend;
-        runJson["material"] = run.material;
-        runJson["cut_m"] = run.cutSize;
-        runJson["coarse_graining"] = run.coarseGraining;
-        runJson["within_class"] = run.withinClass;
-        runJson["seed"] = run.seed;
-        runJson["pot_diameter_m"] = run.potDiameter;
-        runJson["fill_height_m"] = run.bedHeight;
-        runJson["young_modulus_pa"] = run.youngModulus ? nlohmann::json(*run.youngModulus) : nlohmann::json();
-        runJson["force_fraction"] = run.forceFraction ? nlohmann::json(*run.forceFraction) : nlohmann::json();
-        runJson["sphericity"] = run.sphericity.value_or(1.0);
-        runJson["laws"] = sinterbed::app::runLaws(run, granules);
-        runJson["setup"] = sinterbed::app::runSetup(run);
-        runJson["inputs"] = sinterbed::app::blendInputs(granules);
-    }
-    runJson["code_version"] = SINTERBED_VERSION;
-    const double granulateSeconds = seconds(t0);
-    runJson["velocity_m_s"] = suction ? 0.0 : velocity;
-    runJson["suction"] = suction;
-    const auto recipe = sinterbed::dem::loadRecipe(packRecipe);  // validates, names bad fields
-    if (recipe.engine.kind == "lammps") {
-        // Refused before the pack, in the run recipe's own terms as well as the pack recipe's.
-        try {
-            sinterbed::dem::lammps::requireLammpsSupport(recipe);
-        } catch (const sinterbed::dem::RecipeError& e) {
-            throw std::invalid_argument(fmt::format(
-                "{}: dem.engine = \"lammps\" runs only the laws both engines have (in a run recipe: dem.normal_law = "
-                "\"hertz\", dem.adhesion = \"none\", dem.rolling_friction = 0, dem.embed_fines = false, no moisture "
-                "bridges); {}",
-                o.recipe, e.what()));
-        }
-    }
-    runJson["pot_diameter_m"] = recipe.potDiameter;
-    const std::string self = (sinterbed::app::toolDir() / "bin/sinterbed").string();
+};
 
-    t0 = std::chrono::steady_clock::now();
-    std::string bed = o.bed;
-    double packSeconds = 0;
+// The flow's drag options of a run recipe. They are checked now, by the case's own rules, not
+// after the pack.
+std::vector<std::string> dragArguments(const sinterbed::app::RunRecipe& run, const std::string& recipePath)
+{
+    std::vector<std::string> args;
+    if (!run.drag.empty()) args.insert(args.end(), {"--drag", run.drag});
+    if (!run.ergunPreset.empty()) args.insert(args.end(), {"--ergun-preset", run.ergunPreset});
+    if (run.sphericity) args.insert(args.end(), {"--sphericity", fmt::format("{}", *run.sphericity)});
+    if (args.empty()) return args;
+    sinterbed::foamcase::CaseSpec flowCheck;
+    if (!run.drag.empty()) flowCheck.flow.drag = run.drag;
+    flowCheck.flow.ergunPreset = run.ergunPreset;
+    try {
+        sinterbed::foamcase::validate(flowCheck);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(recipePath + ": " + e.what());
+    }
+    return args;
+}
+
+std::vector<std::string> twoWayArguments(const sinterbed::app::RunRecipe& run)
+{
+    if (!run.twoWay) return {};
+    std::vector<std::string> args{"--coupling", "two-way"};
+    if (run.demTimePerExchange)
+        args.insert(args.end(), {"--dem-time-per-exchange", fmt::format("{}", *run.demTimePerExchange)});
+    if (run.maxExchanges) args.insert(args.end(), {"--max-exchanges", std::to_string(*run.maxExchanges)});
+    return args;
+}
+
+// A run recipe's inputs in run.json, for the report.
+void recordRunInputs(const sinterbed::app::RunRecipe& run, const sinterbed::app::PreparedGranules& granules,
+                     nlohmann::json& j)
+{
+    j["coupling"] = run.twoWay ? "two-way" : "one-way";
+    j["blend"] = run.blend;
+    j["material"] = run.material;
+    j["cut_m"] = run.cutSize;
+    j["coarse_graining"] = run.coarseGraining;
+    j["within_class"] = run.withinClass;
+    j["seed"] = run.seed;
+    j["pot_diameter_m"] = run.potDiameter;
+    j["fill_height_m"] = run.bedHeight;
+    j["young_modulus_pa"] = run.youngModulus ? nlohmann::json(*run.youngModulus) : nlohmann::json();
+    j["force_fraction"] = run.forceFraction ? nlohmann::json(*run.forceFraction) : nlohmann::json();
+    j["sphericity"] = run.sphericity.value_or(1.0);
+    j["laws"] = sinterbed::app::runLaws(run, granules);
+    j["setup"] = sinterbed::app::runSetup(run);
+    j["inputs"] = sinterbed::app::blendInputs(granules);
+}
+
+// Stage 0 of a run recipe: its blend and material become OUT/pack_recipe.toml, and its [flow]
+// the flow stage's drive (unless the command line gives one), mesh and drag.
+void granulate(const RunOptions& o, const fs::path& out, std::optional<std::uint64_t> seed, RunPlan& plan)
+{
+    auto run = sinterbed::app::loadRunRecipe(o.recipe);  // validates, names bad fields
+    if (seed) run.seed = *seed;
+    plan.dragArgs = dragArguments(run, o.recipe);
+    const auto granules = sinterbed::app::prepareGranules(run);
+    plan.packRecipe = (out / "pack_recipe.toml").string();
+    std::ofstream(plan.packRecipe) << sinterbed::app::packRecipeToml(run, granules);
+    fmt::print("[0/3] granulation: blend {}, material {}{}: Sauter mean {:.3f} mm (blend) -> {:.3f} mm packed; "
+               "DEM recipe {}\n",
+               run.blend, granules.material.name,
+               run.cutSize > 0 ? fmt::format(", cut at {:g} mm", run.cutSize * 1e3) : std::string(),
+               granules.sauterFull * 1e3, granules.sauterUsed * 1e3, plan.packRecipe);
+    if (!o.suction && !(o.velocity > 0)) {
+        plan.suction = run.suction;
+        plan.velocity = run.suction ? 0 : run.velocity;
+    }
+    plan.cellSize = run.cellSize;
+    plan.suctionPa = run.suctionPa;
+    plan.twoWayArgs = twoWayArguments(run);
+    recordRunInputs(run, granules, plan.runJson);
+}
+
+// The pack recipe, validated; one for LAMMPS is refused before the pack, in the run recipe's
+// own terms as well as the pack recipe's.
+sinterbed::dem::Recipe checkedPackRecipe(const RunOptions& o, const std::string& packRecipe)
+{
+    auto recipe = sinterbed::dem::loadRecipe(packRecipe);  // validates, names bad fields
+    if (recipe.engine.kind != "lammps") return recipe;
+    try {
+        sinterbed::dem::lammps::requireLammpsSupport(recipe);
+    } catch (const sinterbed::dem::RecipeError& e) {
+        throw std::invalid_argument(fmt::format(
+            "{}: dem.engine = \"lammps\" runs only the laws both engines have (in a run recipe: dem.normal_law = "
+            "\"hertz\", dem.adhesion = \"none\", dem.rolling_friction = 0, dem.embed_fines = false, no moisture "
+            "bridges); {}",
+            o.recipe, e.what()));
+    }
+    return recipe;
+}
+
+// Stage 1 packing into OUT/bed; returns the bed file and the whole pack's wall seconds.
+std::pair<std::string, double> packBed(const RunOptions& o, const fs::path& out, const std::string& self,
+                                       const std::string& packRecipe)
+{
+    const auto t0 = std::chrono::steady_clock::now();
     const fs::path bedDir = out / "bed";
-    if (bed.empty()) {
-        fmt::print("[1/3] packing {} -> {}\n", packRecipe, bedDir.string());
-        // --resume: a pack that was interrupted or killed in this folder continues from its
-        // checkpoint (same recipe only), so rerunning the same command loses nothing; a damaged
-        // checkpoint or one of another recipe stops the pack unless --fresh says to discard it.
-        std::vector<std::string> argv{self, "pack", packRecipe, "-o", bedDir.string(), o.fresh ? "--fresh" : "--resume"};
-        if (o.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(o.threads)});
-        runStage(argv, "packing", out);
-        bed = (bedDir / "bed.h5").string();
-        packSeconds = packWallTime(bed, seconds(t0));
-    } else {
-        // A pack's checkpoint beside a bed copied from elsewhere would be taken for that bed's. One
-        // that an earlier call copied with the same bed (a two-way rerun) is that bed's own.
-        const fs::path source = bedDir / "copied_from.txt";
-        std::string copiedFrom;
-        if (std::ifstream in{source}) std::getline(in, copiedFrom);
-        if (fs::exists(bedDir / "checkpoint.h5") && copiedFrom != fs::absolute(o.bed).string()) {
-            if (!o.fresh)
-                throw std::runtime_error(fmt::format(
-                    "{} holds a pack's checkpoint; --bed-file {} would put another bed beside it. Choose another "
-                    "output folder, or add --fresh to discard that pack",
-                    bedDir.string(), o.bed));
-            fs::remove_all(bedDir);
-        }
-        fs::create_directories(bedDir);
-        fs::copy_file(o.bed, bedDir / "bed.h5", fs::copy_options::overwrite_existing);
-        // Two-way coupling restarts the DEM from the pack's checkpoint beside the bed.
-        const fs::path ckpt = fs::path(o.bed).parent_path() / "checkpoint.h5";
-        if (!twoWayArgs.empty() && fs::exists(ckpt)) {
-            fs::copy_file(ckpt, bedDir / "checkpoint.h5", fs::copy_options::overwrite_existing);
-            std::ofstream(source) << fs::absolute(o.bed).string() << "\n";
-        }
-        bed = (bedDir / "bed.h5").string();
-        fmt::print("[1/3] reusing the packed bed {}\n", o.bed);
-    }
+    fmt::print("[1/3] packing {} -> {}\n", packRecipe, bedDir.string());
+    // --resume: a pack that was interrupted or killed in this folder continues from its
+    // checkpoint (same recipe only), so rerunning the same command loses nothing; a damaged
+    // checkpoint or one of another recipe stops the pack unless --fresh says to discard it.
+    std::vector<std::string> argv{self, "pack", packRecipe, "-o", bedDir.string(), o.fresh ? "--fresh" : "--resume"};
+    if (o.threads > 0) argv.insert(argv.end(), {"--threads", std::to_string(o.threads)});
+    runStage(argv, "packing", out);
+    const std::string bed = (bedDir / "bed.h5").string();
+    return {bed, packWallTime(bed, seconds(t0))};
+}
 
-    t0 = std::chrono::steady_clock::now();
+// Stage 1 with --bed-file: the given bed copied into OUT/bed (with its checkpoint for two-way
+// coupling, which restarts the DEM from it); returns the copy.
+std::string reuseBed(const RunOptions& o, const fs::path& out, bool twoWay)
+{
+    const fs::path bedDir = out / "bed";
+    // A pack's checkpoint beside a bed copied from elsewhere would be taken for that bed's. One
+    // that an earlier call copied with the same bed (a two-way rerun) is that bed's own.
+    const fs::path source = bedDir / "copied_from.txt";
+    std::string copiedFrom;
+    if (std::ifstream in{source}) std::getline(in, copiedFrom);
+    if (fs::exists(bedDir / "checkpoint.h5") && copiedFrom != fs::absolute(o.bed).string()) {
+        if (!o.fresh)
+            throw std::runtime_error(fmt::format(
+                "{} holds a pack's checkpoint; --bed-file {} would put another bed beside it. Choose another "
+                "output folder, or add --fresh to discard that pack",
+                bedDir.string(), o.bed));
+        fs::remove_all(bedDir);
+    }
+    fs::create_directories(bedDir);
+    fs::copy_file(o.bed, bedDir / "bed.h5", fs::copy_options::overwrite_existing);
+    const fs::path ckpt = fs::path(o.bed).parent_path() / "checkpoint.h5";
+    if (twoWay && fs::exists(ckpt)) {
+        fs::copy_file(ckpt, bedDir / "checkpoint.h5", fs::copy_options::overwrite_existing);
+        std::ofstream(source) << fs::absolute(o.bed).string() << "\n";
+    }
+    fmt::print("[1/3] reusing the packed bed {}\n", o.bed);
+    return (bedDir / "bed.h5").string();
+}
+
+// Stage 2: the coupled flow through BED in OUT/case (two-way: after the rigid bed's in
+// OUT/case-rigid); returns its wall seconds.
+double flowStage(const RunOptions& o, const fs::path& out, const std::string& self, const RunPlan& plan,
+                 const std::string& bed, double potDiameter)
+{
+    const auto t0 = std::chrono::steady_clock::now();
     std::vector<std::string> argv{self, "flow", "--bed-file", bed, "--diameter-mm",
-                                  fmt::format("{}", recipe.potDiameter * 1e3), "--np", std::to_string(o.np)};
-    if (suction) argv.insert(argv.end(), {"--drive", "suction"});
-    if (suction && suctionPa) argv.insert(argv.end(), {"--suction-mmH2O", fmt::format("{}", *suctionPa / 9.80665)});
-    else if (velocity > 0) argv.insert(argv.end(), {"--velocity", fmt::format("{}", velocity)});
-    if (cellSize > 0) argv.insert(argv.end(), {"--cell-size-mm", fmt::format("{}", cellSize * 1e3)});
-    argv.insert(argv.end(), dragArgs.begin(), dragArgs.end());
+                                  fmt::format("{}", potDiameter * 1e3), "--np", std::to_string(o.np)};
+    if (plan.suction) argv.insert(argv.end(), {"--drive", "suction"});
+    if (plan.suction && plan.suctionPa)
+        argv.insert(argv.end(), {"--suction-mmH2O", fmt::format("{}", *plan.suctionPa / 9.80665)});
+    else if (plan.velocity > 0) argv.insert(argv.end(), {"--velocity", fmt::format("{}", plan.velocity)});
+    if (plan.cellSize > 0) argv.insert(argv.end(), {"--cell-size-mm", fmt::format("{}", plan.cellSize * 1e3)});
+    argv.insert(argv.end(), plan.dragArgs.begin(), plan.dragArgs.end());
     for (auto& w : splitWords(o.flowArgs)) argv.push_back(w);
+    const auto& twoWayArgs = plan.twoWayArgs;
     if (!twoWayArgs.empty()) {
         // The bed as packed first: the compaction's "before".
         fmt::print("[2/3] flow through the rigid bed as packed in {}/case-rigid\n", out.string());
@@ -231,7 +266,35 @@ void runOne(const RunOptions& o, const fs::path& out, std::optional<std::uint64_
                out.string());
     argv.insert(argv.end(), {"-o", (out / "case").string()});
     runStage(argv, "the flow stage", out);
-    const double flowSeconds = seconds(t0);
+    return seconds(t0);
+}
+
+// One complete run (granulation, pack, flow) into OUT, with the run recipe's seed replaced by
+// SEED when given.
+void runOne(const RunOptions& o, const fs::path& out, std::optional<std::uint64_t> seed)
+{
+    const sinterbed::app::OutputLock lock(out);
+    RunPlan plan;
+    plan.packRecipe = o.recipe;
+    plan.velocity = o.velocity;
+    plan.suction = o.suction;
+    const auto t0 = std::chrono::steady_clock::now();
+    plan.runJson["recipe"] = fs::absolute(o.recipe).string();
+    if (sinterbed::app::isRunRecipe(o.recipe)) granulate(o, out, seed, plan);
+    nlohmann::json& runJson = plan.runJson;
+    runJson["code_version"] = SINTERBED_VERSION;
+    const double granulateSeconds = seconds(t0);
+    runJson["velocity_m_s"] = plan.suction ? 0.0 : plan.velocity;
+    runJson["suction"] = plan.suction;
+    const auto recipe = checkedPackRecipe(o, plan.packRecipe);
+    runJson["pot_diameter_m"] = recipe.potDiameter;
+    const std::string self = (sinterbed::app::toolDir() / "bin/sinterbed").string();
+
+    std::string bed;
+    double packSeconds = 0;
+    if (o.bed.empty()) std::tie(bed, packSeconds) = packBed(o, out, self, plan.packRecipe);
+    else bed = reuseBed(o, out, !plan.twoWayArgs.empty());
+    const double flowSeconds = flowStage(o, out, self, plan, bed, recipe.potDiameter);
 
     writeJson(out / "run.json", runJson);
     writeJson(out / "timings.json",
