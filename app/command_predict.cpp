@@ -52,17 +52,84 @@ std::string label(const std::string& blend, std::set<std::string>& used)
     return name;
 }
 
+struct PredictOptions {
+    std::string calibration, out = "sinterbed-prediction";
+    std::vector<std::string> blends, materials;
+    std::vector<double> velocities{0.3, 0.5, 0.68, 0.9, 1.2};
+    int seeds = 3, threads = 0;
+};
+
+// The blend's run recipe in the calibration's setup, refused unless it parses, its granules can
+// be prepared and its laws and setup are the calibration's. WHAT names it in the messages.
+std::string checkedBlendRecipe(const PredictOptions& o, const sinterbed::app::Calibration& cal, std::size_t k,
+                               const std::string& what)
+{
+    const std::string text =
+        sinterbed::app::predictionRecipe(cal, asRecipeValue(o.blends[k]), asRecipeValue(o.materials[k]));
+    std::optional<sinterbed::app::RunRecipe> parsed;
+    std::optional<sinterbed::app::PreparedGranules> prepared;
+    try {
+        parsed = sinterbed::app::parseRunRecipe(text, what);
+        prepared = sinterbed::app::prepareGranules(*parsed);
+    } catch (const std::exception& e) {
+        throw std::invalid_argument(fmt::format("predict: {}", e.what()));
+    }
+    const auto& run = *parsed;
+    const auto& granules = *prepared;
+    for (const auto& [kind, mine, theirs] :
+         {std::tuple{"laws", sinterbed::app::runLaws(run, granules), cal.laws},
+          std::tuple{"setup", sinterbed::app::runSetup(run), cal.setup}}) {
+        const std::string diff = sinterbed::app::firstMismatch(theirs, mine);
+        if (!diff.empty())
+            throw std::invalid_argument(fmt::format(
+                "predict: {}: the {} differ from the calibration's ({}): {}; calibrate a reference blend "
+                "with this material model first",
+                what, kind, o.calibration, diff));
+    }
+    return text;
+}
+
+// Checks every input, writes each blend's recipe to OUT/blends/NAME/recipe.toml, then runs
+// the prediction on them all.
+void runPredict(const PredictOptions& o)
+{
+    if (o.materials.size() != o.blends.size())
+        throw std::invalid_argument(fmt::format(
+            "predict: {} --blend and {} --material given: each blend needs its own material (its density, "
+            "friction and moisture are measured per blend), one --material after each --blend",
+            o.blends.size(), o.materials.size()));
+    const auto cal = sinterbed::app::loadCalibration(o.calibration);
+    if (!sinterbed::app::sameCodeSeries(cal.codeVersion, SINTERBED_VERSION))
+        throw std::invalid_argument(fmt::format(
+            "predict: {} was made by sinterbed {}; this is sinterbed {}, whose laws may differ: calibrate again",
+            o.calibration, cal.codeVersion, SINTERBED_VERSION));
+    const fs::path out = fs::absolute(o.out);
+    std::vector<std::string> args{"--sinterbed", (sinterbed::app::toolDir() / "bin/sinterbed").string(), "--out",
+                                  out.string(), "--calibration", fs::absolute(o.calibration).string(),
+                                  "--seeds", std::to_string(o.seeds), "--threads", std::to_string(o.threads),
+                                  "--velocities"};
+    for (double u : o.velocities) args.push_back(fmt::format("{}", u));
+    // Every blend is checked before the first is packed.
+    std::set<std::string> used;
+    std::vector<std::pair<std::string, std::string>> recipes;
+    for (std::size_t k = 0; k < o.blends.size(); ++k) {
+        const std::string name = label(o.blends[k], used);
+        const std::string what = fmt::format("--blend {} --material {}", o.blends[k], o.materials[k]);
+        const std::string text = checkedBlendRecipe(o, cal, k, what);
+        const fs::path recipe = out / "blends" / name / "recipe.toml";
+        recipes.emplace_back(name, recipe.string());
+        fs::create_directories(recipe.parent_path());
+        std::ofstream(recipe) << text;
+    }
+    for (const auto& [name, recipe] : recipes) args.insert(args.end(), {"--blend", name, recipe});
+    sinterbed::app::runPythonStage("validation.predict", args, "prediction failed (see " + out.string() + ")");
+}
+
 }  // namespace
 
 void addPredictCommand(CLI::App& app)
 {
-    struct Options {
-        std::string calibration, out = "sinterbed-prediction";
-        std::vector<std::string> blends, materials;
-        std::vector<double> velocities{0.3, 0.5, 0.68, 0.9, 1.2};
-        int seeds = 3, threads = 0;
-    };
-    auto o = std::make_shared<Options>();
+    auto o = std::make_shared<PredictOptions>();
     CLI::App* cmd = app.add_subcommand(
         "predict", "predict the set-point velocity, flow and JPU of new blends from a calibration file");
     cmd->add_option("-c,--calibration", o->calibration, "calibration file (calibration.json of sinterbed calibrate)")
@@ -83,57 +150,5 @@ void addPredictCommand(CLI::App& app)
         ->check(CLI::Range(0.01, 20.0))
         ->expected(3, 20);
     cmd->add_option("--threads", o->threads, "DEM threads per pack (default: all cores)")->check(CLI::Range(0, 1024));
-    cmd->callback([o] {
-        if (o->materials.size() != o->blends.size())
-            throw std::invalid_argument(fmt::format(
-                "predict: {} --blend and {} --material given: each blend needs its own material (its density, "
-                "friction and moisture are measured per blend), one --material after each --blend",
-                o->blends.size(), o->materials.size()));
-        const auto cal = sinterbed::app::loadCalibration(o->calibration);
-        if (!sinterbed::app::sameCodeSeries(cal.codeVersion, SINTERBED_VERSION))
-            throw std::invalid_argument(fmt::format(
-                "predict: {} was made by sinterbed {}; this is sinterbed {}, whose laws may differ: calibrate again",
-                o->calibration, cal.codeVersion, SINTERBED_VERSION));
-        const fs::path out = fs::absolute(o->out);
-        // Every blend is checked before the first is packed.
-        std::vector<std::string> args{"--sinterbed", (sinterbed::app::toolDir() / "bin/sinterbed").string(), "--out",
-                                      out.string(), "--calibration", fs::absolute(o->calibration).string(),
-                                      "--seeds", std::to_string(o->seeds), "--threads", std::to_string(o->threads),
-                                      "--velocities"};
-        for (double u : o->velocities) args.push_back(fmt::format("{}", u));
-        std::set<std::string> used;
-        std::vector<std::pair<std::string, std::string>> recipes;
-        for (std::size_t k = 0; k < o->blends.size(); ++k) {
-            const std::string name = label(o->blends[k], used);
-            const std::string what = fmt::format("--blend {} --material {}", o->blends[k], o->materials[k]);
-            const std::string text =
-                sinterbed::app::predictionRecipe(cal, asRecipeValue(o->blends[k]), asRecipeValue(o->materials[k]));
-            std::optional<sinterbed::app::RunRecipe> parsed;
-            std::optional<sinterbed::app::PreparedGranules> prepared;
-            try {
-                parsed = sinterbed::app::parseRunRecipe(text, what);
-                prepared = sinterbed::app::prepareGranules(*parsed);
-            } catch (const std::exception& e) {
-                throw std::invalid_argument(fmt::format("predict: {}", e.what()));
-            }
-            const auto& run = *parsed;
-            const auto& granules = *prepared;
-            for (const auto& [kind, mine, theirs] :
-                 {std::tuple{"laws", sinterbed::app::runLaws(run, granules), cal.laws},
-                  std::tuple{"setup", sinterbed::app::runSetup(run), cal.setup}}) {
-                const std::string diff = sinterbed::app::firstMismatch(theirs, mine);
-                if (!diff.empty())
-                    throw std::invalid_argument(fmt::format(
-                        "predict: {}: the {} differ from the calibration's ({}): {}; calibrate a reference blend "
-                        "with this material model first",
-                        what, kind, o->calibration, diff));
-            }
-            const fs::path recipe = out / "blends" / name / "recipe.toml";
-            recipes.emplace_back(name, recipe.string());
-            fs::create_directories(recipe.parent_path());
-            std::ofstream(recipe) << text;
-        }
-        for (const auto& [name, recipe] : recipes) args.insert(args.end(), {"--blend", name, recipe});
-        sinterbed::app::runPythonStage("validation.predict", args, "prediction failed (see " + out.string() + ")");
-    });
+    cmd->callback([o] { runPredict(*o); });
 }
