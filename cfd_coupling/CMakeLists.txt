@@ -24,6 +24,8 @@ if(SINTERBED_WITH_OPENFOAM)
     drag/EisfeldSchnitzlein.C
     gas/gasProperties.C
     bed/bedFields.C
+    bed/bedFieldsPrescribed.C
+    bed/bedFieldsSources.C
     bed/bedPlanes.C
     functionObjects/potGrateReport.C
     functionObjects/sinterbedCoupling.C

@@ -2,9 +2,7 @@
 #include "zeroGradientFvPatchFields.H"
 #include "uniformDimensionedFields.H"
 #include "functionObject.H"
-#include "wallFaceIndex.H"
 
-#include <algorithm>
 #include <sstream>
 #include <vector>
 
@@ -17,100 +15,6 @@ const Foam::word Foam::sinterbed::bedFields::bedMappedName("bedMapped");
 
 namespace
 {
-
-Foam::IOobject fieldIO(const Foam::fvMesh& mesh, const Foam::word& name, bool read)
-{
-    return Foam::IOobject
-    (
-        name,
-        mesh.time().timeName(),
-        mesh,
-        read ? Foam::IOobject::MUST_READ : Foam::IOobject::NO_READ,
-        Foam::IOobject::AUTO_WRITE
-    );
-}
-
-// Keast degree-2 rule on a tetrahedron, recursively split into 8 children
-// `levels` times: (weight, value) samples appended to `out`.
-template<class Function>
-void tetSamples
-(
-    const Foam::point q[4], int levels, const Function& f,
-    std::vector<std::pair<Foam::scalar, Foam::scalar>>& out
-)
-{
-    using namespace Foam;
-    if (levels > 0)
-    {
-        // Edge midpoints; 4 corner tets and 4 from the inner octahedron.
-        const point m01 = 0.5*(q[0] + q[1]), m02 = 0.5*(q[0] + q[2]), m03 = 0.5*(q[0] + q[3]);
-        const point m12 = 0.5*(q[1] + q[2]), m13 = 0.5*(q[1] + q[3]), m23 = 0.5*(q[2] + q[3]);
-        const point children[8][4] =
-        {
-            {q[0], m01, m02, m03}, {m01, q[1], m12, m13}, {m02, m12, q[2], m23}, {m03, m13, m23, q[3]},
-            {m01, m02, m03, m13}, {m01, m02, m12, m13}, {m02, m03, m13, m23}, {m02, m12, m13, m23}
-        };
-        for (const auto& c : children) tetSamples(c, levels - 1, f, out);
-        return;
-    }
-    const scalar a = 0.5854101966249685, b = 0.1381966011250105;
-    const scalar v = mag(((q[1] - q[0]) ^ (q[2] - q[0])) & (q[3] - q[0]))/6.0;
-    for (int k = 0; k < 4; ++k)
-    {
-        point x = Zero;
-        for (int j = 0; j < 4; ++j) x += (j == k ? a : b)*q[j];
-        out.emplace_back(0.25*v, f(x));
-    }
-}
-
-// Samples of a function of position over a cell, cut into tetrahedra (cell
-// centre, face centre, two face points): (weight, value), weights summing to 1.
-template<class Function>
-std::vector<std::pair<Foam::scalar, Foam::scalar>>
-cellSamples(const Foam::fvMesh& mesh, Foam::label celli, const Function& f, int levels)
-{
-    using namespace Foam;
-    const point& cc = mesh.cellCentres()[celli];
-    const pointField& pts = mesh.points();
-    std::vector<std::pair<scalar, scalar>> samples;
-    for (const label facei : mesh.cells()[celli])
-    {
-        const face& fc = mesh.faces()[facei];
-        const point& fCentre = mesh.faceCentres()[facei];
-        forAll(fc, i)
-        {
-            const point q[4] = {cc, fCentre, pts[fc[i]], pts[fc.nextLabel(i)]};
-            tetSamples(q, levels, f, samples);
-        }
-    }
-    scalar sumV = 0;
-    for (const auto& s : samples) sumV += s.first;
-    for (auto& s : samples) s.first /= sumV;
-    return samples;
-}
-
-// The sub-cell porosity distribution reduced to nGroups equal-weight groups
-// (each the weighted mean of its share of the sorted samples).
-Foam::scalarList groupedQuantiles(std::vector<std::pair<Foam::scalar, Foam::scalar>> samples, int nGroups)
-{
-    std::sort(samples.begin(), samples.end(),
-              [](const auto& x, const auto& y) { return x.second < y.second; });
-    Foam::scalarList groups(nGroups, 0.0);
-    Foam::scalar cum = 0;
-    for (const auto& [w, v] : samples)
-    {
-        // Split the sample's weight over the groups its interval overlaps.
-        Foam::scalar lo = cum, hi = cum + w;
-        for (int g = int(lo*nGroups); g < nGroups && g <= int(hi*nGroups); ++g)
-        {
-            const Foam::scalar gl = Foam::scalar(g)/nGroups, gh = Foam::scalar(g + 1)/nGroups;
-            const Foam::scalar overlap = Foam::max(0.0, Foam::min(hi, gh) - Foam::max(lo, gl));
-            groups[g] += overlap*nGroups*v;
-        }
-        cum = hi;
-    }
-    return groups;
-}
 
 // An interval as a user reads it: "(0, 1]", "[0, 1]", "(0, inf)".
 std::string intervalText(Foam::scalar lo, bool loOpen, Foam::scalar hi)
@@ -176,187 +80,20 @@ Foam::sinterbed::bedFields::bedFields(const fvMesh& mesh)
     }
 
     const word src(get<word>("source"));
-    if (src == "prescribed") { source_ = source::prescribed; buildPrescribed(); }
-    else if (src == "fields") { source_ = source::fields; readFromCase(); }
-    else if (src == "registry") { source_ = source::registry; createForRegistry(); }
-    else
+    for (const sourceEntry& entry : sources_)
     {
-        FatalIOErrorInFunction(*this)
-            << "source " << src << " is not allowed; valid values: "
-            << "prescribed, fields, registry" << exit(FatalIOError);
+        if (src != entry.name) continue;
+        source_ = entry.kind;
+        (this->*entry.build)();
+        return;
     }
-}
-
-void Foam::sinterbed::bedFields::buildPrescribed()
-{
-    const dictionary& dict = subDict("prescribed");
-    const scalar porosity = rangeEntry(dict, "porosity", 0, true, 1);
-    const scalar diameter = rangeEntry(dict, "diameter", 0, true, GREAT);
-    const scalar sphericity = rangeEntry(dict, "sphericity", 0, true, 1);
-    const word profile(dict.getOrDefault<word>("radialProfile", "none"));
-
-    // Radial porosity profile alpha(r) in the bed.
-    scalar wallPorosity = porosity, decay = 1, radius = GREAT;
-    if (profile == "exponential")
+    std::string valid;
+    for (const sourceEntry& entry : sources_)
     {
-        // alpha(r) = alpha_core + (alpha_wall - alpha_core) exp(-(R - r)/lambda)
-        wallPorosity = rangeEntry(dict, "wallPorosity", 0, true, 1);
-        decay = rangeEntry(dict, "decayLength", 0, true, GREAT);
-        radius = rangeEntry(dict, "potRadius", 0, true, GREAT);
+        valid += (valid.empty() ? "" : ", ") + std::string(entry.name);
     }
-    else if (profile != "none")
-    {
-        FatalIOErrorInFunction(dict)
-            << "radialProfile " << profile << " is not allowed; valid values: none, exponential"
-            << exit(FatalIOError);
-    }
-    // The profile is a function of the distance to the mesh's own wall
-    // faces, not of R - r: a coarse O-grid's wall is a polygon inside the
-    // circle, and measuring from the circle would cut the loosest layer off.
-    const wallFaceIndex walls(mesh_);
-    std::vector<label> nearFaces;
-    auto bedPorosity = [&](const point& x)
-    {
-        if (profile == "none") return porosity;
-        return porosity + (wallPorosity - porosity)*Foam::exp(-walls.distance(x, nearFaces)/decay);
-    };
-
-    alphaPtr_.reset(new volScalarField(fieldIO(mesh_, alphaName, false), mesh_,
-        dimensionedScalar("zero", dimless, 1), zeroGradientFvPatchScalarField::typeName));
-    dpPtr_.reset(new volScalarField(fieldIO(mesh_, dpName, false), mesh_,
-        dimensionedScalar("zero", dimLength, diameter), zeroGradientFvPatchScalarField::typeName));
-    sphericityPtr_.reset(new volScalarField(fieldIO(mesh_, sphericityName, false), mesh_,
-        dimensionedScalar("zero", dimless, sphericity), zeroGradientFvPatchScalarField::typeName));
-    UpPtr_.reset(new volVectorField(fieldIO(mesh_, UpName, false), mesh_,
-        dimensionedVector("zero", dimVelocity, Zero), zeroGradientFvPatchVectorField::typeName));
-    bedFractionPtr_.reset(new volScalarField(fieldIO(mesh_, bedFractionName, false), mesh_,
-        dimensionedScalar("zero", dimless, 0), zeroGradientFvPatchScalarField::typeName));
-
-    subPorosity_.setSize(mesh_.nCells());
-    // Bed fraction of each cell from its height range (the pot mesh is made
-    // of prisms along z, for which this is exact).
-    const pointField& pts = mesh_.points();
-    scalarField& alpha = alphaPtr_->primitiveFieldRef();
-    scalarField& frac = bedFractionPtr_->primitiveFieldRef();
-    forAll(alpha, celli)
-    {
-        scalar zmin = GREAT, zmax = -GREAT;
-        for (const label pointi : mesh_.cellPoints()[celli])
-        {
-            zmin = min(zmin, pts[pointi].z());
-            zmax = max(zmax, pts[pointi].z());
-        }
-        const scalar overlap = max(0.0, min(zmax, bedTop_) - max(zmin, bedBottom_));
-        frac[celli] = min(1.0, overlap/(zmax - zmin));
-        if (frac[celli] > 0)
-        {
-            if (profile != "none") nearFaces = walls.nearest(mesh_.C()[celli], 6);
-            // Cells the profile varies across get one level of refinement (8 x).
-            auto samples = cellSamples(mesh_, celli, bedPorosity, 0);
-            const auto [cLo, cHi] = std::minmax_element(samples.begin(), samples.end(),
-                [](const auto& x, const auto& y) { return x.second < y.second; });
-            if (cHi->second - cLo->second > 1e-9)
-            {
-                samples = cellSamples(mesh_, celli, bedPorosity, 1);
-            }
-            scalar alphaBed = 0, lo = GREAT, hi = -GREAT;
-            for (const auto& [w, v] : samples)
-            {
-                alphaBed += w*v;
-                lo = min(lo, v);
-                hi = max(hi, v);
-            }
-            alpha[celli] = frac[celli]*alphaBed + (1 - frac[celli]);
-            if (hi - lo > 1e-6*alphaBed)
-            {
-                subPorosity_[celli] = groupedQuantiles(samples, nSubGroups);
-            }
-        }
-    }
-    for (auto* f : {alphaPtr_.get(), bedFractionPtr_.get()}) f->correctBoundaryConditions();
-
-    Info<< "Prescribed bed: porosity " << porosity << " (" << profile << " radial profile), d = "
-        << diameter << " m, sphericity " << sphericity << ", from z = " << bedBottom_
-        << " to " << bedTop_ << " m; cell porosity range " << gMin(alpha) << " .. "
-        << gMax(alpha) << endl;
-}
-
-void Foam::sinterbed::bedFields::createForRegistry()
-{
-    // Post-processing a finished run: the bed the run mapped is in the time
-    // folder (the fields are written at every write), moved or not; a coupling
-    // loaded afterwards may map it again.
-    bool written = functionObject::postProcess;
-    for (const word& name : {alphaName, dpName, sphericityName})
-    {
-        written = written && fieldIO(mesh_, name, true).typeHeaderOk<volScalarField>(true);
-    }
-    written = written && fieldIO(mesh_, UpName, true).typeHeaderOk<volVectorField>(true);
-    if (written)
-    {
-        alphaPtr_.reset(new volScalarField(fieldIO(mesh_, alphaName, true), mesh_));
-        dpPtr_.reset(new volScalarField(fieldIO(mesh_, dpName, true), mesh_));
-        sphericityPtr_.reset(new volScalarField(fieldIO(mesh_, sphericityName, true), mesh_));
-        UpPtr_.reset(new volVectorField(fieldIO(mesh_, UpName, true), mesh_));
-        Info<< "Bed fields (source registry) as the run wrote them at time "
-            << mesh_.time().timeName() << endl;
-    }
-    else
-    {
-        // Registered empty (gas-only) fields for a coupling function object to
-        // fill; it finds them by name. Written at write times for inspection.
-        alphaPtr_.reset(new volScalarField(fieldIO(mesh_, alphaName, false), mesh_,
-            dimensionedScalar("one", dimless, 1), zeroGradientFvPatchScalarField::typeName));
-        dpPtr_.reset(new volScalarField(fieldIO(mesh_, dpName, false), mesh_,
-            dimensionedScalar("d", dimLength, 1e-3), zeroGradientFvPatchScalarField::typeName));
-        sphericityPtr_.reset(new volScalarField(fieldIO(mesh_, sphericityName, false), mesh_,
-            dimensionedScalar("one", dimless, 1), zeroGradientFvPatchScalarField::typeName));
-        UpPtr_.reset(new volVectorField(fieldIO(mesh_, UpName, false), mesh_,
-            dimensionedVector("zero", dimVelocity, Zero), zeroGradientFvPatchVectorField::typeName));
-    }
-    // Set to 1 by the coupling once it has mapped a bed. OpenFOAM turns an error
-    // raised while a function object loads into a warning and runs on without
-    // it, which here would be a silent gas-only "bed": requireMapped() stops instead.
-    // (Stored in the registry: post-processing several times finds it there.)
-    const scalar mapped = written ? 1 : 0;
-    if (mesh_.foundObject<uniformDimensionedScalarField>(bedMappedName))
-    {
-        mesh_.lookupObjectRef<uniformDimensionedScalarField>(bedMappedName).value() = mapped;
-    }
-    else
-    {
-        auto* flag = new uniformDimensionedScalarField
-        (
-            IOobject(bedMappedName, mesh_.time().timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE),
-            dimensionedScalar(bedMappedName, dimless, mapped)
-        );
-        flag->store();
-    }
-}
-
-void Foam::sinterbed::bedFields::readFromCase()
-{
-    for (const word& name : {alphaName, dpName, sphericityName, UpName})
-    {
-        IOobject io(fieldIO(mesh_, name, true));
-        if (!io.typeHeaderOk<volScalarField>(false) && !io.typeHeaderOk<volVectorField>(false))
-        {
-            FatalErrorInFunction
-                << "Field " << name << " is missing from " << mesh_.time().timeName()
-                << "/: with source fields, bedProperties requires the fields "
-                << alphaName << ", " << dpName << ", " << sphericityName << " and "
-                << UpName << " there" << exit(FatalError);
-        }
-    }
-    alphaPtr_.reset(new volScalarField(fieldIO(mesh_, alphaName, true), mesh_));
-    dpPtr_.reset(new volScalarField(fieldIO(mesh_, dpName, true), mesh_));
-    sphericityPtr_.reset(new volScalarField(fieldIO(mesh_, sphericityName, true), mesh_));
-    UpPtr_.reset(new volVectorField(fieldIO(mesh_, UpName, true), mesh_));
-    IOobject fracIO(fieldIO(mesh_, bedFractionName, true));
-    if (fracIO.typeHeaderOk<volScalarField>(false))
-    {
-        bedFractionPtr_.reset(new volScalarField(fracIO, mesh_));
-    }
+    FatalIOErrorInFunction(*this)
+        << "source " << src << " is not allowed; valid values: " << valid.c_str() << exit(FatalIOError);
 }
 
 namespace

@@ -87,9 +87,30 @@ private:
         const scalarList& groups, scalar us, scalar d, scalar phi, scalar rho, scalar mu
     ) const;
 
+    // The sources, each filling the fields its own way: the selection table
+    // of `source` (its order is the one an error lists them in).
+    struct sourceEntry
+    {
+        const char* name;
+        source kind;
+        void (bedFields::*build)();
+    };
+    static const sourceEntry sources_[3];
+
+    // The `prescribed` sub-dictionary's bed.
+    struct prescribedBed
+    {
+        scalar porosity = 0, diameter = 0, sphericity = 0;
+        word profile;                               // none | exponential
+        scalar wallPorosity = 0, decayLength = 1;   // of the exponential profile
+    };
+
     void buildPrescribed();
+    prescribedBed readPrescribed() const;
+    void fillPrescribed(const prescribedBed& bed);
     void readFromCase();
     void createForRegistry();
+    IOobject fieldIO(const word& name, bool read) const;
     scalar rangeEntry(const dictionary& dict, const word& key, scalar lo, bool loOpen, scalar hi) const;
 
 public:
