@@ -26,9 +26,15 @@ if(SINTERBED_WITH_OPENFOAM)
     bed/bedFields.C
     bed/bedFieldsPrescribed.C
     bed/bedFieldsSources.C
+    bed/bedMapping.C
+    bed/bedSmoothing.C
     bed/bedPlanes.C
+    bed/potBounds.C
+    bed/sampleCells.C
     functionObjects/potGrateReport.C
     functionObjects/sinterbedCoupling.C
+    functionObjects/couplingOptions.C
+    functionObjects/twoWayBed.C
     boundaryConditions/suctionInletVelocityFvPatchVectorField.C
     boundaryConditions/superficialVelocityInletFvPatchVectorField.C)
   target_include_directories(sinterbedFoam PUBLIC

@@ -64,6 +64,10 @@ Description
 
     A missing bed field, Kd or gasProperties stops with a FatalError.
 
+    Its pieces: couplingOptions (the entries below, read and checked),
+    bedMapping (the bed onto the mesh, and the drag back to the particles)
+    and twoWayBed (the live DEM of mode twoWay).
+
 Usage (system/controlDict functions)
     coupling
     {
@@ -96,8 +100,10 @@ Usage (system/controlDict functions)
 
 #include "fvMeshFunctionObject.H"
 #include "volFields.H"
+#include "bedMapping.H"
+#include "couplingOptions.H"
+#include "twoWayBed.H"
 #include "sinterbed/cfd/particle_bed.hpp"
-#include "sinterbed/cfd/live_bed.hpp"
 
 #include <array>
 #include <memory>
@@ -112,43 +118,27 @@ class sinterbedCoupling
 :
     public fvMeshFunctionObject
 {
-    fileName bedFile_;
-    fileName forcesFile_;
-    fileName dragVtpFile_;
-    label samplesPerParticle_;
-    scalar smoothingWidth_;
-    scalar sphericity_;
-    scalar alphaMin_;
-
-    // two-way coupling
-    bool twoWay_ = false;
-    fileName checkpointFile_, bedOutFile_;
-    label couplingStart_ = 50, couplingInterval_ = 10, maxExchanges_ = 200, demThreads_ = 0;
-    label iterations_ = 0;
-    scalar demTimePerExchange_ = 0.01, settledDisplacement_ = 0.001;
-    std::unique_ptr<::sinterbed::coupling::LiveBed> live_;
-    label iterationsSinceExchange_ = 0, exchanges_ = 0;
-    bool settled_ = false;  // no more exchanges: at rest, or maxExchanges reached
-    bool atRest_ = false;   // the last exchange moved no particle, or not the bed's height and its
-                            // skeleton (volume-weighted), more than settledDisplacement
+    sinterbed::couplingOptions options_;
+    sinterbed::bedMapping mapping_;
+    // The live DEM: made by the first read in mode twoWay and kept by later reads.
+    std::unique_ptr<sinterbed::twoWayBed> twoWay_;
     // -postProcess of a two-way run: the written (moved) bed fields are used as they are
     bool postProcessMoved_ = false;
-    scalar lastMaxDisplacement_ = 0, demSeconds_ = 0, initialBedHeight_ = 0, initialPorosity_ = 0;
-    void exchange();
 
     ::sinterbed::coupling::ParticleBed bed_;
-    labelList centreCell_;      // cell of each particle centre on this processor, -1 elsewhere
-    labelList sampleCell_;      // cell of each sub-particle sample here (n x m), -1 elsewhere
-    label samplesUsed_ = 0;     // m, the samples per particle actually used
-    scalar smoothingLength_ = 0;
-    scalar sauterDiameter_ = 0; // of the bed as last mapped
+    scalar initialBedHeight_ = 0, initialPorosity_ = 0;
     std::vector<std::array<double, 3>> force_;
-    scalar solidRaw_ = 0, solidSmoothed_ = 0, solidParticles_ = 0;
     vector totalDrag_ = Zero;
 
+    void requireBedFields(const dictionary& dict) const;
+    bool useWrittenBed(const dictionary& dict);
+    void loadBed(const dictionary& dict);
     void mapBed();
+    void reportMapping() const;
+    void exchange();
     void computeForces();
-    tmp<volScalarField> smooth(const volScalarField& raw, scalar L) const;
+    void writeParticleFiles();
+    void writeCouplingJson() const;
 
 public:
     TypeName("sinterbedCoupling");

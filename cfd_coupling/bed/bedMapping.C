@@ -1,0 +1,201 @@
+#include "bedMapping.H"
+#include "bedFields.H"
+#include "bedSmoothing.H"
+#include "potBounds.H"
+#include "uniformDimensionedFields.H"
+#include "zeroGradientFvPatchFields.H"
+#include "sinterbed/cfd/particle_samples.hpp"
+
+#include <cmath>
+
+const Foam::sinterbed::bedMapping::summary& Foam::sinterbed::bedMapping::map
+(
+    const ::sinterbed::coupling::ParticleBed& bed, const settings& s, const fileName& bedFile
+)
+{
+    const potBounds pot(mesh_);
+    measure(bed, pot, bedFile);
+    const ::sinterbed::coupling::ParticleSamples samples(bed, s.samplesPerParticle);
+    cells_.locate(mesh_, bed, samples, pot);
+    summary_.samplesUsed = cells_.perParticle();
+    summary_.lost = cells_.lost();
+    store(bed, depositSamples(bed, samples), s);
+    return summary_;
+}
+
+void Foam::sinterbed::bedMapping::measure
+(
+    const ::sinterbed::coupling::ParticleBed& bed, const potBounds& pot, const fileName& bedFile
+)
+{
+    // The smoothing width is given in Sauter-mean diameters (sum d^3 / sum d^2),
+    // the diameter that carries the bed's surface: for a wide size distribution
+    // the arithmetic mean is set by the fines (1.5 mm against 3.9 mm for the
+    // base case).
+    const label n = label(bed.radius.size());
+    scalar volume = 0, area2 = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const auto& x = bed.position[i];
+        const scalar r = bed.radius[i];
+        if (!pot.holds(point(x[0], x[1], x[2]), r))
+        {
+            FatalErrorInFunction
+                << "Particle " << i << " of " << bedFile << " at (" << x[0] << " " << x[1] << " "
+                << x[2] << ") lies outside the mesh (wall corners at radius " << pot.cornerRadius
+                << " m, z from " << pot.zLo << " to " << pot.zHi << " m): the bed does not fit this pot"
+                << exit(FatalError);
+        }
+        volume += 4.0/3.0*M_PI*r*r*r;
+        area2 += 4*M_PI*r*r;
+    }
+    summary_.particles = n;
+    summary_.sauterDiameter = 6*volume/area2;
+    summary_.solidParticles = volume;
+}
+
+Foam::sinterbed::bedMapping::deposit Foam::sinterbed::bedMapping::depositSamples
+(
+    const ::sinterbed::coupling::ParticleBed& bed, const ::sinterbed::coupling::ParticleSamples& samples
+)
+{
+    const label n = label(bed.radius.size());
+    const label nCells = mesh_.nCells();
+    deposit raw{scalarField(nCells, 0.0), scalarField(nCells, 0.0), scalarField(nCells, 0.0),
+                vectorField(nCells, Zero)};
+    const scalar m = samples.perParticle();
+    // The granules' sphericities: their range and volume-weighted mean (cells
+    // without solid take the mean, which no drag sees there).
+    scalar psiMin = 1, psiMax = 0, psiVolume = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar r = bed.radius[i];
+        const vector v(bed.velocity[i][0], bed.velocity[i][1], bed.velocity[i][2]);
+        // A shaped granule's area is its equal-volume sphere's: dp is then the equal-volume
+        // diameter, and the shape enters the drag once, through the sphericity.
+        const scalar Vp = 4.0/3.0*M_PI*r*r*r, Ap = 4*M_PI*r*r, psi = samples.sphericity(bed, i);
+        psiMin = min(psiMin, psi);
+        psiMax = max(psiMax, psi);
+        psiVolume += psi*Vp;
+        for (label k = 0; k < cells_.perParticle(); ++k)
+        {
+            const label celli = cells_.cell(i, k);
+            if (celli < 0) continue;
+            raw.solid[celli] += Vp/m;
+            raw.area[celli] += Ap/m;
+            raw.momentum[celli] += Vp/m*v;
+            raw.psiSolid[celli] += psi*Vp/m;
+        }
+    }
+    raw.solid /= mesh_.V().field();
+    raw.area /= mesh_.V().field();
+    raw.psiSolid /= mesh_.V().field();
+    raw.momentum /= mesh_.V().field();
+    summary_.sphericityMin = psiMin;
+    summary_.sphericityMax = psiMax;
+    summary_.sphericityMean = psiVolume/summary_.solidParticles;
+    return raw;
+}
+
+Foam::tmp<Foam::volScalarField> Foam::sinterbed::bedMapping::cellField
+(
+    const word& name, const dimensionSet& dims, const scalarField& values
+) const
+{
+    tmp<volScalarField> t(new volScalarField(IOobject(name, mesh_.time().timeName(), mesh_), mesh_,
+        dimensionedScalar("0", dims, 0), zeroGradientFvPatchScalarField::typeName));
+    t.ref().primitiveFieldRef() = values;
+    t.ref().correctBoundaryConditions();
+    return t;
+}
+
+void Foam::sinterbed::bedMapping::store
+(
+    const ::sinterbed::coupling::ParticleBed& bed, const deposit& raw, const settings& s
+)
+{
+    const scalar dMean = summary_.sauterDiameter;
+    const scalar L = s.smoothingWidth*dMean;
+    summary_.smoothingLength = L;
+    const volScalarField solidRaw(cellField("solidFractionRaw", dimless, raw.solid));
+    const volScalarField solid(smoothed(solidRaw, L));
+    const volScalarField area(smoothed(cellField("specificAreaRaw", dimless/dimLength, raw.area), L));
+    const volScalarField psiSolid(smoothed(cellField("sphericitySolidRaw", dimless, raw.psiSolid), L));
+    volVectorField momS(IOobject("momSmooth", mesh_.time().timeName(), mesh_), mesh_,
+        dimensionedVector("0", dimVelocity, Zero), zeroGradientFvPatchVectorField::typeName);
+    for (direction d = 0; d < 3; ++d)
+    {
+        tmp<volScalarField> cs = smoothed
+        (
+            cellField("momRaw" + Foam::name(d), dimVelocity, raw.momentum.component(d)()), L
+        );
+        momS.primitiveFieldRef().replace(d, cs().primitiveField());
+    }
+    summary_.solidDeposited = gSum(solidRaw.primitiveField()*mesh_.V().field());
+    summary_.solidSmoothed = gSum(solid.primitiveField()*mesh_.V().field());
+
+    volScalarField& alpha = mesh_.lookupObjectRef<volScalarField>(bedFields::alphaName);
+    volScalarField& dp = mesh_.lookupObjectRef<volScalarField>(bedFields::dpName);
+    volScalarField& phi = mesh_.lookupObjectRef<volScalarField>(bedFields::sphericityName);
+    volVectorField& Up = mesh_.lookupObjectRef<volVectorField>(bedFields::UpName);
+    label floored = 0;
+    forAll(alpha, celli)
+    {
+        const scalar sf = max(solid[celli], 0.0);
+        alpha[celli] = 1 - sf;
+        if (alpha[celli] < s.alphaMin) { alpha[celli] = s.alphaMin; ++floored; }
+        dp[celli] = area[celli] > 1e-9/dMean ? 6*sf/area[celli] : dMean;
+        if (!(dp[celli] > 0)) dp[celli] = dMean;
+        phi[celli] = bed.shaped()
+            ? (sf > 1e-6
+               ? min(max(psiSolid[celli]/sf, summary_.sphericityMin), summary_.sphericityMax)
+               : summary_.sphericityMean)
+            : s.sphericity;
+        Up[celli] = sf > 1e-6 ? momS[celli]/sf : vector::zero;
+    }
+    for (volScalarField* f : {&alpha, &dp, &phi}) f->correctBoundaryConditions();
+    Up.correctBoundaryConditions();
+    summary_.floored = returnReduce(floored, sumOp<label>());
+    // Tell the solver's bedFields (source registry) that the fields hold a bed.
+    if (mesh_.foundObject<uniformDimensionedScalarField>(bedFields::bedMappedName))
+    {
+        mesh_.lookupObjectRef<uniformDimensionedScalarField>(bedFields::bedMappedName).value() = 1;
+    }
+}
+
+Foam::vector Foam::sinterbed::bedMapping::particleForces
+(
+    const ::sinterbed::coupling::ParticleBed& bed, volVectorField& g,
+    std::vector<std::array<double, 3>>& force
+) const
+{
+    // Smoothed by the kernel that smoothed the solid fraction (its transpose
+    // in the volume-weighted inner product).
+    for (direction d = 0; d < 3; ++d)
+    {
+        tmp<volScalarField> cs = smoothed
+        (
+            cellField("dragPerSolid" + Foam::name(d), dimForce/dimVolume, g.primitiveField().component(d)()),
+            summary_.smoothingLength
+        );
+        g.primitiveFieldRef().replace(d, cs().primitiveField());
+    }
+    const label n = label(bed.radius.size());
+    const label m = cells_.perParticle();
+    force.assign(n, {0, 0, 0});
+    vector total = Zero;
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar r = bed.radius[i];
+        const scalar vSample = 4.0/3.0*M_PI*r*r*r/m;
+        vector F = Zero;
+        for (label k = 0; k < m; ++k)
+        {
+            const label c = cells_.cell(i, k);
+            if (c >= 0) F += vSample*g[c];
+        }
+        force[i] = {F.x(), F.y(), F.z()};
+        total += F;
+    }
+    return total;
+}
