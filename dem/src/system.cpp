@@ -68,13 +68,16 @@ void DemSystem::prepare()
     if (prepared_) return;
     const std::size_t nm = materials.size();
     if (interactions.size() == 0) throw DemError("no interactions defined");
-    stride_ = std::max(1, interactions.historyStride());
+    // Each pair slot: the laws' history, then the shape's (a direction, so antisymmetric).
+    const int lawStride = interactions.historyStride();
+    stride_ = std::max(1, lawStride + shape->pairHistorySize());
     reachOfInteraction_.resize(interactions.size());
     antisym_.assign(interactions.size(), std::vector<std::uint8_t>(stride_, 0));
     for (std::size_t k = 0; k < interactions.size(); ++k) {
         reachOfInteraction_[k] = interactions[k].reach();
         const auto& a = interactions[k].antisymmetric();
         for (std::size_t q = 0; q < a.size(); ++q) antisym_[k][q] = a[q] ? 1 : 0;
+        for (int q = lawStride; q < lawStride + shape->pairHistorySize(); ++q) antisym_[k][q] = 1;
     }
     ppInteraction_.assign(nm * nm, kNoInteraction);
     for (std::size_t a = 0; a < nm; ++a)

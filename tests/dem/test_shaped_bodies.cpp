@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <omp.h>
+#include <random>
 #include <unistd.h>
 
 using namespace sinterbed::dem;
@@ -369,4 +370,77 @@ TEST(ShapedBodies, PourBedTopCountsEachGranulesOwnVolume)
         const PourSettle ps(*sys, pour, SettleSpec{}, std::make_shared<MonodisperseSampler>(0.004), 1);
         EXPECT_EQ(ps.bedHeight(), n == 4 ? 0.0 : 0.007) << n;
     }
+}
+
+namespace {
+// One pair of rounded cubes through the shape's own detector, its slot's cached axis set by
+// hand: returns whether it is a contact, its overlap and its normal.
+struct Detected {
+    bool contact = false;
+    double overlap = 0;
+    Vec3 normal = Vec3::Zero();
+};
+
+Detected detectWithAxis(const DemSystem& sys, const Vec3& axis, double reach)
+{
+    const auto& shapes = *sys.shape;
+    NeighborList nl;
+    nl.stride = shapes.pairHistorySize();
+    nl.offset = {0, 1, 1};
+    nl.partner = {1};
+    nl.inter = {0};
+    nl.active = {0};
+    nl.history.assign(nl.stride, 0.0);
+    std::copy_n(axis.data(), 3, nl.history.data());
+    const double reaches[1] = {reach};
+    DetectionTables t;
+    t.reachOfInteraction = reaches;
+    t.stride = nl.stride;
+    ContactBatch b;
+    b.reserve(4);
+    shapes.detectPairs(sys.p, nl, t, 0, 2, b);
+    Detected d;
+    if (b.count == 1) d = {true, b.delta[0], b.n[0]};
+    // the detector leaves the pair's normal in the slot for the next step
+    if (b.count == 1) EXPECT_LT((Vec3(nl.history[0], nl.history[1], nl.history[2]) - b.n[0]).norm(), 1e-12);
+    return d;
+}
+} // namespace
+
+// The normal a pair had one step before only spares work: any axis in the slot (none, the true
+// normal, its reverse, a stale or a random one) gives the contacts and overlaps of a search
+// from scratch, for pairs touching, within reach and apart.
+TEST(ShapedBodies, TheCachedNormalNeverChangesWhichPairsTouch)
+{
+    PairSetup s;
+    auto sys = shapedSystem(s, cube(0.2));
+    sys->addParticle(0, 0.004, Vec3::Zero(), Vec3::Zero());
+    sys->addParticle(0, 0.004, Vec3::Zero(), Vec3::Zero());
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> g(0.0, 1.0);
+    const double reach = 1e-4;
+    int touching = 0, withinReach = 0, apart = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        sys->p.orientation[0] = Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
+        sys->p.orientation[1] = Quat(g(rng), g(rng), g(rng), g(rng)).normalized();
+        const Vec3 dir = Vec3(g(rng), g(rng), g(rng)).normalized();
+        // centres from deep contact to beyond the bounding balls' reach
+        sys->p.x[1] = dir * (0.0045 + 0.0045 * std::abs(g(rng)) / 2.0);
+        const Detected fresh = detectWithAxis(*sys, Vec3::Zero(), reach);
+        const Vec3 truth = fresh.contact ? fresh.normal : dir;
+        for (const Vec3& axis : {Vec3(truth), Vec3(-truth), Vec3(Vec3(g(rng), g(rng), g(rng)).normalized()),
+                                 Vec3((truth + 0.3 * Vec3::UnitZ()).normalized())}) {
+            const Detected cached = detectWithAxis(*sys, axis, reach);
+            ASSERT_EQ(cached.contact, fresh.contact) << "trial " << trial;
+            if (fresh.contact) {
+                EXPECT_NEAR(cached.overlap, fresh.overlap, 1e-12 * 0.004);
+                EXPECT_LT((cached.normal - fresh.normal).norm(), 1e-7);
+            }
+        }
+        if (fresh.contact) (fresh.overlap > 0 ? touching : withinReach)++;
+        else ++apart;
+    }
+    // the trials cover all three cases
+    EXPECT_GT(touching, 20);
+    EXPECT_GT(apart, 20);
 }

@@ -170,7 +170,7 @@ CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const Convex
     return coreDistance(OrientedCore(a, pa), OrientedCore(b, pb), relTol);
 }
 
-CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double relTol)
+CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double relTol, const Vec3& start)
 {
     auto support = [&](const Vec3& d) {
         SupportPair s;
@@ -181,7 +181,7 @@ CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double
     };
     CoreDistance out;
     Simplex s;
-    Vec3 d = cb.position - ca.position;
+    Vec3 d = start.squaredNorm() > 0.0 ? start : Vec3(cb.position - ca.position);
     if (d.squaredNorm() == 0.0) d = Vec3::UnitZ();
     s.p[0] = support(-d);
     s.lambda[0] = 1.0;
@@ -233,10 +233,10 @@ RoundedContact roundedContact(const ConvexCore& a, const Placement& pa, double r
     return roundedContact(OrientedCore(a, pa), ra, OrientedCore(b, pb), rb);
 }
 
-RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb)
+RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb, const Vec3& start)
 {
     RoundedContact c;
-    const CoreDistance d = coreDistance(a, b);
+    const CoreDistance d = coreDistance(a, b, 1e-13, start);
     if (d.intersecting) {
         c.touching = c.coresIntersect = true;
         return c;

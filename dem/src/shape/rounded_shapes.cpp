@@ -69,6 +69,7 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
                                 std::uint32_t begin, std::uint32_t end, ContactBatch& b) const
 {
     const int stride = nl.stride;
+    const int axisAt = stride - kAxisDoubles; // the shape's part, after the laws'
     ContactBatch::Appender out(b);
     for (std::uint32_t i = begin; i < end; ++i) {
         const RoundedSolid& A = solids_[p.material[i]];
@@ -78,10 +79,13 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
             const std::uint32_t j = nl.partner[s];
             const double reach = t.reachOfInteraction[nl.inter[s]];
             double* hist = nl.history.data() + static_cast<std::size_t>(s) * stride;
+            double* axis = hist + axisAt;
+            const Vec3 last(axis[0], axis[1], axis[2]);
+            // An ended contact's law history is zeroed; the axis stays, as the pair's best guess.
             auto retire = [&] {
                 if (nl.active[s]) {
                     nl.active[s] = 0;
-                    std::fill_n(hist, stride, 0.0);
+                    std::fill_n(hist, axisAt, 0.0);
                 }
             };
             const Vec3 d = p.x[j] - p.x[i];
@@ -93,19 +97,20 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
             const RoundedSolid& B = solids_[p.material[j]];
             const OrientedCore cb(B.core, {p.x[j], p.orientation[j], p.scale[j]});
             const double rb = p.scale[j] * B.rounding;
-            // Apart along the line of centres by more than the reach: apart, and GJK is spared
-            // (most neighbours whose bounding balls meet are such pairs).
-            const double dist = d.norm();
-            if (dist > 0.0) {
-                const Vec3 u = d / dist;
-                const double reachA = (ca.support(u) - p.x[i]).dot(u) + ra;
-                const double reachB = (p.x[j] - cb.support(-u)).dot(u) + rb;
-                if (dist - reachA - reachB >= reach) {
-                    retire();
-                    continue;
-                }
+            // Apart by more than the reach along the last step's normal or along the line of
+            // centres: apart, and GJK is spared (most neighbours whose bounding balls meet are
+            // such pairs). Any axis gives a lower bound on the distance, so a stale one only
+            // fails to spare the search.
+            if (last.squaredNorm() > 0.0 && gapAlong(ca, ra, cb, rb, last) >= reach) {
+                retire();
+                continue;
             }
-            const RoundedContact c = roundedContact(ca, ra, cb, rb);
+            const double dist = d.norm();
+            if (dist > 0.0 && gapAlong(ca, ra, cb, rb, d / dist) >= reach) {
+                retire();
+                continue;
+            }
+            const RoundedContact c = roundedContact(ca, ra, cb, rb, last);
             if (c.coresIntersect) {
                 noteError(fmt::format("particles {} and {} overlap deeper than their rounding radii ({:.4g} and "
                                       "{:.4g} m), where a contact has no defined normal: a stiffer contact law or a "
@@ -113,6 +118,7 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
                                       p.id[i], p.id[j], ra, rb));
                 continue;
             }
+            std::copy_n(c.normal.data(), kAxisDoubles, axis);
             if (c.overlap <= -reach) {
                 retire();
                 continue;

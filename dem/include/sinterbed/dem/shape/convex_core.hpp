@@ -73,10 +73,13 @@ struct CoreDistance {
 
 /// GJK distance between two placed cores. Converged when the next support point
 /// brings the Minkowski difference's closest point no nearer than `relTol` of its
-/// squared distance (so the distance is exact to about relTol / 2).
+/// squared distance (so the distance is exact to about relTol / 2). The search starts
+/// along `start` (from a towards b; zero: the line of centres): the normal a pair had
+/// one step before is within a few support points of its answer now.
 CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const ConvexCore& b, const Placement& pb,
                           double relTol = 1e-13);
-CoreDistance coreDistance(const OrientedCore& a, const OrientedCore& b, double relTol = 1e-13);
+CoreDistance coreDistance(const OrientedCore& a, const OrientedCore& b, double relTol = 1e-13,
+                          const Vec3& start = Vec3::Zero());
 
 /// Two rounded bodies (cores swept by spheres of radius ra and rb): whether they touch,
 /// the overlap ra + rb - distance (> 0 when they do), the normal from a towards b and
@@ -90,6 +93,14 @@ struct RoundedContact {
 };
 RoundedContact roundedContact(const ConvexCore& a, const Placement& pa, double ra, const ConvexCore& b,
                               const Placement& pb, double rb);
-RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb);
+RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb,
+                              const Vec3& start = Vec3::Zero());
+
+/// The gap between two rounded bodies along the unit axis n (from a towards b): the
+/// distance between their supporting planes there, a lower bound on their true distance.
+inline double gapAlong(const OrientedCore& a, double ra, const OrientedCore& b, double rb, const Vec3& n)
+{
+    return (b.support(-n) - a.support(n)).dot(n) - ra - rb;
+}
 
 } // namespace sinterbed::dem

@@ -3,7 +3,9 @@
 // (GJK between the placed cores); the contact is handed to the laws with the
 // rounding radii as the curvature radii, the branch vectors to the contact
 // point and the normal between the cores' closest points, so every law works
-// unchanged. A wall (a plane or the pot's cylinder, whose particle sides are
+// unchanged. Each pair slot keeps the pair's last normal: most pairs whose bounding
+// balls meet are apart, and the axis that parted them one step before still parts
+// them, at the cost of two support points instead of a GJK search. A wall (a plane or the pot's cylinder, whose particle sides are
 // convex) is nearest a body at one of its core's corners; the contact point is
 // the corners' mean weighted by their overlaps, so a face lying flat pushes at
 // its middle and the point moves smoothly as the body tilts.
@@ -21,6 +23,10 @@ public:
     explicit RoundedShapes(std::vector<RoundedSolid> perMaterial);
     std::string name() const override { return "rounded"; }
     bool oriented() const override { return true; }
+    /// The pair's last normal (3 doubles): an axis that likely still separates a pair that was
+    /// apart, and GJK's start for one that touched.
+    int pairHistorySize() const override { return kAxisDoubles; }
+    static constexpr int kAxisDoubles = 3;
     const RoundedSolid* solid(std::uint16_t material) const override;
     // a sphere's, for the scalar callers (addParticle takes the solid's own)
     double volume(double r) const override { return sphereVolume(r); }

@@ -47,6 +47,9 @@ public:
     virtual double surface(double r) const = 0;
     /// Moment of inertia about an axis through the centre.
     virtual double inertia(double mass, double r) const = 0;
+    /// Doubles this shape keeps in each pair slot's history after the laws' own (carried over
+    /// rebuilds and checkpoints with them; antisymmetric: negated when the pair's order turns).
+    virtual int pairHistorySize() const { return 0; }
     /// Append to b the pair contacts (within interaction reach) of rows [begin, end);
     /// slots that were active but are now out of reach are retired (history zeroed).
     virtual void detectPairs(const ParticleStore& p, NeighborList& nl, const DetectionTables& t,
