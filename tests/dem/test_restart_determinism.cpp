@@ -10,6 +10,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <unistd.h>
 
 using namespace sinterbed::dem;
 
@@ -127,4 +129,45 @@ TEST(Checkpoint, CorruptedOrTruncatedFileIsRefused)
         EXPECT_THROW(readCheckpoint(path, c.sys, c.pour->state(), other), DemError);
     }
     std::filesystem::remove(path);
+}
+
+// A checkpoint whose checksum is right but one of whose arrays is short (a faulty writer, a
+// file made by hand) is refused by name before any of it is used: a short force array had
+// corrupted the heap, a short velocity or mass array had been taken as it was.
+TEST(Checkpoint, AnArrayOfTheWrongLengthIsRefusedEvenWithAGoodChecksum)
+{
+    PourRun b;
+    b.pour->run(nullptr, {}, 0.5, 800);
+    ASSERT_GT(b.sys.p.size(), 10u);
+    ASSERT_GT(b.sys.nl.partner.size(), 10u);
+    using Cut = std::function<void(DemSystem&)>;
+    const std::vector<std::pair<std::string, Cut>> cuts = {
+        {"force", [](DemSystem& s) { s.p.f.pop_back(); }},
+        {"torque", [](DemSystem& s) { s.p.t.pop_back(); }},
+        {"velocity", [](DemSystem& s) { s.p.v.pop_back(); }},
+        {"angular velocity", [](DemSystem& s) { s.p.w.pop_back(); }},
+        {"mass", [](DemSystem& s) { s.p.mass.pop_back(); }},
+        {"inverse mass", [](DemSystem& s) { s.p.invMass.pop_back(); }},
+        {"inverse inertia", [](DemSystem& s) { s.p.invInertia.pop_back(); }},
+        {"liquid", [](DemSystem& s) { s.p.liquid.pop_back(); }},
+        {"positions at the list build", [](DemSystem& s) { s.p.xAtBuild.pop_back(); }},
+        {"contact flags", [](DemSystem& s) { s.nl.active.pop_back(); }},
+        {"a partner beyond the particles", [](DemSystem& s) { s.nl.partner[3] = static_cast<std::uint32_t>(s.p.size()); }},
+        {"block starts", [](DemSystem& s) { s.nl.blockStart.back() += 1; }},
+    };
+    for (const auto& [what, cut] : cuts) {
+        PourRun a;
+        a.pour->run(nullptr, {}, 0.5, 800);
+        cut(a.sys);
+        const std::string path = tmpPath("short_" + std::to_string(::getpid()) + ".h5");
+        writeCheckpoint(path, a.sys, a.pour->state(), RunMetadata{a.recipe.text});
+        PourRun c;
+        try {
+            readCheckpoint(path, c.sys, c.pour->state(), c.recipe.text);
+            ADD_FAILURE() << what << ": accepted";
+        } catch (const DemError& e) {
+            EXPECT_NE(std::string(e.what()).find("inconsistent array sizes"), std::string::npos) << what << ": " << e.what();
+        }
+        std::filesystem::remove(path);
+    }
 }

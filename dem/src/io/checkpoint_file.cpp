@@ -9,6 +9,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <optional>
 #include <sstream>
 
@@ -221,15 +222,34 @@ CheckpointContents readContents(const H5File& f)
 
 // The arrays' lengths against the particle count and the recipe's NW walls; a pending
 // rebuild sets the wall flags anew, so their old length does not count.
-void requireConsistentSizes(CheckpointContents& c, std::size_t nw)
+// Every array the run continues from holds one entry per particle (per slot, per particle and
+// wall), and the list's indices stay inside it: the checksum only proves the file is the one
+// written, not that its writer was right.
+bool consistentSizes(const CheckpointContents& c, std::size_t nw)
 {
     const std::size_t n = c.p.id.size();
+    const ParticleStore& p = c.p;
     const NeighborList& nl = c.nl;
-    if (c.p.material.size() != n || c.p.radius.size() != n || c.x.size() != 3 * n || nl.offset.size() != n + 1 ||
-        nl.partner.size() != nl.offset.back() || nl.inter.size() != nl.partner.size() ||
-        c.wallActive.size() != n * nw || (c.wallNear.size() != n * nw && !c.rebuildPending))
-        throw DemError("inconsistent array sizes");
-    if (c.rebuildPending) c.wallNear.assign(n * nw, 0); // rebuilt before any use
+    for (std::size_t size : {p.material.size(), p.radius.size(), p.liquid.size(), p.mass.size(), p.invMass.size(),
+                             p.invInertia.size()})
+        if (size != n) return false;
+    for (std::size_t size : {c.x.size(), c.v.size(), c.w.size(), c.force.size(), c.torque.size(), c.xAtBuild.size()})
+        if (size != 3 * n) return false;
+    if (nl.offset.size() != n + 1 || nl.offset.front() != 0 || nl.partner.size() != nl.offset.back() ||
+        nl.inter.size() != nl.partner.size() || nl.active.size() != nl.partner.size())
+        return false;
+    if (!std::is_sorted(nl.offset.begin(), nl.offset.end())) return false;
+    for (std::uint32_t j : nl.partner)
+        if (j >= n) return false;
+    if (!nl.blockStart.empty() && (nl.blockStart.back() != n || !std::is_sorted(nl.blockStart.begin(), nl.blockStart.end())))
+        return false;
+    return c.wallActive.size() == n * nw && (c.wallNear.size() == n * nw || c.rebuildPending);
+}
+
+void requireConsistentSizes(CheckpointContents& c, std::size_t nw)
+{
+    if (!consistentSizes(c, nw)) throw DemError("inconsistent array sizes");
+    if (c.rebuildPending) c.wallNear.assign(c.p.id.size() * nw, 0); // rebuilt before any use
 }
 
 void requireSameInputs(const CheckpointContents& c, const DemSystem& sys, const std::string& recipeText)
