@@ -27,7 +27,10 @@ void Foam::sinterbed::sampleCells::locate
     const labelList previousCentre(centreCell_.size() == n ? centreCell_ : labelList());
     centreCell_.setSize(n);
     perParticle_ = label(samples.perParticle());
-    cell_.setSize(n*perParticle_, -1);
+    // setSize keeps a remap's old entries: every sample starts unfound, or one that moved to
+    // another processor would still be deposited here too.
+    cell_.setSize(n*perParticle_);
+    cell_ = -1;
     lost_ = 0;
     for (label i = 0; i < n; ++i)
     {

@@ -197,6 +197,13 @@ def two_way(env):
           f"{ratio:.4f} vs Ergun {expected:.4f}")
     check("two-way: the moved bed was written", os.path.exists(os.path.join(env.a.workdir, "two_way", "bedCoupled.h5")),
           "bedCoupled.h5")
+    # Under mpirun -np 2 the bed is mapped again after each exchange, with samples moving between the
+    # processors' cells: each is still deposited exactly once.
+    s3, c3 = env.flow("two_way_np2", bed, *common, "--coupling", "two-way", "--dem-time-per-exchange", 0.02,
+                      "--coupling-interval", 5, "--max-exchanges", 12, "--np", 2)
+    check("two-way np 2: every sample deposited once after the remaps",
+          c3["exchanges"] >= 2 and abs(c3["solid_volume_smoothed_m3"] / c3["solid_volume_particles_m3"] - 1) < 1e-6,
+          f"{c3['exchanges']} exchanges, relative {c3['solid_volume_smoothed_m3'] / c3['solid_volume_particles_m3'] - 1:.2e}")
 
 
 def bad_input(env):
