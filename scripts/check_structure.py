@@ -2,7 +2,9 @@
 """Holds the source tree to its size rules: no source file over MAX_FILE_LINES lines and no
 function over MAX_FUNCTION_LINES lines, tests excepted. Python functions are found with the
 standard ast module, C++ functions (lambdas included) with Universal Ctags' end-line field.
-Prints each offence as PATH:LINE and exits 1 when there is one.
+Prints each offence as PATH:LINE and exits 1 when there is one. The functions in EXCEPTIONS are
+held to their own reason instead; an exception that no longer exceeds the limit is an offence
+too, so the list cannot outlive its reasons.
 
   check_structure.py [ROOT]        (ROOT defaults to the repository holding this script)
 """
@@ -15,6 +17,14 @@ MAX_FILE_LINES = 400
 MAX_FUNCTION_LINES = 80
 CPP_SUFFIXES = (".cpp", ".hpp", ".C", ".H", ".h")
 SCRIPT_SUFFIXES = (".py", ".sh")
+# (path, function): why it stays one body. The fused force kernels' arithmetic is contracted
+# into fused multiply-adds as GCC inlines it inside one body; split into stages, the same
+# expressions inlined differently and the pours' results changed in their last bits, which the
+# recorded validation runs and the restart and thread tests rely on.
+EXCEPTIONS = {
+    ("dem/src/system_fused_family.cpp", "forceChunkFamilyOf"): "one body keeps its results' bits",
+    ("dem/src/system_fused_hertz.cpp", "forceChunkHertzHistoryOf"): "one body keeps its results' bits",
+}
 # Folders that hold no product source: tests, build trees, caches, recorded data.
 SKIPPED_DIRS = {"tests", ".git", ".cache", "recorded", "__pycache__"}
 
@@ -54,9 +64,18 @@ def cpp_functions(paths):
             yield cols[1], cols[0], int(fields["line"]), int(fields["end"])
 
 
-def offences(root):
+def offences(root, exceptions=None):
+    exceptions = EXCEPTIONS if exceptions is None else exceptions
     files = list(source_files(root))
-    found = []
+    found, excepted = [], set()
+
+    def long_function(path, name, first, last):
+        rel = os.path.relpath(path, root)
+        if (rel, name) in exceptions:
+            excepted.add((rel, name))
+            return
+        found.append((path, first, f"function {name} has {last - first + 1} lines (at most {MAX_FUNCTION_LINES})"))
+
     for path in files:
         with open(path, encoding="utf-8", errors="replace") as f:
             n = sum(1 for _ in f)
@@ -65,14 +84,13 @@ def offences(root):
         if path.endswith(".py"):
             for name, first, last in python_functions(path):
                 if last - first + 1 > MAX_FUNCTION_LINES:
-                    found.append((path, first, f"function {name} has {last - first + 1} lines "
-                                               f"(at most {MAX_FUNCTION_LINES})"))
+                    long_function(path, name, first, last)
     for path, name, first, last in cpp_functions([p for p in files if p.endswith(CPP_SUFFIXES)]):
         if last - first + 1 > MAX_FUNCTION_LINES:
-            if name.startswith("__anon"):
-                name = "lambda"
-            found.append((path, first, f"function {name} has {last - first + 1} lines "
-                                       f"(at most {MAX_FUNCTION_LINES})"))
+            long_function(path, "lambda" if name.startswith("__anon") else name, first, last)
+    for rel, name in sorted(set(exceptions) - excepted):
+        found.append((os.path.join(root, rel), 1, f"function {name} is excepted ({exceptions[(rel, name)]}) but "
+                                                  f"is not over {MAX_FUNCTION_LINES} lines: drop its exception"))
     return sorted(found)
 
 

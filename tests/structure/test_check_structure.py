@@ -30,8 +30,8 @@ def write(root, rel, text):
         f.write(text)
 
 
-def messages(root):
-    return [what for _, _, what in check.offences(str(root))]
+def messages(root, exceptions=None):
+    return [what for _, _, what in check.offences(str(root), exceptions or {})]
 
 
 @pytest.mark.parametrize("lines,expected", [(80, 0), (81, 1)])
@@ -66,3 +66,18 @@ def test_file_length_and_skipped_folders(tmp_path):
     write(tmp_path, "pkg/long.txt", long_file)
     found = messages(tmp_path)
     assert found == ["file has 401 lines (at most 400)"]
+
+
+def test_an_excepted_function_is_held_to_its_reason_and_a_stale_exception_is_an_offence(tmp_path):
+    write(tmp_path, "lib/kernel.cpp", cpp_function(120))
+    allowed = {("lib/kernel.cpp", "f"): "one body keeps its bits"}
+    assert messages(tmp_path, allowed) == []
+    write(tmp_path, "lib/kernel.cpp", cpp_function(60))
+    found = messages(tmp_path, allowed)
+    assert len(found) == 1 and "is excepted (one body keeps its bits) but is not over 80 lines" in found[0]
+
+
+def test_the_repository_exceptions_name_existing_files():
+    root = os.path.join(HERE, "..", "..")
+    for rel, _ in check.EXCEPTIONS:
+        assert os.path.isfile(os.path.join(root, rel)), rel
