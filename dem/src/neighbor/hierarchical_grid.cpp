@@ -26,14 +26,39 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
         levels_.clear();
         return;
     }
+    std::vector<std::size_t> count;
+    sizeLevels(p, lo, hi, extra, count);
+    const int nl = static_cast<int>(levels_.size());
+    // Bin: counting sort by cell for dense levels, sort by key for hashed ones.
+    std::vector<std::uint64_t>& key = key_;
+    detail::resizeReusing(key, n);
+    detail::resizeReusing(coarseKey_, n);
+    const Level& C = levels_.back();
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+    for (std::size_t i = 0; i < n; ++i) {
+        const Level& L = levels_[levelOf_[i]];
+        long ix, iy, iz;
+        L.coords(p.x[i], ix, iy, iz);
+        key[i] = L.key(ix, iy, iz);
+        if (&L != &C) C.coords(p.x[i], ix, iy, iz);
+        coarseKey_[i] = C.key(ix, iy, iz);
+    }
+    coarseSorted_ = std::is_sorted(coarseKey_.begin(), coarseKey_.end());
+    for (int l = 0; l < nl; ++l) binLevel(l, count[l]);
+}
+
+void HierarchicalGrid::sizeLevels(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double extra,
+                                  std::vector<std::size_t>& count)
+{
+    const std::size_t n = p.size();
     double smin = 1e300, smax = 0;
     for (double r : p.radius) {
         smin = std::min(smin, 2 * r + extra);
         smax = std::max(smax, 2 * r + extra);
     }
     const int nl = 1 + std::max(0, static_cast<int>(std::ceil(std::log2(smax / smin) - 1e-9)));
-    levels_.resize(nl); // a kept level's arrays are reset below, their memory reused
-    std::vector<std::size_t> count(nl, 0);
+    levels_.resize(nl); // a kept level's arrays are reset by binLevel, their memory reused
+    count.assign(nl, 0);
     std::vector<double> rmax(nl, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         const double s = 2 * p.radius[i] + extra;
@@ -59,50 +84,39 @@ void HierarchicalGrid::build(const ParticleStore& p, const Vec3& lo, const Vec3&
         const double ncell = static_cast<double>(L.nx) * L.ny * L.nz;
         L.dense = ncell <= 8.0 * count[l] + 65536.0;
     }
-    // Bin: counting sort by cell for dense levels, sort by key for hashed ones.
-    std::vector<std::uint64_t>& key = key_;
-    detail::resizeReusing(key, n);
-    detail::resizeReusing(coarseKey_, n);
-    const Level& C = levels_.back();
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-    for (std::size_t i = 0; i < n; ++i) {
-        const Level& L = levels_[levelOf_[i]];
-        long ix, iy, iz;
-        L.coords(p.x[i], ix, iy, iz);
-        key[i] = L.key(ix, iy, iz);
-        if (&L != &C) C.coords(p.x[i], ix, iy, iz);
-        coarseKey_[i] = C.key(ix, iy, iz);
-    }
-    coarseSorted_ = std::is_sorted(coarseKey_.begin(), coarseKey_.end());
-    for (int l = 0; l < nl; ++l) {
-        Level& L = levels_[l];
-        L.members.clear();
-        L.cells.clear();
-        detail::reserveReusing(L.members, count[l]);
-        if (count[l] == 0) continue;
-        if (L.dense) {
-            const std::size_t nc = static_cast<std::size_t>(L.nx) * L.ny * L.nz;
-            detail::assignReusing(L.cellStart, nc + 1, 0u);
-            for (std::size_t i = 0; i < n; ++i)
-                if (levelOf_[i] == l) ++L.cellStart[key[i] + 1];
-            for (std::size_t c = 0; c < nc; ++c) L.cellStart[c + 1] += L.cellStart[c];
-            L.members.resize(count[l]);
-            std::vector<std::uint32_t>& fill = count_;
-            detail::resizeReusing(fill, nc);
-            std::copy_n(L.cellStart.begin(), nc, fill.begin());
-            for (std::size_t i = 0; i < n; ++i)
-                if (levelOf_[i] == l) L.members[fill[key[i]]++] = static_cast<std::uint32_t>(i);
-        } else {
-            for (std::size_t i = 0; i < n; ++i)
-                if (levelOf_[i] == l) L.members.push_back(static_cast<std::uint32_t>(i));
-            std::stable_sort(L.members.begin(), L.members.end(),
-                             [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
-            for (std::uint32_t k = 0; k < L.members.size();) {
-                std::uint32_t e = k;
-                while (e < L.members.size() && key[L.members[e]] == key[L.members[k]]) ++e;
-                L.cells[key[L.members[k]]] = {k, e};
-                k = e;
-            }
+}
+
+void HierarchicalGrid::binLevel(int l, std::size_t count)
+{
+    const std::size_t n = levelOf_.size();
+    const std::vector<std::uint64_t>& key = key_;
+    Level& L = levels_[l];
+    L.members.clear();
+    L.cells.clear();
+    detail::reserveReusing(L.members, count);
+    if (count == 0) return;
+    if (L.dense) {
+        const std::size_t nc = static_cast<std::size_t>(L.nx) * L.ny * L.nz;
+        detail::assignReusing(L.cellStart, nc + 1, 0u);
+        for (std::size_t i = 0; i < n; ++i)
+            if (levelOf_[i] == l) ++L.cellStart[key[i] + 1];
+        for (std::size_t c = 0; c < nc; ++c) L.cellStart[c + 1] += L.cellStart[c];
+        L.members.resize(count);
+        std::vector<std::uint32_t>& fill = count_;
+        detail::resizeReusing(fill, nc);
+        std::copy_n(L.cellStart.begin(), nc, fill.begin());
+        for (std::size_t i = 0; i < n; ++i)
+            if (levelOf_[i] == l) L.members[fill[key[i]]++] = static_cast<std::uint32_t>(i);
+    } else {
+        for (std::size_t i = 0; i < n; ++i)
+            if (levelOf_[i] == l) L.members.push_back(static_cast<std::uint32_t>(i));
+        std::stable_sort(L.members.begin(), L.members.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+        for (std::uint32_t k = 0; k < L.members.size();) {
+            std::uint32_t e = k;
+            while (e < L.members.size() && key[L.members[e]] == key[L.members[k]]) ++e;
+            L.cells[key[L.members[k]]] = {k, e};
+            k = e;
         }
     }
 }

@@ -59,6 +59,11 @@ private:
         void coords(const Vec3& x, long& ix, long& iy, long& iz) const;
         std::uint64_t key(long ix, long iy, long iz) const { return (static_cast<std::uint64_t>(iz) * ny + iy) * nx + ix; }
     };
+    /// Each particle's level, every level's population (count) and cells.
+    void sizeLevels(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double extra,
+                    std::vector<std::size_t>& count);
+    /// Level l's members in cell order: a counting sort (dense) or a sort by key (hashed).
+    void binLevel(int l, std::size_t count);
     std::vector<Level> levels_;
     std::vector<std::uint8_t> levelOf_;
     std::vector<std::uint64_t> coarseKey_;
