@@ -87,19 +87,51 @@ void DemSystem::rebuildNeighbors()
     prepare();
     const std::size_t n = p.size();
     const std::size_t nw = walls.size();
-    // Every particle material present must have its interactions defined.
+    checkNewWallInteractions();
+    wallHistory.resize(n * nw * wallStride_, 0.0);
+    wallActive.resize(n * nw, 0);
+    sortSpatially(n >= parallelMin ? omp_get_max_threads() : 1);
+    detectUniformBed();
+    NeighborList old = std::move(nl);
+    const std::size_t oldRows = listRows_;
+    nl = std::move(spareList_); // every array is refilled below, into the memory it has
+    nl.stride = stride_;
+    nl.blockStart = grid_.layerStarts(&blockLayerNew_);
+    searchCandidatePairs();
+    fillListRows();
+    carryPairHistory(old, oldRows);
+    flagNearWalls();
+    spareList_ = std::move(old);
+    if (stepCount - lastRebuildStep_ >= kKeepWorkspaceSteps) releaseRebuildWorkspace();
+    lastRebuildStep_ = stepCount;
+    listRows_ = n;
+    needRebuild_ = false;
+    maxDisp2_ = 0;
+    dispSpread2_ = 0;
+    ++rebuilds;
+}
+
+void DemSystem::checkNewWallInteractions() const
+{
+    // Every particle material present must have its interactions defined (the particles
+    // of the last list were checked when it was built).
+    const std::size_t n = p.size();
+    const std::size_t nw = walls.size();
     for (std::size_t i = listRows_; i < n; ++i)
         for (std::size_t w = 0; w < nw; ++w)
             if (wallInteraction_[w][p.material[i]] == kNoInteraction)
                 throw DemError(fmt::format("no particle-wall interaction between material \"{}\" and wall {} "
                                            "(material \"{}\")",
                                            materials[p.material[i]].name, w, materials[walls[w]->material()].name));
-    wallHistory.resize(n * nw * wallStride_, 0.0);
-    wallActive.resize(n * nw, 0);
+}
 
-    const int team = n >= parallelMin ? omp_get_max_threads() : 1;
+void DemSystem::sortSpatially(int team)
+{
+    // The grid's bins, and order_ (new k <- old order_[k]) with the particles and their
+    // wall contacts in it: nearby particles get nearby indices.
+    const std::size_t n = p.size();
     grid_.build(p, domainLo, domainHi, extra_, team);
-    std::vector<std::uint32_t>& order = order_; // new k <- old order[k]
+    std::vector<std::uint32_t>& order = order_;
     if (grid_.coarseSorted()) { // no particle changed coarse cell: already sorted and binned
         resizeReusing(order, n);
         std::iota(order.begin(), order.end(), 0u);
@@ -109,19 +141,16 @@ void DemSystem::rebuildNeighbors()
         permuteWallContacts(order);
         grid_.build(p, domainLo, domainHi, extra_, team); // bins in the new order
     }
+}
 
-    detectUniformBed();
-    NeighborList old = std::move(nl);
-    const std::size_t oldRows = listRows_;
-    nl = std::move(spareList_); // every array is refilled below, into the memory it has
-    nl.stride = stride_;
-    nl.blockStart = grid_.layerStarts(&blockLayerNew_);
-
+void DemSystem::searchCandidatePairs()
+{
     // Candidate search in chunks of rows, handed out to the threads as they
     // come free (the dense bed's rows cost more than those of the particles
     // still falling); each pair is stored in the row of its lower index. Rows
     // are filled in chunk order, i.e. in the order the pairs were generated (by
     // generating particle), which does not depend on the thread count.
+    const std::size_t n = p.size();
     const std::size_t nChunks = (n + kSearchChunk - 1) / kSearchChunk;
     std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>>& found = found_;
     found.resize(nChunks);
@@ -156,6 +185,14 @@ void DemSystem::rebuildNeighbors()
         out.resize(m);
         found[c].swap(out);
     }
+}
+
+void DemSystem::fillListRows()
+{
+    // The rows of the new list from the candidate pairs (in the order they were found),
+    // with their slots' interactions, history and flags still to be set.
+    const std::size_t n = p.size();
+    const auto& found = found_;
     assignReusing(nl.offset, n + 1, 0u);
     std::size_t ns = 0;
     for (const auto& f : found) {
@@ -175,6 +212,13 @@ void DemSystem::rebuildNeighbors()
     resizeReusing(nl.inter, ns);
     assignReusing(nl.history, ns * stride_, 0.0);
     assignReusing(nl.active, ns, std::uint8_t{0});
+}
+
+void DemSystem::carryPairHistory(const NeighborList& old, std::size_t oldRows)
+{
+    // Each slot's interaction, and the contact history of a pair that the old list held.
+    const std::size_t n = p.size();
+    const std::vector<std::uint32_t>& order = order_;
     const std::size_t nm = materials.size();
     bool missing = false;
 #pragma omp parallel for schedule(static) reduction(|| : missing) if (n >= parallelMin)
@@ -206,7 +250,13 @@ void DemSystem::rebuildNeighbors()
         }
     }
     if (missing) throw DemError("a particle-particle interaction is missing for a pair of materials present");
+}
+
+void DemSystem::flagNearWalls()
+{
     // Walls a particle can reach before the next rebuild (it moves < skin).
+    const std::size_t n = p.size();
+    const std::size_t nw = walls.size();
     resizeReusing(wallNear_, n * nw);
     const double wallReach = interactions.maxReach() + skin;
 #pragma omp parallel for schedule(static) if (n >= parallelMin)
@@ -217,14 +267,6 @@ void DemSystem::rebuildNeighbors()
             wallNear_[i * nw + w] = wallDistance(w, p.x[i], dir) - p.radius[i] < wallReach;
         }
     }
-    spareList_ = std::move(old);
-    if (stepCount - lastRebuildStep_ >= kKeepWorkspaceSteps) releaseRebuildWorkspace();
-    lastRebuildStep_ = stepCount;
-    listRows_ = n;
-    needRebuild_ = false;
-    maxDisp2_ = 0;
-    dispSpread2_ = 0;
-    ++rebuilds;
 }
 
 } // namespace sinterbed::dem

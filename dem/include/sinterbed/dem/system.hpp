@@ -135,6 +135,20 @@ public:
 
 private:
     void prepare();
+    // prepare()'s steps (system.cpp): the interaction tables and the history stride,
+    // which fused force loop the interactions allow, what a shaped bed cannot take,
+    // and the walls' history stride and geometry.
+    void prepareInteractionTables();
+    void selectFusedLoops();
+    void checkShapedBed() const;
+    void prepareWallTables();
+    // rebuildNeighbors()'s steps (system_neighbors.cpp), in the order it runs them.
+    void checkNewWallInteractions() const;
+    void sortSpatially(int team);
+    void searchCandidatePairs();
+    void fillListRows();
+    void carryPairHistory(const NeighborList& old, std::size_t oldRows);
+    void flagNearWalls();
     /// A particle of a shaped material (radius: its equal-volume one).
     std::uint32_t addShapedParticle(std::uint16_t material, double radius, const Vec3& x, const Vec3& v);
     /// The rigid-body rotation of every particle of a shaped bed: the closing and the opening
