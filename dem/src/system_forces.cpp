@@ -13,6 +13,140 @@
 namespace sinterbed::dem {
 namespace {
 constexpr std::uint32_t kChunk = 32; // particles per force-pass work item
+
+// The body forces of particles [i0, i1) (weight and any external force), their torques
+// and what they receive from the block below, cleared: the start of every force pass.
+// (unaliased pointers: through the vectors each store would reload their data pointers)
+void startForces(ParticleStore& p, Vec3* fBelow, Vec3* tBelow, const Vec3& g, std::size_t i0, std::size_t i1)
+{
+    Vec3* __restrict f = p.f.data();
+    Vec3* __restrict t = p.t.data();
+    Vec3* __restrict fb = fBelow;
+    Vec3* __restrict tb = tBelow;
+    const double* __restrict m = p.mass.data();
+    for (std::size_t i = i0; i < i1; ++i) {
+        f[i] = m[i] * g;
+        t[i].setZero();
+        fb[i].setZero();
+        tb[i].setZero();
+    }
+    if (p.fExt.size() == p.size()) {
+        const Vec3* __restrict fe = p.fExt.data();
+        for (std::size_t i = i0; i < i1; ++i) f[i] += fe[i];
+    }
+}
+
+// The end of the pass: what particles [i0, i1) received from the rows of the block below.
+void addFromBelow(ParticleStore& p, const Vec3* fBelow, const Vec3* tBelow, std::size_t i0, std::size_t i1)
+{
+    Vec3* __restrict f = p.f.data();
+    Vec3* __restrict t = p.t.data();
+    const Vec3* __restrict fb = fBelow;
+    const Vec3* __restrict tb = tBelow;
+    for (std::size_t i = i0; i < i1; ++i) {
+        f[i] += fb[i];
+        t[i] += tb[i];
+    }
+}
+
+// Kinematics at each contact point of the batch (through raw pointers and a local
+// maximum: through the vectors and the batch, each store would oblige a reload of every
+// address and of the maximum). Its first nPairs contacts are pairs, the rest wall contacts.
+void contactKinematics(const ParticleStore& p, ContactBatch& b, std::size_t nPairs)
+{
+    const std::size_t nc = b.count;
+    const Vec3* v = p.v.data();
+    const Vec3* w = p.w.data();
+    const std::uint32_t* bi = b.i.data();
+    const std::int64_t* bj = b.j.data();
+    const Vec3* ci = b.ci.data();
+    const Vec3* cj = b.cj.data();
+    const Vec3* bn = b.n.data();
+    const double* ri = b.ri.data();
+    const double* rj = b.rj.data();
+    const double* delta = b.delta.data();
+    double* __restrict vnOut = b.vn.data();
+    Vec3* __restrict vtOut = b.vt.data();
+    Vec3* __restrict wrOut = b.wr.data();
+    double* __restrict fadhOut = b.fadh.data();
+    double maxRatio = b.maxOverlapRatio;
+    for (std::size_t c = 0; c < nc; ++c) {
+        const std::uint32_t i = bi[c];
+        Vec3 vrel = v[i] + w[i].cross(ci[c]);
+        Vec3 wr = w[i];
+        double rmin = ri[c];
+        if (c < nPairs) {
+            const std::uint32_t j = static_cast<std::uint32_t>(bj[c]);
+            vrel -= v[j] + w[j].cross(cj[c]);
+            wr -= w[j];
+            rmin = std::min(rmin, rj[c]);
+        }
+        const double vn = vrel.dot(bn[c]);
+        vnOut[c] = vn;
+        vtOut[c] = vrel - vn * bn[c];
+        wrOut[c] = wr;
+        fadhOut[c] = 0.0;
+        maxRatio = std::max(maxRatio, delta[c] / rmin);
+    }
+    b.maxOverlapRatio = maxRatio;
+}
+
+// The laws, one run of equal interaction at a time (pairs and wall contacts apart).
+void applyLaws(const InteractionTable& interactions, ContactBatch& b, std::size_t nPairs, const LawContext& ctx)
+{
+    const std::size_t nc = b.count;
+    for (std::size_t s = 0; s < nc;) {
+        std::size_t e = s + 1;
+        while (e < nc && b.inter[e] == b.inter[s] && (e < nPairs) == (s < nPairs)) ++e;
+        interactions[b.inter[s]].apply(b, s, e, ctx);
+        s = e;
+    }
+}
+
+// Where a chunk's contacts go: the forces and torques of the block's particles, those
+// the block above receives from it, and the contacts' active flags.
+struct ContactTargets {
+    Vec3 *f, *t, *fAbove, *tAbove;
+    std::uint8_t *pairActive, *wallActive;
+};
+
+// Newton's third law: both partners at once (raw pointers, as in contactKinematics).
+// A partner at or past blockEnd is in the block above.
+void applyThirdLaw(const ContactBatch& b, std::size_t nPairs, std::uint32_t blockEnd, const ContactTargets& to)
+{
+    const std::size_t nc = b.count;
+    Vec3* f = to.f;
+    Vec3* tq = to.t;
+    Vec3* fAbove = to.fAbove;
+    Vec3* tAbove = to.tAbove;
+    std::uint8_t* pairActive = to.pairActive;
+    std::uint8_t* wActive = to.wallActive;
+    const std::uint32_t* bi = b.i.data();
+    const std::int64_t* bj = b.j.data();
+    const std::uint64_t* slot = b.slot.data();
+    const Vec3* ci = b.ci.data();
+    const Vec3* cj = b.cj.data();
+    const Vec3* bn = b.n.data();
+    const Vec3* ft = b.ft.data();
+    const Vec3* mr = b.mr.data();
+    const double* fn = b.fn.data();
+    const double* fadh = b.fadh.data();
+    for (std::size_t c = 0; c < nc; ++c) {
+        const std::uint32_t i = bi[c];
+        const Vec3 F = (fadh[c] - fn[c]) * bn[c] + ft[c];
+        f[i] += F;
+        tq[i] += ci[c].cross(F) + mr[c];
+        if (c < nPairs) {
+            const std::uint32_t j = static_cast<std::uint32_t>(bj[c]);
+            const bool own = j < blockEnd; // else j is in the block above
+            (own ? f : fAbove)[j] -= F;
+            (own ? tq : tAbove)[j] -= cj[c].cross(F) + mr[c];
+            pairActive[slot[c]] = 1;
+        } else {
+            wActive[slot[c]] = 1;
+        }
+    }
+}
 } // namespace
 
 void DemSystem::computeForces()
@@ -49,24 +183,7 @@ void DemSystem::computeForces()
         const bool planned = omp_get_num_threads() == team;
         const auto [i0, i1] = planned ? ownedParticles(tid, team)
                                       : std::pair<std::size_t, std::size_t>(0, tid == 0 ? n : 0);
-        {
-            // unaliased pointers: through the vectors each store would reload their data pointers
-            Vec3* __restrict f = p.f.data();
-            Vec3* __restrict t = p.t.data();
-            Vec3* __restrict fb = belowForce_.data();
-            Vec3* __restrict tb = belowTorque_.data();
-            const double* __restrict m = p.mass.data();
-            for (std::size_t i = i0; i < i1; ++i) {
-                f[i] = m[i] * g;
-                t[i].setZero();
-                fb[i].setZero();
-                tb[i].setZero();
-            }
-            if (p.fExt.size() == n) {
-                const Vec3* __restrict fe = p.fExt.data();
-                for (std::size_t i = i0; i < i1; ++i) f[i] += fe[i];
-            }
-        }
+        startForces(p, belowForce_.data(), belowTorque_.data(), g, i0, i1);
 #pragma omp barrier
         ContactBatch& b = batches_[tid];
         events_[tid].clear();
@@ -95,16 +212,7 @@ void DemSystem::computeForces()
             }
         }
 #pragma omp barrier
-        {
-            Vec3* __restrict f = p.f.data();
-            Vec3* __restrict t = p.t.data();
-            const Vec3* __restrict fb = belowForce_.data();
-            const Vec3* __restrict tb = belowTorque_.data();
-            for (std::size_t i = i0; i < i1; ++i) {
-                f[i] += fb[i];
-                t[i] += tb[i];
-            }
-        }
+        addFromBelow(p, belowForce_.data(), belowTorque_.data(), i0, i1);
         maxRatio = std::max(maxRatio, b.maxOverlapRatio);
     }
     if (timed) ++blockTimedSteps_;
@@ -232,87 +340,11 @@ void DemSystem::forceChunk(std::uint32_t i0, std::uint32_t i1, std::uint32_t blo
     shape->detectPairs(p, nl, tables, i0, i1, b);
     const std::size_t nPairs = b.count;
     shape->detectWalls(p, tables, i0, i1, b);
-    const std::size_t nc = b.count;
-    // Kinematics at the contact point (through raw pointers and a local maximum: through
-    // the vectors and the batch, each store would oblige a reload of every address and of
-    // the maximum).
-    {
-        const Vec3* v = p.v.data();
-        const Vec3* w = p.w.data();
-        const std::uint32_t* bi = b.i.data();
-        const std::int64_t* bj = b.j.data();
-        const Vec3* ci = b.ci.data();
-        const Vec3* cj = b.cj.data();
-        const Vec3* bn = b.n.data();
-        const double* ri = b.ri.data();
-        const double* rj = b.rj.data();
-        const double* delta = b.delta.data();
-        double* __restrict vnOut = b.vn.data();
-        Vec3* __restrict vtOut = b.vt.data();
-        Vec3* __restrict wrOut = b.wr.data();
-        double* __restrict fadhOut = b.fadh.data();
-        double maxRatio = b.maxOverlapRatio;
-        for (std::size_t c = 0; c < nc; ++c) {
-            const std::uint32_t i = bi[c];
-            Vec3 vrel = v[i] + w[i].cross(ci[c]);
-            Vec3 wr = w[i];
-            double rmin = ri[c];
-            if (c < nPairs) {
-                const std::uint32_t j = static_cast<std::uint32_t>(bj[c]);
-                vrel -= v[j] + w[j].cross(cj[c]);
-                wr -= w[j];
-                rmin = std::min(rmin, rj[c]);
-            }
-            const double vn = vrel.dot(bn[c]);
-            vnOut[c] = vn;
-            vtOut[c] = vrel - vn * bn[c];
-            wrOut[c] = wr;
-            fadhOut[c] = 0.0;
-            maxRatio = std::max(maxRatio, delta[c] / rmin);
-        }
-        b.maxOverlapRatio = maxRatio;
-    }
-    // Laws, one run of equal interaction at a time.
-    for (std::size_t s = 0; s < nc;) {
-        std::size_t e = s + 1;
-        while (e < nc && b.inter[e] == b.inter[s] && (e < nPairs) == (s < nPairs)) ++e;
-        interactions[b.inter[s]].apply(b, s, e, ctx);
-        s = e;
-    }
-    // Newton's third law: both partners at once (raw pointers, as above).
-    {
-        Vec3* f = p.f.data();
-        Vec3* tq = p.t.data();
-        Vec3* fAbove = belowForce_.data();
-        Vec3* tAbove = belowTorque_.data();
-        std::uint8_t* pairActive = nl.active.data();
-        std::uint8_t* wActive = wallActive.data();
-        const std::uint32_t* bi = b.i.data();
-        const std::int64_t* bj = b.j.data();
-        const std::uint64_t* slot = b.slot.data();
-        const Vec3* ci = b.ci.data();
-        const Vec3* cj = b.cj.data();
-        const Vec3* bn = b.n.data();
-        const Vec3* ft = b.ft.data();
-        const Vec3* mr = b.mr.data();
-        const double* fn = b.fn.data();
-        const double* fadh = b.fadh.data();
-        for (std::size_t c = 0; c < nc; ++c) {
-            const std::uint32_t i = bi[c];
-            const Vec3 F = (fadh[c] - fn[c]) * bn[c] + ft[c];
-            f[i] += F;
-            tq[i] += ci[c].cross(F) + mr[c];
-            if (c < nPairs) {
-                const std::uint32_t j = static_cast<std::uint32_t>(bj[c]);
-                const bool own = j < blockEnd; // else j is in the block above
-                (own ? f : fAbove)[j] -= F;
-                (own ? tq : tAbove)[j] -= cj[c].cross(F) + mr[c];
-                pairActive[slot[c]] = 1;
-            } else {
-                wActive[slot[c]] = 1;
-            }
-        }
-    }
+    contactKinematics(p, b, nPairs);
+    applyLaws(interactions, b, nPairs, ctx);
+    const ContactTargets to{p.f.data(), p.t.data(), belowForce_.data(), belowTorque_.data(), nl.active.data(),
+                            wallActive.data()};
+    applyThirdLaw(b, nPairs, blockEnd, to);
 }
 
 void DemSystem::processBridgeEvents()
