@@ -2,6 +2,7 @@
 add_library(sinterbed_dem
   src/particles.cpp
   src/system.cpp
+  src/system_step.cpp
   src/system_neighbors.cpp
   src/system_forces.cpp
   src/system_fused_hertz.cpp
