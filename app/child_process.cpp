@@ -66,6 +66,15 @@ std::vector<std::string> childEnvironment(const ChildOptions& o)
     return env;
 }
 
+// exec's form of a list of strings: their C strings, then a null pointer.
+std::vector<char*> nullTerminated(const std::vector<std::string>& strings)
+{
+    std::vector<char*> out;
+    for (const auto& s : strings) out.push_back(const_cast<char*>(s.c_str()));
+    out.push_back(nullptr);
+    return out;
+}
+
 }  // namespace
 
 std::string displayCommand(const std::vector<std::string>& argv)
@@ -89,13 +98,9 @@ std::string displayCommand(const std::vector<std::string>& argv)
 ChildResult runChild(const std::vector<std::string>& argv, const ChildOptions& options)
 {
     if (argv.empty() || argv[0].empty()) throw std::invalid_argument("runChild: empty command");
-    std::vector<char*> args;
-    for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
+    const std::vector<char*> args = nullTerminated(argv);
     const std::vector<std::string> envStrings = childEnvironment(options);
-    std::vector<char*> envp;
-    for (const auto& e : envStrings) envp.push_back(const_cast<char*>(e.c_str()));
-    envp.push_back(nullptr);
+    const std::vector<char*> envp = nullTerminated(envStrings);
 
     int errPipe[2];
     if (pipe2(errPipe, O_CLOEXEC) != 0)

@@ -121,14 +121,15 @@ void DemSystem::prepareInteractionTables()
     const std::size_t nm = materials.size();
     // Each pair slot: the laws' history, then the shape's (a direction, so antisymmetric).
     const int lawStride = interactions.historyStride();
-    stride_ = std::max(1, lawStride + shape->pairHistorySize());
+    const int shapeStride = shape->pairHistorySize();
+    stride_ = std::max(1, lawStride + shapeStride);
     reachOfInteraction_.resize(interactions.size());
     antisym_.assign(interactions.size(), std::vector<std::uint8_t>(stride_, 0));
     for (std::size_t k = 0; k < interactions.size(); ++k) {
         reachOfInteraction_[k] = interactions[k].reach();
         const auto& a = interactions[k].antisymmetric();
         for (std::size_t q = 0; q < a.size(); ++q) antisym_[k][q] = a[q] ? 1 : 0;
-        for (int q = lawStride; q < lawStride + shape->pairHistorySize(); ++q) antisym_[k][q] = 1;
+        for (int q = lawStride; q < lawStride + shapeStride; ++q) antisym_[k][q] = 1;
     }
     ppInteraction_.assign(nm * nm, kNoInteraction);
     for (std::size_t a = 0; a < nm; ++a)

@@ -399,11 +399,10 @@ Detected detectWithAxis(const DemSystem& sys, const Vec3& axis, double reach)
     ContactBatch b;
     b.reserve(4);
     shapes.detectPairs(sys.p, nl, t, 0, 2, b);
-    Detected d;
-    if (b.count == 1) d = {true, b.delta[0], b.n[0]};
+    if (b.count != 1) return {};
     // the detector leaves the pair's normal in the slot for the next step
-    if (b.count == 1) EXPECT_LT((Vec3(nl.history[0], nl.history[1], nl.history[2]) - b.n[0]).norm(), 1e-12);
-    return d;
+    EXPECT_LT((Vec3(nl.history[0], nl.history[1], nl.history[2]) - b.n[0]).norm(), 1e-12);
+    return {true, b.delta[0], b.n[0]};
 }
 } // namespace
 
