@@ -33,6 +33,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 
 # The pipeline, in order.
+add_subdirectory(config)
 add_subdirectory(granulation)
 add_subdirectory(dem)
 add_subdirectory(cfd_coupling)

@@ -13,7 +13,7 @@ target_sources(sinterbed PRIVATE case_options.cpp run_recipe.cpp run_inputs.cpp 
   output_lock.cpp python_stage.cpp calibration_file.cpp lammps_pack.cpp pack_summary.cpp
   prepare_granules.cpp pack_recipe_writer.cpp)
 target_link_libraries(sinterbed PRIVATE PkgConfig::TOMLPP)
-foreach(lib sinterbed_granulation sinterbed_dem sinterbed_case sinterbed_particle_bed)
+foreach(lib sinterbed_config sinterbed_granulation sinterbed_dem sinterbed_case sinterbed_particle_bed)
   if(TARGET ${lib})
     target_link_libraries(sinterbed PRIVATE ${lib})
   endif()

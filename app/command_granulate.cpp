@@ -30,7 +30,7 @@
 #include "sinterbed/granulation/diameter_sampler.hpp"
 #include "sinterbed/granulation/input_error.hpp"
 #include "sinterbed/granulation/material_file.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 #include "sinterbed/granulation/number_fractions.hpp"
 #include "sinterbed/granulation/sauter_mean.hpp"
 #include "sinterbed/granulation/size_distribution.hpp"
@@ -77,7 +77,7 @@ gran::CohesionSimilarity parseSimilarity(const std::string& name) {
   if (name == "bond-number") return gran::CohesionSimilarity::BondNumber;
   throw gran::InputError(
       fmt::format("--similarity '{}': allowed bulk-stress (default), bond-number",
-                  gran::messageText(name)));
+                  sinterbed::config::messageText(name)));
 }
 
 std::string classLabel(const gran::SizeClass& c) {

@@ -1,6 +1,6 @@
 #include "run_recipe.hpp"
 
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -28,11 +28,11 @@ public:
 
     [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& allowed) const
     {
-        throw RunRecipeError(fmt::format("{}: {}.{} = {}: allowed {}", source_, name_, gran::messageText(key), value,
+        throw RunRecipeError(fmt::format("{}: {}.{} = {}: allowed {}", source_, name_, config::messageText(key), value,
                                          allowed));
     }
     // A string value as the file has it, quoted.
-    static std::string quoted(const std::string& v) { return "\"" + gran::messageText(v) + "\""; }
+    static std::string quoted(const std::string& v) { return "\"" + config::messageText(v) + "\""; }
     bool has(const std::string& key) const { return t_ && t_->contains(key); }
 
     std::optional<double> number(const std::string& key, double lo, double hi, const std::string& unit)
@@ -67,7 +67,7 @@ public:
         for (const auto& [k, _] : *t_) {
             const std::string key(k.str());
             if (std::find(used_.begin(), used_.end(), key) == used_.end())
-                throw RunRecipeError(fmt::format("{}: unknown key {}.{}", source_, name_, gran::messageText(key)));
+                throw RunRecipeError(fmt::format("{}: unknown key {}.{}", source_, name_, config::messageText(key)));
         }
     }
 
@@ -76,7 +76,7 @@ private:
     {
         std::ostringstream os;
         n.visit([&](const auto& v) { os << v; });
-        return gran::messageText(os.str());
+        return config::messageText(os.str());
     }
     const toml::table* t_;
     std::string name_;
@@ -215,7 +215,7 @@ RunRecipe parseRunRecipe(const std::string& tomlText, const std::string& source)
         const std::string key(k.str());
         if (key != "granulation" && key != "pot" && key != "dem" && key != "flow")
             throw RunRecipeError(fmt::format("{}: unknown table [{}]: allowed [granulation], [pot], [dem], [flow]", source,
-                                             gran::messageText(key)));
+                                             config::messageText(key)));
     }
     if (!root["granulation"].as_table())
         throw RunRecipeError(fmt::format("{}: a run recipe needs a [granulation] table (blend, material)", source));

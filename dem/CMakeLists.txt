@@ -69,10 +69,10 @@ target_link_libraries(sinterbed_dem_mesh PRIVATE CGAL::CGAL Eigen3::Eigen fmt::f
 target_sources(sinterbed_dem PRIVATE $<TARGET_OBJECTS:sinterbed_dem_mesh>)
 # the hull's exact predicates fall back to GMP and MPFR: their libraries, not CGAL's flags
 target_link_libraries(sinterbed_dem PRIVATE $<LINK_ONLY:CGAL::CGAL>)
-# granulation (upstream of the DEM, which it does not use) for messageText: recipe errors show
-# a file's strings escaped and cut, as the granulation and run-recipe readers do.
+# sinterbed_config for messageText: recipe errors show a file's strings escaped and cut, as the
+# other recipe readers do.
 target_link_libraries(sinterbed_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
-                      PRIVATE PkgConfig::TOMLPP ${HDF5_C_LIBRARIES} sinterbed_granulation)
+                      PRIVATE PkgConfig::TOMLPP ${HDF5_C_LIBRARIES} sinterbed_config)
 target_include_directories(sinterbed_dem PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(sinterbed_dem PRIVATE SINTERBED_DEM_VERSION="${PROJECT_VERSION}")
 # The commit the engine is built from, stored in every bed file beside the version. Taken at

@@ -10,7 +10,6 @@ add_library(sinterbed_granulation
   src/diameter_sampler.cpp
   src/log_uniform_law.cpp
   src/material_file.cpp
-  src/message_text.cpp
   src/number_fractions.cpp
   src/rosin_rammler_law.cpp
   src/sauter_mean.cpp
@@ -27,7 +26,7 @@ target_include_directories(sinterbed_granulation
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(sinterbed_granulation PUBLIC cxx_std_17)
 # toml++ stays an implementation detail: no public header includes it.
-target_link_libraries(sinterbed_granulation PUBLIC fmt::fmt PRIVATE PkgConfig::TOMLPP)
+target_link_libraries(sinterbed_granulation PUBLIC fmt::fmt sinterbed_config PRIVATE PkgConfig::TOMLPP)
 target_compile_options(sinterbed_granulation PRIVATE -Wall -Wextra -Wpedantic)
 
 # The shipped materials/ and blends/ are read from the source tree (granulationDataDir();

@@ -7,5 +7,5 @@ add_library(sinterbed_case
   src/validate.cpp
   src/case_folder.cpp)
 target_include_directories(sinterbed_case PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
-# sinterbed_granulation for messageText: values from the recipe are shown escaped and cut.
-target_link_libraries(sinterbed_case PUBLIC fmt::fmt PRIVATE sinterbed_granulation PkgConfig::TOMLPP)
+# sinterbed_config for messageText: values from the recipe are shown escaped and cut.
+target_link_libraries(sinterbed_case PUBLIC fmt::fmt PRIVATE sinterbed_config PkgConfig::TOMLPP)

@@ -5,9 +5,11 @@
 #include <cmath>
 
 #include "sinterbed/granulation/input_error.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 namespace sinterbed::granulation {
+
+using config::messageText;
 
 double classMeanSize(const SizeClass& size_class, ClassMeanConvention convention) {
   const double lower = size_class.lower_m;

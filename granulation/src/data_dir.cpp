@@ -6,13 +6,15 @@
 #include <cstdlib>
 
 #include "sinterbed/granulation/input_error.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 #ifndef SINTERBED_GRANULATION_DATA_DIR
 #error "SINTERBED_GRANULATION_DATA_DIR must be defined by granulation/CMakeLists.txt"
 #endif
 
 namespace sinterbed::granulation {
+
+using config::messageText;
 
 std::filesystem::path granulationDataDir() {
   if (const char* root = std::getenv("SINTERBED_DATA_DIR"); root != nullptr && *root != '\0') {

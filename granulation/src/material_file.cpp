@@ -5,10 +5,12 @@
 #include <limits>
 
 #include "sinterbed/granulation/input_error.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 #include "toml_fields.hpp"
 
 namespace sinterbed::granulation {
+
+using config::messageText;
 namespace {
 
 using detail::Allowed;

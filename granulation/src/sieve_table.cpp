@@ -6,9 +6,11 @@
 #include <string>
 
 #include "sinterbed/granulation/input_error.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 namespace sinterbed::granulation {
+
+using config::messageText;
 namespace {
 
 // Messages quote sizes in mm under the blend-file keys, because that is what the user wrote;

@@ -3,11 +3,13 @@
 #include <fmt/format.h>
 
 #include "sinterbed/granulation/input_error.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 #include "sinterbed/granulation/log_uniform_law.hpp"
 #include "sinterbed/granulation/rosin_rammler_law.hpp"
 
 namespace sinterbed::granulation {
+
+using config::messageText;
 
 std::unique_ptr<WithinClassSizeLaw> makeWithinClassLaw(std::string_view name,
                                                        const SizeDistribution& distribution) {

@@ -8,9 +8,11 @@
 #include <sstream>
 
 #include "sinterbed/granulation/input_error.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 namespace sinterbed::granulation::detail {
+
+using config::messageText;
 namespace {
 
 std::string quote(const toml::node& node) {

@@ -1,7 +1,7 @@
 // Reads a pot-grate case recipe (TOML). Lengths in the file are in mm and the
 // suction in mm H2O, as a pot-grate operator states them; they become SI here.
 #include "sinterbed/foamcase/pot_grate_case.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -15,7 +15,7 @@ namespace sinterbed::foamcase {
 
 namespace {
 
-using granulation::messageText;
+using config::messageText;
 
 // Rejects keys a table does not know, so a typo never passes silently.
 void onlyKeys(const toml::table& t, const std::string& section, const std::set<std::string>& allowed)

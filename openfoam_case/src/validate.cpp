@@ -3,7 +3,7 @@
 // pot_grate_case.hpp), and a mesh small enough to build.
 #include "block_mesh_dict.hpp"
 #include "sinterbed/foamcase/pot_grate_case.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 #include <fmt/format.h>
 
@@ -17,7 +17,7 @@ namespace {
 
 // Text values are shown escaped and cut: a terminal escape or a 100 KiB word from the
 // recipe must not reach the terminal as it is.
-using granulation::messageText;
+using config::messageText;
 
 [[noreturn]] void reject(const std::string& message) { throw std::invalid_argument(message); }
 

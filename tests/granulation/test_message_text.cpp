@@ -6,10 +6,13 @@
 
 #include "sinterbed/granulation/input_error.hpp"
 #include "sinterbed/granulation/material_file.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 namespace sinterbed::granulation {
 namespace {
+
+using config::kMessageValueChars;
+using config::messageText;
 
 TEST(MessageText, ShortPrintableTextIsUnchanged) {
   EXPECT_EQ(messageText("base_case"), "base_case");

@@ -5,7 +5,7 @@
 #include "bed_layout.hpp"
 #include "sinterbed/dem/recipe.hpp"
 #include "sinterbed/dem/shape/rounded_solid.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 #include <fmt/core.h>
 #include <toml++/toml.h>
@@ -156,11 +156,11 @@ std::optional<double> potSize(const toml::table& t, const char* key, double lo, 
     if (v) {
         shown = fmt::format("{}", *v);
     } else if (auto str = n->as_string()) {
-        shown = '"' + granulation::messageText(str->get()) + '"';
+        shown = '"' + config::messageText(str->get()) + '"';
     } else {
         std::ostringstream o;
         n->visit([&](const auto& x) { o << x; });
-        shown = granulation::messageText(o.str());
+        shown = config::messageText(o.str());
     }
     throw DemError(fmt::format("{}: its stored recipe (/metadata/recipe) has pot.{} = {}: must be a number in [{}, {}] "
                                "m, as in a pack recipe",

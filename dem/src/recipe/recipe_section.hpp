@@ -3,7 +3,7 @@
 // allowed, and the keys left unread reported as unknown.
 #pragma once
 #include "sinterbed/dem/types.hpp"
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 #include <fmt/core.h>
 #include <fmt/format.h>
@@ -21,7 +21,7 @@ namespace sinterbed::dem::recipe_detail {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-using granulation::messageText;
+using config::messageText;
 
 // A string from the recipe as a message repeats it: quoted, control characters escaped (a
 // NUL would end the message, an escape sequence would reach the terminal), cut when long.

@@ -102,7 +102,7 @@ struct Recipe {
 
 /// Parse and validate. Every RecipeError starts with `source` (the file's path), so that a
 /// message names the file as well as the field, the value and what is allowed; string
-/// values are shown escaped and cut (granulation::messageText).
+/// values are shown escaped and cut (config::messageText).
 Recipe parseRecipe(const std::string& tomlText, const std::string& source = "recipe");
 /// parseRecipe of the file at `path`, its messages starting with `path`.
 Recipe loadRecipe(const std::string& path);

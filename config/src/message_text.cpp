@@ -1,8 +1,8 @@
-#include "sinterbed/granulation/message_text.hpp"
+#include "sinterbed/config/message_text.hpp"
 
 #include <fmt/format.h>
 
-namespace sinterbed::granulation {
+namespace sinterbed::config {
 
 std::string messageText(std::string_view text) {
   std::string out;
@@ -29,4 +29,4 @@ std::string messageText(std::string_view text) {
   return out;
 }
 
-}  // namespace sinterbed::granulation
+}  // namespace sinterbed::config

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace sinterbed::granulation {
+namespace sinterbed::config {
 
 // The longest value a message repeats whole; longer ones are cut, with their length said.
 inline constexpr std::size_t kMessageValueChars = 80;
@@ -16,4 +16,4 @@ inline constexpr std::size_t kMessageValueChars = 80;
 // characters: "xxxx... (102400 characters)". UTF-8 is kept as it is.
 std::string messageText(std::string_view text);
 
-}  // namespace sinterbed::granulation
+}  // namespace sinterbed::config

@@ -1,0 +1,242 @@
+#pragma once
+// One table of a recipe, declared once: each field's key, where it is stored, its unit, its
+// range, its default and its meaning. The declaration reads the table (types, ranges, unknown
+// keys, the unit made SI), sets the defaults, checks values set in code, and lists the fields
+// for the generated reference, so none of these can disagree with another.
+
+#include "sinterbed/config/field.hpp"
+#include "sinterbed/config/message_text.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sinterbed::config {
+
+/// One allowed value of a choice field: the word the file writes and what it is stored as.
+template <class V>
+struct Option {
+    const char* name;
+    V value;
+};
+
+/// The keys a table held, for rules between fields ("velocity_m_s only with drive = velocity").
+using GivenKeys = std::set<std::string>;
+
+template <class T>
+class FieldTable {
+public:
+    FieldTable(std::string name, std::string doc) : name_(std::move(name)), doc_(std::move(doc)) {}
+
+    const std::string& name() const { return name_; }
+    const std::string& doc() const { return doc_; }
+
+    /// A number written in `u`, stored in SI; absent: `def` (in `u`).
+    FieldTable& number(const char* key, double T::*member, Unit u, Range r, double def, const char* doc)
+    {
+        Field f = numberField(key, u, r, numberText(def), doc);
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) { v.*member = readNumber(n, u, r, refuse); };
+        f.reset = [=](T& v) { v.*member = def * u.toSi; };
+        f.value = [=](const T& v) { return std::optional<double>(v.*member / u.toSi); };
+        return add(std::move(f));
+    }
+    /// A number that may be absent (the default is then somebody else's, `absent` says whose).
+    FieldTable& number(const char* key, std::optional<double> T::*member, Unit u, Range r, const char* absent,
+                       const char* doc)
+    {
+        Field f = numberField(key, u, r, absent, doc);
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) { v.*member = readNumber(n, u, r, refuse); };
+        f.reset = [=](T& v) { v.*member = std::nullopt; };
+        f.value = [=](const T& v) { return v.*member ? std::optional<double>(*(v.*member) / u.toSi) : std::nullopt; };
+        return add(std::move(f));
+    }
+    /// A whole number in `r` (an integer, or a float with no fraction).
+    template <class I>
+    FieldTable& whole(const char* key, I T::*member, Range r, I def, const char* doc)
+    {
+        Field f = numberField(key, unit::none, r, numberText(double(def)), doc);
+        f.doc.allowed = "a whole number, " + f.doc.allowed;
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
+            const double x = readNumber(n, unit::none, r, refuse);
+            if (x != std::floor(x)) refuse(numberText(x), "a whole number, " + r.text(""));
+            v.*member = static_cast<I>(x);
+        };
+        f.reset = [=](T& v) { v.*member = def; };
+        f.value = [=](const T& v) { return std::optional<double>(double(v.*member)); };
+        return add(std::move(f));
+    }
+    /// true or false (a TOML boolean: 1 or "yes" is a typo, not a truth value).
+    FieldTable& flag(const char* key, bool T::*member, bool def, const char* doc)
+    {
+        Field f{{name_, key, "", "`true`, `false`", def ? "true" : "false", doc}, {}, {}, {}};
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
+            const auto* b = n.as_boolean();
+            if (!b) refuse(shown(n), "true or false");
+            v.*member = b->get();
+        };
+        f.reset = [=](T& v) { v.*member = def; };
+        return add(std::move(f));
+    }
+    /// A non-empty string checked elsewhere (a file name, a law another stage knows); `allowed`
+    /// says what it may be. An empty `def` shows as `absent`.
+    FieldTable& text(const char* key, std::string T::*member, std::string def, const char* allowed, const char* doc,
+                     const char* absent = "")
+    {
+        Field f{{name_, key, "", allowed, def.empty() ? absent : "`" + def + "`", doc}, {}, {}, {}};
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) { v.*member = readText(n, refuse); };
+        f.reset = [=](T& v) { v.*member = def; };
+        return add(std::move(f));
+    }
+    /// One of `options`, stored as its value. A `def` that is no option's value (an empty string:
+    /// decided elsewhere) shows as `absent`.
+    template <class V>
+    FieldTable& choice(const char* key, V T::*member, std::vector<Option<V>> options, V def, const char* doc,
+                       const char* absent = "")
+    {
+        std::string allowed, defaultText = absent, names;
+        for (const auto& o : options) {
+            allowed += (allowed.empty() ? "`" : ", `") + std::string(o.name) + "`";
+            names += (names.empty() ? "\"" : ", \"") + std::string(o.name) + "\"";
+            if (o.value == def) defaultText = "`" + std::string(o.name) + "`";
+        }
+        Field f{{name_, key, "", allowed, defaultText, doc}, {}, {}, {}};
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
+            const std::string word = readText(n, refuse);
+            for (const auto& o : options)
+                if (word == o.name) {
+                    v.*member = o.value;
+                    return;
+                }
+            refuse(quotedText(word), names);
+        };
+        f.reset = [=](T& v) { v.*member = def; };
+        return add(std::move(f));
+    }
+
+    /// Every field's default.
+    void applyDefaults(T& v) const
+    {
+        for (const auto& f : fields_) f.reset(v);
+    }
+
+    /// Reads the fields `t` holds over `v` (null: no table, nothing changes). A key the table
+    /// does not declare, a value of the wrong type or out of its range is a ConfigError naming
+    /// `source`, the field, the value and what is allowed. Returns the keys read.
+    GivenKeys read(const toml::table* t, T& v, const std::string& source) const
+    {
+        GivenKeys given;
+        if (!t) return given;
+        for (const auto& [k, node] : *t) {
+            const std::string key(k.str());
+            const Field* f = find(key);
+            if (!f) refuseUnknown(source, key);
+            const Refuse refuse = [&](const std::string& value, const std::string& allowed) {
+                refuseField(source, name_, key, value, allowed);
+            };
+            f->read(node, v, refuse);
+            given.insert(key);
+        }
+        return given;
+    }
+
+    /// Checks numbers set in code (from command-line options) against the declared ranges; the
+    /// message shows the value in the field's own unit.
+    void check(const T& v, const std::string& source) const
+    {
+        for (const auto& f : fields_) {
+            if (!f.value) continue;
+            const std::optional<double> x = f.value(v);
+            if (x && !(std::isfinite(*x) && f.range.contains(*x)))
+                refuseField(source, name_, f.doc.key, numberText(*x), f.doc.allowed);
+        }
+    }
+
+    std::vector<FieldDoc> docs() const
+    {
+        std::vector<FieldDoc> d;
+        for (const auto& f : fields_) d.push_back(f.doc);
+        return d;
+    }
+
+    /// An error for `key` in this table's words: for rules between fields.
+    [[noreturn]] void refuse(const std::string& source, const std::string& key, const std::string& shownValue,
+                             const std::string& allowed) const
+    {
+        refuseField(source, name_, key, shownValue, allowed);
+    }
+
+private:
+    using Refuse = std::function<void(const std::string& value, const std::string& allowed)>;
+    struct Field {
+        FieldDoc doc;
+        std::function<void(const toml::node&, T&, const Refuse&)> read;
+        std::function<void(T&)> reset;
+        std::function<std::optional<double>(const T&)> value;  // numbers only, in the field's unit
+        Range range{0, 0};
+    };
+
+    Field numberField(const char* key, Unit u, Range r, std::string defaultText, const char* doc) const
+    {
+        Field f{{name_, key, u.name, r.text(u.name), std::move(defaultText), doc}, {}, {}, {}, r};
+        return f;
+    }
+
+    FieldTable& add(Field f)
+    {
+        if (f.doc.doc.empty()) throw std::logic_error("recipe field " + name_ + "." + f.doc.key + " has no doc string");
+        if (find(f.doc.key)) throw std::logic_error("recipe field " + name_ + "." + f.doc.key + " declared twice");
+        fields_.push_back(std::move(f));
+        return *this;
+    }
+
+    const Field* find(const std::string& key) const
+    {
+        for (const auto& f : fields_)
+            if (f.doc.key == key) return &f;
+        return nullptr;
+    }
+
+    [[noreturn]] void refuseUnknown(const std::string& source, const std::string& key) const
+    {
+        std::string keys;
+        for (const auto& f : fields_) keys += (keys.empty() ? "" : ", ") + f.doc.key;
+        throw ConfigError((source.empty() ? "" : source + ": ") + "unknown key " + name_ + "." + messageText(key) +
+                          ": allowed " + keys);
+    }
+
+    static std::string shown(const toml::node& n)
+    {
+        if (const auto* s = n.as_string()) return quotedText(s->get());
+        std::ostringstream o;
+        n.visit([&](const auto& x) { o << x; });
+        return messageText(o.str());
+    }
+
+    static double readNumber(const toml::node& n, Unit u, const Range& r, const Refuse& refuse)
+    {
+        if (!n.is_number()) refuse(shown(n), "a number, " + r.text(u.name));
+        const double x = n.value<double>().value();
+        if (!(std::isfinite(x) && r.contains(x))) refuse(numberText(x), r.text(u.name));
+        return x * u.toSi;
+    }
+
+    static std::string readText(const toml::node& n, const Refuse& refuse)
+    {
+        const auto* s = n.as_string();
+        if (!s || s->get().empty()) refuse(shown(n), "a non-empty string");
+        return s->get();
+    }
+
+    std::string name_;
+    std::string doc_;
+    std::vector<Field> fields_;
+};
+
+}  // namespace sinterbed::config
