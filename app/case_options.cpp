@@ -137,11 +137,47 @@ double meanDiameterInPot(const sinterbed::coupling::ParticleBed& bed, const std:
     return dsum / double(bed.radius.size());
 }
 
+// With a DEM bed the porosity, the particle size and the wall's loosening come from its
+// particles cell by cell: an option that would set them would be silently ignored.
+void refuseBedOptions(const CaseOptions& o, const std::string& file)
+{
+    const std::pair<const char*, bool> given[] = {
+        {"--porosity", bool(o.porosity)},
+        {"--particle-diameter-mm", bool(o.particleDiameterMm)},
+        {"--radial-profile", bool(o.radialProfile)},
+        {"--wall-porosity", bool(o.wallPorosity)},
+        {"--decay-length-mm", bool(o.decayLengthMm)},
+        {"--source", o.source && *o.source != "registry"}};
+    for (const auto& [option, isGiven] : given)
+        if (isGiven)
+            throw std::invalid_argument(fmt::format(
+                "{}: the DEM bed in {} gives the bed's porosity and particle sizes cell by cell (the wall's "
+                "loosening included); leave {} out, or leave --bed-file out for a prescribed bed",
+                option, file, option));
+}
+
+// The case's pot is the one the bed was packed in: a wider one lets the air pass around the bed.
+void takeBedPot(const CaseOptions& o, const std::string& file, double bedPot, CaseSpec& c)
+{
+    if (!o.diameterMm && o.recipe.empty()) {
+        c.pot.diameter = bedPot;
+        return;
+    }
+    if (std::abs(c.pot.diameter - bedPot) > 1e-6 * bedPot)
+        throw std::invalid_argument(fmt::format(
+            "{} {:.6g} mm: the DEM bed in {} was packed in a {:.6g} mm pot, and the case's pot must be the "
+            "bed's (a wider one lets the air pass around the bed); give --diameter-mm {:.6g}",
+            o.diameterMm ? "--diameter-mm" : "pot.diameter_mm of the case recipe", 1e3 * c.pot.diameter, file,
+            1e3 * bedPot, 1e3 * bedPot));
+}
+
 // A DEM bed (--bed-file): the mesh gets a face layer at its top, the solver its fields.
 void takeDemBed(const CaseOptions& o, CaseSpec& c)
 {
     const std::string& file = *o.bedFile;
+    refuseBedOptions(o, file);
     const auto bed = sinterbed::coupling::readParticleBed(file);
+    if (bed.potDiameter) takeBedPot(o, file, *bed.potDiameter, c);
     if (bed.shaped() && o.sphericity && *o.sphericity != 1)
         throw std::invalid_argument(fmt::format(
             "--sphericity {}: the DEM bed in {} holds shaped granules, and the flow takes each cell's "

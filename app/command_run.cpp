@@ -269,6 +269,23 @@ double flowStage(const RunOptions& o, const fs::path& out, const std::string& se
     return seconds(t0);
 }
 
+// The suction drive without a given suction stands for the pot's set point: 1000 mm H2O over the
+// pot's 535 mm, so a shorter bed gets the same gradient (the whole 1000 mm H2O over a 200 mm
+// column would blow 2.7 times the pot's gradient through it and compact a soft bed as hard).
+// run.json records the suction the flow ran with (its "setup" is the recipe's, which a
+// calibration is matched by).
+void applyPotGradient(RunPlan& plan, const std::string& bed)
+{
+    namespace pot = sinterbed::foamcase::potGrateTest;
+    if (plan.suction && !plan.suctionPa) {
+        const double height = sinterbed::dem::readBedFile(bed).report.bedHeight;
+        plan.suctionPa = pot::suctionOver(height);
+        fmt::print("[2/3] suction {:.1f} mm H2O: the pot's {:g} mm H2O over {:g} mm, at this bed's height {:.1f} mm\n",
+                   *plan.suctionPa / 9.80665, pot::suction / 9.80665, pot::bedHeight * 1e3, height * 1e3);
+    }
+    plan.runJson["suction_pa"] = plan.suction ? nlohmann::json(*plan.suctionPa) : nlohmann::json();
+}
+
 // One complete run (granulation, pack, flow) into OUT, with the run recipe's seed replaced by
 // SEED when given.
 void runOne(const RunOptions& o, const fs::path& out, std::optional<std::uint64_t> seed)
@@ -294,6 +311,7 @@ void runOne(const RunOptions& o, const fs::path& out, std::optional<std::uint64_
     double packSeconds = 0;
     if (o.bed.empty()) std::tie(bed, packSeconds) = packBed(o, out, self, plan.packRecipe);
     else bed = reuseBed(o, out, !plan.twoWayArgs.empty());
+    applyPotGradient(plan, bed);
     const double flowSeconds = flowStage(o, out, self, plan, bed, recipe.potDiameter);
 
     writeJson(out / "run.json", runJson);
@@ -323,7 +341,9 @@ void addRunCommand(CLI::App& app)
         ->check(CLI::Range(1, 100));
     cmd->add_option("--velocity", o->velocity, "superficial air velocity, m/s (velocity drive)")
         ->check(CLI::Range(1e-4, 100.0));
-    cmd->add_flag("--suction", o->suction, "run at the 1000 mm H2O set point (answer: flow and JPU)");
+    cmd->add_flag("--suction", o->suction,
+                  "run at the pot's set point, 1000 mm H2O over 535 mm: the same gradient over this bed "
+                  "(flow.suction_mm_h2o of the recipe overrides it); answer: flow and JPU");
     cmd->add_flag("--fresh", o->fresh,
                   "discard what an earlier run left in the output folder (a pack's checkpoint, damaged or from "
                   "another recipe) and pack afresh");

@@ -28,7 +28,8 @@ nlohmann::json runSetup(const RunRecipe& r)
             {"within_class", r.withinClass},
             {"embed_fines", r.embedFines},
             {"drive", r.suction ? "suction" : "velocity"},
-            {"suction_pa", r.suction ? nlohmann::json(r.suctionPa.value_or(1000 * 9.80665)) : nlohmann::json()}};
+            // null: the pot's gradient over the bed (1000 mm H2O x its height / 535 mm)
+            {"suction_pa", r.suction && r.suctionPa ? nlohmann::json(*r.suctionPa) : nlohmann::json()}};
 }
 
 nlohmann::json blendInputs(const PreparedGranules& g)

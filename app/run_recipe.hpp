@@ -72,8 +72,7 @@ struct RunRecipe {
     // [flow]
     double velocity = 0.68;      // m/s superficial (the study's base-case set point)
     bool suction = false;        // run at 1000 mm H2O instead
-    // The suction, Pa; empty: the pot's 1000 mm H2O. A column shorter than the pot run at the pot's
-    // gradient takes 1000 mm H2O x its height / 535 mm.
+    // The suction, Pa; empty: the pot's gradient, 1000 mm H2O x the bed's height / 535 mm.
     std::optional<double> suctionPa;
     double cellSize = 0.0;       // m; 0 = the flow command's default
     std::string drag;            // drag law of the flow (empty: the case generator's default, Gidaspow)

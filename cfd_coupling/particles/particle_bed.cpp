@@ -50,6 +50,7 @@ ParticleBed readParticleBed(const std::string& path)
     bed.shapes = bodyShapes(s.shapes);
     bed.bedHeight = s.report.bedHeight;
     bed.porosityOverall = s.report.porosityOverall;
+    bed.potDiameter = s.potDiameter;
     if (!(std::isfinite(bed.bedHeight) && bed.bedHeight > 0) ||
         !(std::isfinite(bed.porosityOverall) && bed.porosityOverall > 0 && bed.porosityOverall < 1))
         throw std::runtime_error("bed file " + path + ": its /report has no usable bed_height and porosity_overall "

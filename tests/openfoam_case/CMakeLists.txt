@@ -20,9 +20,9 @@ if(SINTERBED_WITH_OPENFOAM)
   set_tests_properties(openfoam.mesh_independence PROPERTIES COST 450)
 endif()
 
-# sinterbed case --bed-file refuses a particle as wide as the case's pot (no OpenFOAM run).
-add_test(NAME case.bed_file_fits_pot
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bed_fit_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed>
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/bed_fit_checks)
-set_tests_properties(case.bed_file_fits_pot PROPERTIES LABELS "app" TIMEOUT 120)
+# sinterbed case --bed-file: the case's pot is the bed's, bed options are refused, a particle as wide
+# as the pot is refused (no OpenFOAM run).
+add_test(NAME case.bed_file_pot
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_bed_pot.py)
+set_tests_properties(case.bed_file_pot PROPERTIES LABELS "app" TIMEOUT 120
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bed_pot_checks")

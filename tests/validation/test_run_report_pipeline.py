@@ -1,4 +1,6 @@
 """`sinterbed run` of a tiny base-blend recipe (40 x 40 mm, cut at 2 mm: seconds) through its report:
+  - `run --suction` with no level blows the pot's gradient (1000 mm H2O over 535 mm) through the bed,
+    and its velocity is the set point the velocity run extrapolates to;
   - the same bed driven at 0.68 m/s and by suction at 1000 mm H2O over its own 40 mm (a velocity
     ten times higher) gives the same set-point velocity over 535 mm within 3 % (the Ergun split
     extrapolates from either side to the same root; a split that ignored the inertial term would
@@ -77,9 +79,19 @@ def velocity(run, workdir, recipe):
 
 
 @pytest.fixture(scope="module")
-def suction(run, workdir, recipe, velocity):
-    """The same bed driven by suction: its folder and the run."""
+def suction(run, workdir, velocity):
+    """The same bed driven by the whole 1000 mm H2O (the recipe's suction_mm_h2o): its folder and the run."""
+    path = os.path.join(workdir, "tiny_suction.toml")
+    with open(path, "w") as f:
+        f.write(RECIPE.replace("velocity_m_s = 0.68", 'drive = "suction"\nsuction_mm_h2o = 1000.0'))
     folder = os.path.join(workdir, "suction")
+    return folder, run(path, "-o", folder, "--bed-file", os.path.join(velocity[0], "bed", "bed.h5"))
+
+
+@pytest.fixture(scope="module")
+def pot_gradient(run, workdir, recipe, velocity):
+    """The same bed by `run --suction` with no suction given: its folder and the run."""
+    folder = os.path.join(workdir, "pot_gradient")
     return folder, run(recipe, "-o", folder, "--suction", "--bed-file", os.path.join(velocity[0], "bed", "bed.h5"))
 
 
@@ -115,6 +127,22 @@ def test_both_give_the_same_set_point_velocity_over_535_mm_within_3_percent(both
     sv, ss = both
     uv, us = sv["set_point"]["velocity_m_s"], ss["set_point"]["velocity_m_s"]
     assert abs(us / uv - 1) < 0.03, f"{uv:.4f} m/s (velocity drive), {us:.4f} m/s (suction)"
+
+
+def test_run_suction_without_a_level_blows_the_pots_gradient_through_the_bed(velocity, pot_gradient):
+    """1000 mm H2O over the pot's 535 mm is 18.33 kPa/m; over this bed's own height that is the
+    suction, and the flow then runs at the set point the velocity run extrapolates to (the gas
+    density at the two beds' mean pressures differs by a few per mille, well inside 3 %)."""
+    folder, r = pot_gradient
+    assert r.returncode == 0, f"exit {r.returncode}"
+    import h5py
+    with h5py.File(os.path.join(velocity[0], "bed", "bed.h5"), "r") as f:
+        height = float(f["report"].attrs["bed_height"])
+    recorded = json.load(open(os.path.join(folder, "run.json")))["suction_pa"]
+    assert abs(recorded - 1000 * 9.80665 * height / 0.535) < 1e-6 * recorded, f"{recorded} Pa over {height} m"
+    u_run = summary(folder)["flow"]["superficial_velocity_m_per_s"]
+    u_set = summary(velocity[0])["set_point"]["velocity_m_s"]
+    assert abs(u_run / u_set - 1) < 0.03, f"{u_run:.4f} m/s under the pot's gradient, set point {u_set:.4f} m/s"
 
 
 def test_the_suction_report_names_blend_material_and_pot(suction_md):

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@ struct ParticleBed {
     std::vector<std::uint16_t> material;
     double bedHeight = 0;        // m, the DEM report's bed top (half-solid-fraction point)
     double porosityOverall = 0;  // the DEM report's overall porosity
+    std::optional<double> potDiameter;  // m, the pot it was packed in (where its recipe names one)
     std::string schema;
     // A bed of shaped granules (both empty for spheres): each granule's orientation (w, x, y,
     // z; body to world) and each material's body. Granule i is shapes[material[i]] scaled by

@@ -12,9 +12,18 @@ namespace sinterbed::foamcase {
 
 enum class Drive { Velocity, Suction };
 
+// The pot-grate test whose permeability the program predicts: a 535 mm bed sucked at 1000 mm
+// H2O. A shorter column stands for the pot at the pot's pressure gradient.
+namespace potGrateTest {
+inline constexpr double bedHeight = 0.535;         // m
+inline constexpr double suction = 1000 * 9.80665;  // Pa
+// The suction that gives a bed of `height` the pot's gradient.
+inline constexpr double suctionOver(double height) { return suction * height / bedHeight; }
+}  // namespace potGrateTest
+
 struct PotGeometry {
     double diameter = 0.140;     // inner diameter of the pot
-    double bedHeight = 0.535;    // grid to bed top
+    double bedHeight = potGrateTest::bedHeight;  // grid to bed top
     double freeboard = 0.030;    // free gas above the bed
     double plenum = 0.0;         // optional empty windbox under the grid (0: none)
 };
@@ -29,7 +38,7 @@ struct MeshSpec {
 struct FlowSpec {
     Drive drive = Drive::Velocity;
     double superficialVelocity = 0.68;   // m/s, Velocity drive (into the top, downwards)
-    double suction = 9806.65;            // Pa below ambient at the outlet, Suction drive
+    double suction = potGrateTest::suction;  // Pa below ambient at the outlet, Suction drive
     double temperature = 293.15;         // K
     double ambientPressure = 101325.0;   // Pa
     std::string density = "meanBedPressure";  // meanBedPressure | constant
