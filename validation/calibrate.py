@@ -16,7 +16,7 @@ the final bracket. The uncertainty is the best evaluation's seed spread carried 
 slope of a least-squares power law over all evaluations:
 sd(parameter) / parameter = (sd(answer) / answer) / |d ln answer / d ln parameter|. A JPU target (a pot's, at 1000 mm H2O over
 535 mm) is compared with each run's set point over 535 mm (the run report's, from the run's
-gradient at the recipe's velocity); a pressure-drop target runs at the recipe's velocity too, compared with
+gradient at the recipe's velocity, read at the set point's gas as predict's curve is); a pressure-drop target runs at the recipe's velocity too, compared with
 the simulated drop scaled to the recipe's fill height (gradient x fill height: a bed of 10 mm
 granules ends a few mm off its fill height, seed by seed, and the pot is filled to its rim).
 A drop measured over another bed height than the recipe's (a pot test, with the simulation in a

@@ -13,7 +13,7 @@ from .json_files import read_json
 from .published import PUB
 from .report import check, say
 from .runner import inputs_key
-from .set_point import forchheimer_fit, power_exponent, set_point_root
+from .set_point import forchheimer_fit_gas, power_exponent, set_point_of_law
 
 POT_HEIGHT = PUB["bed_height_m"]
 SET_POINT = PUB["set_point_Pa"]
@@ -115,7 +115,7 @@ def measure_row(R, row, base_kw, packed):
     curve_recipe = row_recipe(R, name + "_curve", base_kw, {k: v for k, v in row["kw"].items() if k != "two_way"})
     cases = [run(R, curve_recipe, os.path.join(out, "curve", f"U{u:g}"), ("--bed-file", bed, "--velocity", f"{u}"))["flow"]
              for u in CURVE]
-    fa, fb = forchheimer_fit(cases)
+    fa, fc = forchheimer_fit_gas(cases)  # each case at its own gas, read at the set point's
     n = power_exponent(cases)
     at_base = next(c for c in cases if abs(c["superficial_velocity_m_per_s"] - U_BASE) < 1e-6)
     comp = s.get("compaction")
@@ -123,7 +123,7 @@ def measure_row(R, row, base_kw, packed):
                   porosity=comp["porosity_after"] if comp else s["bed"]["porosity_overall"],
                   porosity_cfd=at_base["mean_bed_porosity"],
                   dp_535_Pa=at_base["dp_bed_Pa"] / at_base["bed_height_m"] * POT_HEIGHT,
-                  bed_height_m=at_base["bed_height_m"], velocity_set_point_m_s=set_point_root(fa, fb, POT_HEIGHT),
+                  bed_height_m=at_base["bed_height_m"], velocity_set_point_m_s=set_point_of_law(fa, fc, POT_HEIGHT)[0],
                   exponent_n=n, shrinkage_m=comp["shrinkage_m"] if comp else 0.0,
                   at_rest=comp["at_rest"] if comp else None)
     R.keep_record("mechanisms", name, inputs_key(open(recipe).read()), result, os.path.join(out, "summary.json"))

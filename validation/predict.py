@@ -7,8 +7,9 @@ calibration against each blend and written each blend's run recipe).
 
 Per blend: `sinterbed run RECIPE --seeds N` packs N beds (OUT/blends/NAME/runs/seed-K) and runs
 the coupled flow at the recipe's velocity; then the flow is rerun on each bed at every velocity of
-the curve (OUT/blends/NAME/curve/seed-K/U). Per bed, Forchheimer's dP/L = a U + b U^2 is fitted
-through the curve and solved for the 1000 mm H2O set point over the pot's 535 mm: the set-point
+the curve (OUT/blends/NAME/curve/seed-K/U). Per bed, Forchheimer's dP/L = a U + c rho U^2 is fitted
+through the curve (rho each case's gas density), read at the set point's gas (b = c rho) and
+solved for the 1000 mm H2O set point over the pot's 535 mm: the set-point
 velocity, the flow through the pot's cross-section and the JPU; the exponent n of dP ~ U^n is the
 least-squares slope of ln dP on ln U over the curve. The answer per blend is the mean over seeds
 with the sample standard deviation. Writes prediction.json, prediction.md and prediction.png."""
@@ -24,7 +25,7 @@ from .json_files import read_json
 from .published import PUB
 from .run_log import open_run_log
 from .seed_stats import spread
-from .set_point import PA_PER_MM_H2O, forchheimer_fit, jpu, power_exponent, set_point_root
+from .set_point import PA_PER_MM_H2O, forchheimer_fit_gas, jpu, power_exponent, set_point_of_law
 
 POT_HEIGHT = PUB["bed_height_m"]  # the pot-grate test's bed, 535 mm
 SET_POINT = PUB["set_point_Pa"]  # 1000 mm H2O
@@ -50,8 +51,9 @@ def predict_bed(a, recipe, seed_dir, curve_dir):
     summary = read_json(os.path.join(seed_dir, "summary.json"), required=("bed", "flow"))
     bed = os.path.join(seed_dir, "bed", "bed.h5")
     cases = [curve_case(a, recipe, bed, u, os.path.join(curve_dir, f"U{u:g}")) for u in a.velocities]
-    fa, fb = forchheimer_fit(cases)
-    u = set_point_root(fa, fb, POT_HEIGHT, SET_POINT)
+    # each case at its own gas, read at the set point's (as the single run's set point is)
+    fa, fc = forchheimer_fit_gas(cases)
+    u, fa, fb = set_point_of_law(fa, fc, POT_HEIGHT, SET_POINT)
     area = math.pi * summary["bed"]["pot_diameter_m"] ** 2 / 4
     return dict(velocity_m_s=u, flow_m3_per_min=60 * u * area, jpu=jpu(u, POT_HEIGHT, SET_POINT),
                 exponent_n=power_exponent(cases), forchheimer=dict(a_Pa_s_per_m2=fa, b_Pa_s2_per_m3=fb),

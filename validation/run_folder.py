@@ -83,8 +83,11 @@ def read_bed(path):
                 names = [_text(n) for n in f["metadata/material_names"][()]]
             else:
                 names = _text(f.attrs["material_names"]).split("\n") if "material_names" in f.attrs else None
+            # a shaped bed's granules' sphericity (the drag's), absent for spheres
+            sphericity = f["/particles/sphericity"][...] if "/particles/sphericity" in f else None
             return dict(radius=radius, material=material, material_names=names, recipe_text=recipe, report=rep,
-                        radial=f["/report/radial_porosity"][...], axial=f["/report/axial_porosity"][...])
+                        radial=f["/report/radial_porosity"][...], axial=f["/report/axial_porosity"][...],
+                        sphericity=sphericity)
     except FolderError:
         raise
     except (OSError, KeyError, ValueError, TypeError) as e:  # h5py: truncated, not HDF5, unreadable object

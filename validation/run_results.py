@@ -8,17 +8,18 @@ import math
 
 from .correlations import AMBIENT_PA, air
 from .published import PUB, SET_POINT
-from .set_point import PA_PER_MM_H2O, ergun_split, jpu, set_point_air, set_point_root
+from .set_point import PA_PER_MM_H2O, ergun_split, jpu, set_point_air, set_point_of_law
 
 POT_HEIGHT = PUB["bed_height_m"]  # the pot-grate test's bed, 535 mm
 BASE = PUB["base_case"]
 
 
-def set_point(flow, sauter_m):
+def set_point(flow, sauter_m, sphericity=1.0):
     """The set-point velocity and JPU over the pot's 535 mm from the run's one velocity: its gradient
     split into Ergun's viscous and inertial terms (set_point.ergun_split) at the CFD's mean bed
-    porosity, the bed's Sauter diameter and the run's gas, the inertial term carried to the gas at
-    the set point's mean bed pressure."""
+    porosity, the drag's diameter (sphericity times the bed's Sauter diameter: the drag takes
+    phi d) and the run's gas, the inertial term carried to the gas at the set point's mean bed
+    pressure (set_point.set_point_of_law, as a curve's fit is)."""
     u0 = flow["superficial_velocity_m_per_s"]
     g0 = flow["dp_bed_Pa"] / flow["bed_height_m"]
     eps = flow["mean_bed_porosity"]
@@ -28,22 +29,35 @@ def set_point(flow, sauter_m):
         mu, rho = air(p=AMBIENT_PA - flow["dp_bed_Pa"] / 2)
         gas_note = "air at the run's mean bed pressure (the flow summary names no gas)"
     rho_sp = set_point_air()[1]
-    a, b = ergun_split(u0, g0, eps, sauter_m, mu, rho, rho_at=rho_sp)
-    u = set_point_root(a, b, POT_HEIGHT)
+    d_drag = sphericity * sauter_m
+    a, b_run = ergun_split(u0, g0, eps, d_drag, mu, rho)
+    u, a, b = set_point_of_law(a, b_run / rho, POT_HEIGHT)
     return dict(set_point_Pa=SET_POINT, set_point_mmH2O=SET_POINT / PA_PER_MM_H2O, bed_height_m=POT_HEIGHT,
                 velocity_m_s=u, flow_per_area_m_per_min=60 * u, jpu=jpu(u, POT_HEIGHT, SET_POINT),
                 law=dict(form="dP/L = a U + b U^2", a_Pa_s_per_m2=a, b_Pa_s2_per_m3=b,
-                         split="Ergun's ratio b/a = 1.75 rho d / (150 mu (1 - porosity))",
-                         porosity=eps, sauter_diameter_m=sauter_m, gas_viscosity_Pa_s=mu,
+                         split="Ergun's ratio b/a = 1.75 rho phi d32 / (150 mu (1 - porosity))",
+                         porosity=eps, sauter_diameter_m=sauter_m, sphericity=sphericity,
+                         drag_diameter_m=d_drag, gas_viscosity_Pa_s=mu,
                          gas_density_run_kg_m3=rho, gas_density_set_point_kg_m3=rho_sp, gas=gas_note,
                          run_velocity_m_s=u0, run_gradient_Pa_per_m=g0,
                          viscous_share_at_set_point=a * u / (a * u + b * u * u)),
                 method=(f"The run's bed gradient ({g0:,.0f} Pa/m at {u0:.3f} m/s) is split into a viscous and an "
-                        f"inertial term in Ergun's ratio at the bed's porosity ({eps:.3f}, CFD mean) and Sauter "
-                        f"diameter ({1e3 * sauter_m:.2f} mm), the inertial term carried to the gas at the set point's "
+                        f"inertial term in Ergun's ratio at the bed's porosity ({eps:.3f}, CFD mean) and the drag's "
+                        f"diameter ({1e3 * d_drag:.2f} mm: sphericity {sphericity:.3g} times the Sauter diameter "
+                        f"{1e3 * sauter_m:.2f} mm), the inertial term carried to the gas at the set point's "
                         f"mean bed pressure, and dP/L = a U + b U^2 solved for {SET_POINT:,.2f} Pa "
                         f"({SET_POINT / PA_PER_MM_H2O:,.0f} mm H2O) over {1e3 * POT_HEIGHT:.0f} mm, taking the "
                         "gradient of this column for the pot's whole height."))
+
+
+def drag_sphericity(run, bed, d):
+    """The sphericity the drag took, for the Ergun split: a shaped bed's granules' own (bed.h5's
+    /particles/sphericity), as the one phi for which phi d32 is the bed's surface-to-volume diameter
+    sum d^3 / sum (d^2 / phi_i); else the run's [flow] sphericity (run.json, 1 by default)."""
+    psi = bed.get("sphericity")
+    if psi is not None and len(psi) == len(d) and len(d):
+        return float(sum(d ** 2) / sum(d ** 2 / psi))
+    return float(run.get("sphericity") or 1.0)
 
 
 def compaction(c, flow):
@@ -117,8 +131,10 @@ def single_results(r):
             "settled": bool(rep["settled"]) if "settled" in rep else None,
         },
         "material": r["material"],
+        # with the run's gas: a curve's set point fits each case at its own density
         "flow": {k: flow[k] for k in ("dp_bed_Pa", "dp_bed_mmH2O", "dp_pot_Pa", "superficial_velocity_m_per_s",
-                                      "flow_m3_per_min", "jpu", "mean_bed_porosity", "bed_height_m") if k in flow},
+                                      "flow_m3_per_min", "jpu", "mean_bed_porosity", "bed_height_m",
+                                      "gas_density_kg_per_m3", "gas_viscosity_Pa_s") if k in flow},
         "seconds": r["timings"],
     }
     s["flow"]["dp_bed_per_metre_Pa_per_m"] = flow["dp_bed_Pa"] / flow["bed_height_m"]
@@ -127,7 +143,7 @@ def single_results(r):
     # the fill height takes that out: what the pot filled to its rim would show.
     if run.get("fill_height_m") and h_bed > 0:
         s["flow"]["dp_at_fill_height_Pa"] = flow["dp_bed_Pa"] * run["fill_height_m"] / h_bed
-    s["set_point"] = set_point(flow, sauter)
+    s["set_point"] = set_point(flow, sauter, drag_sphericity(run, bed, d))
     if r.get("compaction"):
         s["compaction"] = compaction(r["compaction"], flow)
     s["published"] = published_beside(s, run)

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
 """The pot grate's set point: the superficial velocity at which a bed's gradient makes 1000 mm H2O
 over the pot's height, and the JPU read there. A bed's gradient is Forchheimer's
-g(U) = dP/L = a U + b U^2 (Ergun's form: a viscous and an inertial term); a and b come either from
-a least-squares fit through flow cases at several velocities (forchheimer_fit) or, for a run at
-one velocity, from that run's gradient split by Ergun's ratio of the two terms at the bed's own
-porosity, Sauter diameter and gas (ergun_split)."""
+g(U) = dP/L = a U + c rho U^2 (Ergun's form: a viscous term and an inertial one that goes with the
+gas density rho); a and c come either from a least-squares fit through flow cases at several
+velocities, each at its own gas (forchheimer_fit_gas), or, for a run at one velocity, from that
+run's gradient split by Ergun's ratio of the two terms at the bed's own porosity, drag diameter
+(sphericity times Sauter diameter) and gas (ergun_split). Either law is read at the gas of the set
+point itself (set_point_of_law), so a curve and a single run answer for the same air."""
 import math
 
 from .correlations import AMBIENT_PA, air
@@ -13,19 +15,39 @@ from .published import SET_POINT
 PA_PER_MM_H2O = 9.80665
 
 
-def set_point_air():
+def set_point_air(dp=SET_POINT):
     """(mu, rho) of the air in a pot grate at the set point: sucked in at the mouth at ambient
     pressure, at the mean bed pressure 1000 mm H2O / 2 below it (as the solver takes its gas)."""
-    return air(p=AMBIENT_PA - SET_POINT / 2)
+    return air(p=AMBIENT_PA - dp / 2)
+
+
+def case_gas_density(case):
+    """The gas density of a flow case: the solver's (the flow summary's gas_density_kg_per_m3), or
+    for a summary that names none, air at its mean bed pressure, as the solver takes its gas."""
+    rho = case.get("gas_density_kg_per_m3")
+    return rho if rho is not None else air(p=AMBIENT_PA - case["dp_bed_Pa"] / 2)[1]
 
 
 def forchheimer_fit(cases):
     """(a, b) of g(U) = a U + b U^2 fitted by least squares through flow cases (each a dict with
-    superficial_velocity_m_per_s, dp_bed_Pa, bed_height_m) at two or more velocities."""
+    superficial_velocity_m_per_s, dp_bed_Pa, bed_height_m) at two or more velocities, all taken as
+    one gas (forchheimer_fit_gas tells their gases apart)."""
+    return _fit(cases, [1.0] * len(cases))
+
+
+def forchheimer_fit_gas(cases):
+    """(a, c) of g(U) = a U + c rho U^2 fitted by least squares through flow cases, rho each case's
+    own gas density (case_gas_density): the cases of a curve run at their own mean bed pressures,
+    a few % apart in density, and the inertial term goes with the density."""
+    return _fit(cases, [case_gas_density(c) for c in cases])
+
+
+def _fit(cases, rhos):
     us = [c["superficial_velocity_m_per_s"] for c in cases]
     gs = [c["dp_bed_Pa"] / c["bed_height_m"] for c in cases]
-    s11, s12, s22 = sum(u * u for u in us), sum(u ** 3 for u in us), sum(u ** 4 for u in us)
-    t1, t2 = sum(g * u for g, u in zip(gs, us)), sum(g * u * u for g, u in zip(gs, us))
+    vs = [r * u * u for r, u in zip(rhos, us)]  # the inertial column
+    s11, s12, s22 = sum(u * u for u in us), sum(u * v for u, v in zip(us, vs)), sum(v * v for v in vs)
+    t1, t2 = sum(g * u for g, u in zip(gs, us)), sum(g * v for g, v in zip(gs, vs))
     det = s11 * s22 - s12 * s12
     if not det > 1e-12 * s11 * s22:
         raise ValueError(f"forchheimer_fit: the cases' velocities {us} do not fix two coefficients "
@@ -33,9 +55,18 @@ def forchheimer_fit(cases):
     return (t1 * s22 - t2 * s12) / det, (s11 * t2 - s12 * t1) / det
 
 
+def set_point_of_law(a, c, height, dp=SET_POINT):
+    """(U, a, b) at the set point of the law g = a U + c rho U^2: its inertial term carried to the
+    gas at the set point's mean bed pressure (set_point_air), b = c rho_sp, and U the root of
+    a U + b U^2 = dp / height. Both the single run's set point and a curve's come through here."""
+    b = c * set_point_air(dp)[1]
+    return set_point_root(a, b, height, dp), a, b
+
+
 def ergun_split(u, gradient, eps, d, mu, rho, rho_at=None):
     """(a, b) of g(U) = a U + b U^2 through one measured point (u, gradient), the point's gradient
-    shared between the two terms as Ergun's are at porosity eps, diameter d and gas (mu, rho):
+    shared between the two terms as Ergun's are at porosity eps, drag diameter d (the sphericity
+    times the Sauter diameter: the drag's Ergun branch takes phi d) and gas (mu, rho):
     b / a = 1.75 rho d / (150 mu (1 - eps)). The inertial term goes with the gas density, so
     rho_at (the density at the point the law is used at) scales b by rho_at / rho."""
     if not (u > 0 and gradient > 0 and 0 < eps < 1 and d > 0 and mu > 0 and rho > 0):
