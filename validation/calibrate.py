@@ -23,7 +23,9 @@ A drop measured over another bed height than the recipe's (a pot test, with the 
 shorter column) is given with --measured-bed-height-m: each run's drop is then scaled to that
 height (gradient x H) before it is compared, as the two beds are the same blend at the same
 velocity. The granules' sphericity is a parameter of the flow alone: each seed's bed is packed once
-and every evaluation reruns the coupled flow on it. Writes DIR/calibration.json (the calibration
+and every evaluation reruns the coupled flow on it. A run folder an earlier call left in DIR is
+reused only when it was made from the same recipe and arguments (validation/run_inputs.py); one of
+another recipe is run again, and the log says so. Writes DIR/calibration.json (the calibration
 file `sinterbed predict` reads: the fitted value with its seed uncertainty, the reference recipe,
 the laws, the setup, the measured inputs and the code version) and prints the table of
 evaluations.
@@ -39,7 +41,7 @@ import tomllib
 from .cli_errors import run_main
 from .calibration_parameters import PARAMETERS
 from .json_files import read_json
-from .run_log import open_run_log
+from .run_inputs import open_log, prepare_run, run_digest
 
 
 def dump_toml(d):
@@ -54,16 +56,19 @@ def dump_toml(d):
 
 
 def run_recipe(a, rec, name, extra=()):
-    """`sinterbed run` of recipe REC into OUT/runs/NAME (skipped when its summary is there)."""
+    """`sinterbed run` of recipe REC into OUT/runs/NAME, reused when its summary is there and was made
+    from the same recipe and arguments (run_inputs: another recipe's run in that folder is run again)."""
     out = os.path.join(a.out, "runs", name)
-    if not os.path.exists(os.path.join(out, "summary.json")):
+    text = dump_toml(rec)
+    state, note = prepare_run(out, run_digest(text, extra), "summary.json",
+                              say=lambda m: print(f"  calibrate: {m}", flush=True))
+    if state != "reuse":
         os.makedirs(os.path.join(a.out, "recipes"), exist_ok=True)
-        os.makedirs(os.path.join(a.out, "runs"), exist_ok=True)
         path = os.path.join(a.out, "recipes", name + ".toml")
         with open(path, "w") as f:
-            f.write(dump_toml(rec))
+            f.write(text)
         args = ["run", path, "-o", out, "--threads", str(a.threads), *extra]
-        with open_run_log(out + ".log", args, append=True) as log:  # `run` resumes an interrupted pack
+        with open_log(out + ".log", args, state, note) as log:  # `run` resumes an interrupted pack
             res = subprocess.run([a.sinterbed, *args], stdout=log,
                                  stderr=subprocess.STDOUT)
         if res.returncode != 0:

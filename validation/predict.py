@@ -12,7 +12,9 @@ through the curve (rho each case's gas density), read at the set point's gas (b 
 solved for the 1000 mm H2O set point over the pot's 535 mm: the set-point
 velocity, the flow through the pot's cross-section and the JPU; the exponent n of dP ~ U^n is the
 least-squares slope of ln dP on ln U over the curve. The answer per blend is the mean over seeds
-with the sample standard deviation. Writes prediction.json, prediction.md and prediction.png."""
+with the sample standard deviation. A run or curve folder an earlier call left is reused only when
+it was made from the same recipe text (which holds the calibrated values) and arguments
+(validation/run_inputs.py). Writes prediction.json, prediction.md and prediction.png."""
 import argparse
 import json
 import math
@@ -23,7 +25,7 @@ import sys
 from .cli_errors import run_main
 from .json_files import read_json
 from .published import PUB
-from .run_log import open_run_log
+from .run_inputs import open_log, prepare_run, run_digest
 from .seed_stats import spread
 from .set_point import PA_PER_MM_H2O, forchheimer_fit_gas, jpu, power_exponent, set_point_of_law
 
@@ -31,19 +33,30 @@ POT_HEIGHT = PUB["bed_height_m"]  # the pot-grate test's bed, 535 mm
 SET_POINT = PUB["set_point_Pa"]  # 1000 mm H2O
 
 
-def sinterbed(a, args, log_path):
+def sinterbed(a, args, log_path, state="new", note=None):
     os.makedirs(os.path.dirname(log_path), exist_ok=True)
-    with open_run_log(log_path, args, append=True) as log:
+    with open_log(log_path, args, state, note) as log:
         res = subprocess.run([a.sinterbed, *args], stdout=log, stderr=subprocess.STDOUT)
     if res.returncode != 0:
         sys.exit(f"predict: sinterbed {' '.join(args)} failed (log {log_path})")
 
 
+def reusable(folder, recipe, args, done):
+    """prepare_run for a run of the recipe file with these arguments: (state, note); an earlier
+    prediction's folder is reused only for the same recipe text (the calibrated values are in it)
+    and arguments."""
+    with open(recipe) as f:
+        text = f.read()
+    return prepare_run(folder, run_digest(text, args), done, say=lambda m: print(f"   predict: {m}", flush=True))
+
+
 def curve_case(a, recipe, bed, u, out):
     """The flow at velocity u on a packed bed: the flow summary of `sinterbed run --bed-file`."""
     summary = os.path.join(out, "summary.json")
-    if not os.path.exists(summary):
-        sinterbed(a, ["run", recipe, "--bed-file", bed, "--velocity", f"{u}", "-o", out], out + ".log")
+    extra = ["--bed-file", bed, "--velocity", f"{u}"]
+    state, note = reusable(out, recipe, extra, "summary.json")
+    if state != "reuse":
+        sinterbed(a, ["run", recipe, *extra, "-o", out], out + ".log", state, note)
     return read_json(summary, required=("flow",))["flow"]
 
 
@@ -73,9 +86,10 @@ def is_reference(run_json, cal):
 def predict_blend(a, cal, name, recipe):
     base = os.path.join(a.out, "blends", name)
     runs = os.path.join(base, "runs")
-    if not os.path.exists(os.path.join(runs, "seeds.json")):
+    state, note = reusable(runs, recipe, ["--seeds", str(a.seeds)], "seeds.json")
+    if state != "reuse":
         sinterbed(a, ["run", recipe, "--seeds", str(a.seeds), "-o", runs, "--threads", str(a.threads)],
-                  os.path.join(base, "run.log"))
+                  os.path.join(base, "run.log"), state, note)
     beds = [predict_bed(a, recipe, os.path.join(runs, f"seed-{k}"), os.path.join(base, "curve", f"seed-{k}"))
             for k in range(1, a.seeds + 1)]
     run_json = read_json(os.path.join(runs, "seed-1", "run.json"), required=("inputs",))

@@ -20,8 +20,8 @@ open(os.path.join(out, "summary.json"), "w").write("{not json")
 """
 
 
-def calibrate(recipe, out, *extra, env=None):
-    return run_module("calibrate", str(recipe), "--sinterbed", "/bin/false", "--out", str(out), "--target-jpu", "20",
+def calibrate(recipe, out, *extra, env=None, sinterbed="/bin/false"):
+    return run_module("calibrate", str(recipe), "--sinterbed", sinterbed, "--out", str(out), "--target-jpu", "20",
                       *extra, env=env)
 
 
@@ -41,26 +41,27 @@ def test_calibrate_py_recipe_missing(tmp_path):
 @pytest.fixture(scope="module")
 def damaged_evaluation(tmp_path_factory):
     """A calibration folder whose first evaluation (E = 1e5, the range's low end, seed 1) finds a
-    damaged summary of an earlier call; returns the recipe, the folder and that summary's path."""
+    damaged summary (a stand-in simulator writes one); returns the recipe, the folder, that
+    summary's path and the stand-in."""
     work = tmp_path_factory.mktemp("script_errors_cal")
+    sim = write_standin(str(work), WRITES_BAD_SUMMARY)
     good = work / "good.toml"
     good.write_text('[granulation]\nblend = "base_case"\nseed = 1\n')
     cal = work / "cal"
     run_dir = cal / "runs" / "young_modulus_pa_100000_s1"
-    run_dir.mkdir(parents=True)
-    (run_dir / "summary.json").write_text('{"flow": {"jpu": ')
-    return good, cal, str(run_dir / "summary.json")
+    return good, cal, str(run_dir / "summary.json"), sim
 
 
 def test_calibrate_py_an_evaluations_summary_json_not_json(damaged_evaluation):
-    good, cal, summary = damaged_evaluation
-    problem = one_line_error(calibrate(good, cal, "--seeds", "1"), "sinterbed calibrate", summary, "not JSON")
+    good, cal, summary, sim = damaged_evaluation
+    problem = one_line_error(calibrate(good, cal, "--seeds", "1", sinterbed=sim), "sinterbed calibrate", summary,
+                             "not JSON")
     assert not problem, problem
 
 
 def test_calibrate_py_sinterbed_debug_shows_the_traceback(damaged_evaluation):
-    good, cal, _ = damaged_evaluation
-    r = calibrate(good, cal, "--seeds", "1", env={"SINTERBED_DEBUG": "1"})
+    good, cal, _, sim = damaged_evaluation
+    r = calibrate(good, cal, "--seeds", "1", env={"SINTERBED_DEBUG": "1"}, sinterbed=sim)
     assert r.returncode != 0 and "Traceback" in r.stderr, f"exit {r.returncode}: {r.stderr.strip()[-400:]}"
 
 
