@@ -76,10 +76,31 @@ def predict_bed(a, recipe, seed_dir, curve_dir):
                             gradient_Pa_per_m=c["dp_bed_Pa"] / c["bed_height_m"]) for c in cases])
 
 
+# Where a calibrated parameter sits in a run's inputs (run.json "inputs"): the calibration's
+# reference run was made at one value of it (the range's low end), the prediction's at the fitted
+# one. The sphericity is a flow parameter and is not among the inputs.
+CALIBRATED_INPUT = {"young_modulus_pa": ("material", "young_modulus_pa"),
+                    "force_fraction": ("material", "adhesion", "force_fraction")}
+
+
+def without_calibrated(inputs, cal):
+    """The inputs with the calibration's own parameters taken out."""
+    out = json.loads(json.dumps(inputs))
+    for p in cal.get("parameters", []):
+        *table, key = CALIBRATED_INPUT.get(p.get("name"), (None,))
+        node = out
+        for t in table:
+            node = node.get(t) if isinstance(node, dict) else None
+        if isinstance(node, dict):
+            node.pop(key, None)
+    return out
+
+
 def is_reference(run_json, cal):
-    """Whether a run packed the calibration's own reference blend and material."""
-    ref = cal["reference"]["inputs"]
-    mine = run_json.get("inputs", {})
+    """Whether a run packed the calibration's own reference blend and material (the calibrated
+    parameters aside: they differ by construction)."""
+    ref = without_calibrated(cal["reference"]["inputs"], cal)
+    mine = without_calibrated(run_json.get("inputs", {}), cal)
     return json.dumps(mine, sort_keys=True) == json.dumps(ref, sort_keys=True)
 
 
