@@ -14,7 +14,10 @@ within --tolerance of the target or within the best evaluation's seed spread (cl
 evaluations would only chase the scatter), and the answer is the log-log interpolation inside
 the final bracket. The uncertainty is the best evaluation's seed spread carried through the
 slope of a least-squares power law over all evaluations:
-sd(parameter) / parameter = (sd(answer) / answer) / |d ln answer / d ln parameter|. A JPU target (a pot's, at 1000 mm H2O over
+sd(parameter) / parameter = (sd(answer) / answer) / |d ln answer / d ln parameter|, sd the
+seed-to-seed standard deviation (n - 1): the scatter of one packing. The fitted value is a mean over
+the N seeds, so the file also gives its standard error sd / sqrt(N) and the 95 % interval with
+Student's t at N - 1 degrees of freedom. A JPU target (a pot's, at 1000 mm H2O over
 535 mm) is compared with each run's set point over 535 mm (the run report's, from the run's
 gradient at the recipe's velocity, read at the set point's gas as predict's curve is); a pressure-drop target runs at the recipe's velocity too, compared with
 the simulated drop scaled to the recipe's fill height (gradient x fill height: a bed of 10 mm
@@ -42,6 +45,7 @@ from .cli_errors import run_main
 from .calibration_parameters import PARAMETERS
 from .json_files import read_json
 from .run_inputs import open_log, prepare_run, run_digest
+from .trend_stats import t975
 
 
 def dump_toml(d):
@@ -232,9 +236,25 @@ def search(a, base, seeds, target, what, lo, hi):
     return evals, v_star, v_sd, slope, resolved(best)
 
 
+SD_MEANING = ("seed-to-seed standard deviation (n - 1) of the answer at the best evaluation, carried to the "
+              "parameter through the fitted log slope: the scatter of one packing, not of the fitted value")
+
+
+def uncertainty(v_star, v_sd, n):
+    """What the seed spread says of the fitted value: the seed-to-seed sd (as given), the standard
+    error of the mean over n seeds, sd / sqrt(n), and its two-sided 95 % interval with Student's t
+    at n - 1 degrees of freedom (none with one seed: no spread to estimate from)."""
+    if n < 2:
+        return dict(sd_meaning=SD_MEANING, seeds_n=n, se=None, t975=None, ci95=None)
+    se = v_sd / math.sqrt(n)
+    t = t975(n - 1)
+    return dict(sd_meaning=SD_MEANING, seeds_n=n, se=se, t975=t, ci95=[v_star - t * se, v_star + t * se])
+
+
 def calibration_record(a, spec, base, seeds, target, what, lo, hi, fit):
     """The calibration file's content: the fit, its reference recipe, laws, setup and code version."""
     evals, v_star, v_sd, slope, converged = fit
+    unc = uncertainty(v_star, v_sd, len(seeds))
     reference = read_json(os.path.join(a.out, "runs", f"{a.parameter}_{lo:.6g}_s{seeds[0]}", "run.json"),
                           required=("laws", "setup", "inputs", "code_version"))
     status = "converged" if converged else "max evaluations"
@@ -242,7 +262,7 @@ def calibration_record(a, spec, base, seeds, target, what, lo, hi, fit):
                   status=status,
                   code_version=reference["code_version"],
                   parameters=[dict(name=a.parameter, recipe_table=spec["table"], recipe_key=spec["key"],
-                                   value=v_star, sd=v_sd, unit=spec["unit"], range=[lo, hi],
+                                   value=v_star, sd=v_sd, **unc, unit=spec["unit"], range=[lo, hi],
                                    plausible=spec["plausible"], plausible_source=spec["plausible_source"],
                                    within_plausible=spec["plausible"][0] <= v_star <= spec["plausible"][1],
                                    stands_for=spec["stands_for"])],
@@ -251,7 +271,7 @@ def calibration_record(a, spec, base, seeds, target, what, lo, hi, fit):
                   laws=reference["laws"], setup=reference["setup"],
                   reference=dict(recipe_file=os.path.abspath(a.recipe), recipe_toml=dump_toml(base),
                                  inputs=reference["inputs"]),
-                  parameter=a.parameter, value=v_star, sd=v_sd, measured_bed_height_m=a.measured_bed_height_m,
+                  parameter=a.parameter, value=v_star, sd=v_sd, **unc, measured_bed_height_m=a.measured_bed_height_m,
                   log_slope=slope, seeds=seeds, evaluations=evals)
     return result
 
@@ -265,16 +285,20 @@ def main():
     evals, v_star, v_sd, slope, _ = fit
     result = calibration_record(a, spec, base, seeds, target, what, lo, hi, fit)
     json.dump(result, open(os.path.join(a.out, "calibration.json"), "w"), indent=1)
-    spread = (f"+- {v_sd:.2g} (seed spread through the fitted slope" if len(seeds) > 1
-              else "(one seed: no spread; use --seeds 2 or more for an uncertainty; fitted slope")
-    if not result["parameters"][0]["within_plausible"]:
+    unc = result["parameters"][0]
+    slope_note = f"d ln {what.split()[0]} / d ln {a.parameter} = {slope:.3f}"
+    if len(seeds) > 1:
+        spread = (f"+- {v_sd:.2g} (seed-to-seed standard deviation, n - 1, through the fitted slope {slope_note}); "
+                  f"standard error of the mean over {len(seeds)} seeds {unc['se']:.2g}, 95 % interval "
+                  f"{unc['ci95'][0]:.4g} to {unc['ci95'][1]:.4g} (Student t {unc['t975']:.3f}, {len(seeds) - 1} dof)")
+    else:
+        spread = f"(one seed: no spread; use --seeds 2 or more for an uncertainty; fitted slope {slope_note})"
+    if not unc["within_plausible"]:
         print(f"calibrate: warning: {a.parameter} = {v_star:.4g} lies outside its physically plausible range "
               f"{spec['plausible'][0]:g}-{spec['plausible'][1]:g} ({spec['plausible_source']}): the calibration "
               "absorbs a mechanism the model lacks", file=sys.stderr)
-    print(f"{a.parameter} = {v_star:.4g} {spread} d ln {what.split()[0]} / "
-          f"d ln {a.parameter} = {slope:.3f}); {result['status']} after {len(evals)} evaluations; "
+    print(f"{a.parameter} = {v_star:.4g} {spread}; {result['status']} after {len(evals)} evaluations; "
           f"{os.path.join(a.out, 'calibration.json')}")
-
 
 if __name__ == "__main__":
     run_main(main, "sinterbed calibrate")

@@ -194,7 +194,8 @@ def main():
         s = blends[-1]["stats"]
         print(f"   set point over 535 mm: {s['velocity_m_s']['mean']:.3f} ± {s['velocity_m_s']['sd']:.3f} m/s, "
               f"JPU {s['jpu']['mean']:.1f} ± {s['jpu']['sd']:.1f}, n = {s['exponent_n']['mean']:.2f}", flush=True)
-    params = ", ".join(f"{p['name']} = {p['value']:.4g} ± {p['sd']:.2g}"
+    params = ", ".join(f"{p['name']} = {p['value']:.4g} ± {p['sd']:.2g} (seed-to-seed sd)"
+                       + (f", 95 % interval of the fit {p['ci95'][0]:.4g} to {p['ci95'][1]:.4g}" if p.get("ci95") else "")
                        + ("" if p.get("within_plausible", True) else
                           f", OUTSIDE its plausible {p['plausible'][0]:g}-{p['plausible'][1]:g}")
                        for p in cal["parameters"])

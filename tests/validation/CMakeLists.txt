@@ -17,6 +17,15 @@ add_test(NAME validation.calibrate_search
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_calibrate_search.py)
 set_tests_properties(validation.calibrate_search PROPERTIES LABELS "app" TIMEOUT 120)
 
+# calibrate and predict against a stand-in with a closed-form law: another recipe's runs in the
+# output folder are run again, the reference blend is recognised, the sd's mean and 95 % interval;
+# and the set point of an exact Ergun bed from predict's curve and from one run (seconds).
+foreach(t calibrate_predict set_point_gas)
+  add_test(NAME validation.${t}
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${t}.py)
+  set_tests_properties(validation.${t} PROPERTIES LABELS "app" TIMEOUT 120)
+endforeach()
+
 # The statistics behind the E sweep's granule-count check (validation/trend_stats.py) against
 # numpy's least squares, the t density and series built with a known fall and scatter (seconds).
 add_test(NAME validation.trend_stats
