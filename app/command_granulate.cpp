@@ -161,7 +161,7 @@ void runGranulate(const GranulateOptions& options) {
 
   const gran::SauterMean sauter_full = gran::sauterMeanByClassMeans(full, convention);
   const gran::SauterMean sauter_truncated = gran::sauterMeanByClassMeans(truncated, convention);
-  fmt::print("Sauter mean, d = 100 / sum(x_i / d_i), {}:\n", sauter_full.describe());
+  fmt::print("Sauter mean, d = sum(x_i) / sum(x_i / d_i), {}:\n", sauter_full.describe());
   fmt::print("  full       {:.4f} mm\n", sauter_full.diameter_m / kMm);
   fmt::print("  truncated  {:.4f} mm ({})\n", sauter_truncated.diameter_m / kMm,
              truncate ? fmt::format("below {} mm removed", options.cut_mm) : "no cut");

@@ -12,13 +12,15 @@ SauterMean sauterMeanByClassMeans(const SizeDistribution& distribution,
                                   ClassMeanConvention convention) {
   SauterMean result;
   result.convention = convention;
+  // Over the table's own total, not 100: a table is accepted summing to 100 +- 0.5 (rounded
+  // published percents), and 100 / sum would then scale the mean by 100 / total.
   double sum_x_over_d = 0.0;
   for (const SizeClass& c : distribution.classes()) {
     const double d = classMeanSize(c, convention);
     result.class_mean_sizes_m.push_back(d);
     sum_x_over_d += c.mass_percent / d;
   }
-  result.diameter_m = 100.0 / sum_x_over_d;
+  result.diameter_m = distribution.totalMassPercent() / sum_x_over_d;
   return result;
 }
 

@@ -231,7 +231,7 @@ TEST(CoarseGraining, DistributionSizesAndSauterMeanScaleByAlpha) {
   const SizeDistribution coarse = coarseGrain(test::publishedBaseCaseDistribution(), 2.0);
   EXPECT_DOUBLE_EQ(coarse.topSize_m(), 20e-3);
   EXPECT_DOUBLE_EQ(coarse.bottomSize_m(), 0.25e-3);
-  const double by_hand = 2 * 100.0 / (51.00 / 7.375 + 39.64 / 3.375 + 7.85 / 1.5 + 1.23 / 0.75 +
+  const double by_hand = 2 * 99.98 / (51.00 / 7.375 + 39.64 / 3.375 + 7.85 / 1.5 + 1.23 / 0.75 +
                                       0.18 / 0.375 + 0.08 / 0.1875);
   EXPECT_NEAR(sauterMeanByClassMeans(coarse).diameter_m * 1e3, by_hand, 1e-12);
 }

@@ -15,7 +15,7 @@ enum class ClassMeanConvention {
 };
 
 // The convention that, with the pan lower size half the finest aperture (0.125 mm), reproduces
-// the pot-grate study's 3.78 mm for the base case (3.782 mm). Geometric and logarithmic class
+// the pot-grate study's 3.78 mm for the base case (3.781 mm). Geometric and logarithmic class
 // means cannot reproduce it for any pan lower size (README, tests/granulation/test_sauter_mean).
 // None of the three is the Sauter mean of the sampled particles: see sauterMeanOfLaw.
 inline constexpr ClassMeanConvention kPublishedClassMeanConvention = ClassMeanConvention::Arithmetic;

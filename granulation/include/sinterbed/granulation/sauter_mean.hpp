@@ -18,16 +18,17 @@ struct SauterMean {
   std::string describe() const;
 };
 
-// The pot-grate study's relation exactly: d = 100 / sum(x_i / d_i), x_i the class mass % as
-// tabled (not renormalised: the base case sums to 99.98; renormalising would change 3.7821 mm
-// to 3.7813 mm) and d_i the class mean size by `convention`.
+// The pot-grate study's relation, d = 100 / sum(x_i / d_i), with x_i the class mass % over the
+// table's own total: d = sum(x_i) / sum(x_i / d_i), d_i the class mean size by `convention`.
+// A table summing to 99.64 % would otherwise give a mean 0.36 % high; the base case sums to
+// 99.98 and gives 3.7813 mm (3.7821 mm over 100), both the published 3.78.
 SauterMean sauterMeanByClassMeans(const SizeDistribution& distribution,
                                   ClassMeanConvention convention = kPublishedClassMeanConvention);
 
 // The Sauter mean of the continuous distribution the sampler draws from:
 // 1 / sum(w_i E_i[1/d]), w_i the renormalised mass fractions, E_i the law's mass-weighted mean.
 // Smaller than the class-mean figure: base case 3.4175 mm full, 3.5268 mm truncated at 0.5 mm
-// (log-uniform), against 3.7821 and 3.9054 mm by arithmetic class means.
+// (log-uniform), against 3.7813 and 3.9054 mm by arithmetic class means.
 double sauterMeanOfLaw(const SizeDistribution& distribution, const WithinClassSizeLaw& law);
 
 // Of a list of sampled diameters: sum(d^3) / sum(d^2).
