@@ -221,7 +221,7 @@ void addGranulateCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--material", options->material, "Material file (TOML) or a name in granulation/materials")
       ->capture_default_str();
-  command->add_option("--law", options->law, "Within-class law: log-uniform, rosin-rammler")
+  command->add_option("--law", options->law, "Within-class law: log-uniform, number-log-uniform, rosin-rammler")
       ->capture_default_str();
   command->add_option("--class-mean", options->class_mean,
                       "Class mean for the Sauter mean: arithmetic, geometric, logarithmic")

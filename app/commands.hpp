@@ -12,3 +12,4 @@ void addReportCommand(CLI::App& app);
 void addValidateCommand(CLI::App& app);
 void addCalibrateCommand(CLI::App& app);
 void addPredictCommand(CLI::App& app);
+void addReferenceCommand(CLI::App& app);

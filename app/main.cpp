@@ -46,6 +46,9 @@ int main(int argc, char** argv)
 #ifdef SINTERBED_HAS_PREDICT_COMMAND
     addPredictCommand(app);
 #endif
+#ifdef SINTERBED_HAS_REFERENCE_COMMAND
+    addReferenceCommand(app);
+#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

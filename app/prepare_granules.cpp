@@ -4,12 +4,14 @@
 #include "sinterbed/granulation/coarse_graining.hpp"
 #include "sinterbed/granulation/log_uniform_law.hpp"
 #include "sinterbed/granulation/material_file.hpp"
+#include "sinterbed/granulation/number_log_uniform_law.hpp"
 #include "sinterbed/granulation/sauter_mean.hpp"
 #include "sinterbed/granulation/truncation.hpp"
 
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <variant>
 
@@ -87,16 +89,25 @@ PreparedGranules prepareGranules(const RunRecipe& r)
     }
 
     const gran::SizeDistribution full = gran::SizeDistribution::fromSieveTable(table);
-    // Truncation splits a class by mass; the cut only falls inside a class when it is not a
-    // sieve aperture (the study's 0.5 mm is one), and then the mass-log-uniform split is used.
-    const gran::LogUniformLaw law;
+    // A cut that is not a sieve aperture (the study's 0.5 mm is one) falls inside a class and
+    // splits its mass; the split must follow the law the DEM then samples the class with, or the
+    // kept part holds a different mass than the particles the DEM draws for it.
+    std::unique_ptr<gran::WithinClassSizeLaw> law;
+    if (r.withinClass == "number-log-uniform")
+        law = std::make_unique<gran::NumberLogUniformLaw>();
+    else if (r.withinClass == "mass-log-uniform")
+        law = std::make_unique<gran::LogUniformLaw>();
+    else
+        throw RunRecipeError(fmt::format("{}: granulation.within_class = \"{}\": allowed \"number-log-uniform\", "
+                                         "\"mass-log-uniform\"",
+                                         r.source, r.withinClass));
     gran::SizeDistribution used = full;
     if (r.cutSize > 0) {
         if (r.cutSize <= full.bottomSize_m() || r.cutSize >= full.topSize_m())
             throw RunRecipeError(fmt::format("{}: granulation.cut_mm = {:g}: allowed 0 (no cut) or {:g} .. {:g} mm (inside "
                                              "the blend's sizes)",
                                              r.source, r.cutSize / kMm, full.bottomSize_m() / kMm, full.topSize_m() / kMm));
-        used = gran::truncateBelow(full, r.cutSize, law);
+        used = gran::truncateBelow(full, r.cutSize, *law);
     }
     if (r.coarseGraining != 1.0) {
         used = gran::coarseGrain(used, r.coarseGraining);

@@ -3,17 +3,10 @@
 // flow. It is turned into a DEM pack recipe (packRecipeToml) that `sinterbed pack` runs,
 // written beside the results so that the packing can be rerun by hand.
 //
-// Format (lengths in mm, as a plant engineer writes them; SI inside):
-//   [granulation] blend, material, cut_mm, coarse_graining, within_class, seed
-//   [pot]         diameter_mm, bed_height_mm, freeboard_mm
-//   [dem]         engine, ranks, normal_law, adhesion, young_modulus_pa, force_fraction, adhesion_range_mm,
-//                 wall_friction, rolling_friction, pour_rate_kg_s, drop_height_mm, settle_time_s, embed_fines,
-//                 snapshot_interval_s
-//   [flow]        velocity_m_s | drive = "suction" (suction_mm_h2o), cell_size_mm, drag, ergun_preset, sphericity,
-//                 coupling, dem_time_per_exchange_s, max_exchanges
-// Only [granulation] is required; everything else has the pot-grate study's defaults
-// (openfoam_case/recipes/base_case.toml shows every key). blend and material are names in
-// granulation/ or paths to files, a relative path read beside the recipe.
+// Its tables are [granulation], [pot], [dem] and [flow] (run_recipe_fields.cpp declares every
+// field; docs/user-guide/recipe-reference.md is generated from them). Only [granulation] is
+// required. blend and material are names in granulation/ or paths, a relative path read beside
+// the recipe.
 #pragma once
 
 #include "sinterbed/granulation/material_set.hpp"
@@ -31,59 +24,37 @@ struct RunRecipeError : std::invalid_argument {
     using std::invalid_argument::invalid_argument;
 };
 
+// The fields of a run recipe, in SI. Their keys, units, ranges, defaults and meanings are
+// declared once, in run_recipe_fields.cpp; the constructor sets those defaults.
 struct RunRecipe {
-    std::string source;  // file it came from, for messages
+    RunRecipe();
+    std::string source;  // the file it came from, for messages
     // [granulation]
-    std::string blend = "base_case";
-    std::string material = "base_case_sinter";
-    double cutSize = 0.5e-3;     // m; 0 = the full distribution
-    double coarseGraining = 1.0; // alpha
-    // How the DEM spreads sizes inside a sieve class. Default number-log-uniform: the
-    // study's 58,089 granules in its 70 x 200 mm column imply a porosity of 0.386 with it
-    // and 0.58 with mass-log-uniform (2.4 x more fines by number), so the study's sampler
-    // spread numbers, not mass, evenly (README.md, "Base case").
-    std::string withinClass = "number-log-uniform";
-    std::uint64_t seed = 1;
-    // [pot]
-    double potDiameter = 0.070;  // m
-    double bedHeight = 0.200;    // m, fill height
-    double freeboard = 0.100;    // m above the fill height where the pour zone sits at the end
+    std::string blend, material;
+    double cutSize;  // m; 0: the full distribution
+    double coarseGraining;
+    std::string withinClass;
+    std::uint64_t seed;
+    // [pot], m
+    double potDiameter, bedHeight, freeboard;
     // [dem]
-    std::string normalLaw = "linear-size";
-    // The adhesion law: empty = the material's; "capillary" = water bridges from the material's
-    // moisture (particle-particle and particle-wall); "force-fraction" = the pot-grate study's
-    // constant force fraction (the material's, or dem.force_fraction and dem.adhesion_range_mm).
-    std::string adhesion;
-    std::optional<double> youngModulus;   // Pa, overrides the material's
-    std::optional<double> forceFraction;  // overrides the material's adhesion force fraction
-    std::optional<double> adhesionRange;  // m
-    std::optional<double> wallFriction;   // default: the granules' own friction
-    std::optional<double> rollingFriction; // overrides the material's rolling resistance; 0 = no rolling law
-    // Which engine packs the bed: "sinterbed", or "lammps" on `ranks` MPI ranks (for the laws
-    // both have: normal_law = "hertz", adhesion = "none", rolling_friction = 0).
-    std::string engine = "sinterbed";
-    int ranks = 1;
-    double pourRate = 1.5;       // kg/s
-    double dropHeight = 0.080;   // m: height of the pour zone
-    double settleTime = 0.3;     // s of settling after the last batch (at least)
-    double settleFastMassFraction = 0; // share of the bed's mass that may still be faster than 0.5 m/s when settled
-    bool embedFines = true;      // fines engulfed by granules 4x larger join them (dem [embedding])
-    double snapshotInterval = 0; // s of simulated time between pour snapshots (bed/pour/); 0 = none
+    std::string engine;
+    int ranks;
+    std::string normalLaw;
+    std::string adhesion;  // empty: the material's law
+    std::optional<double> youngModulus, forceFraction, adhesionRange, wallFriction, rollingFriction;
+    double pourRate, dropHeight, settleTime, settleFastMassFraction;
+    bool embedFines;
+    double snapshotInterval;
     // [flow]
-    double velocity = 0.68;      // m/s superficial (the study's base-case set point)
-    bool suction = false;        // run at 1000 mm H2O instead
-    // The suction, Pa; empty: the pot's gradient, 1000 mm H2O x the bed's height / 535 mm.
+    bool suction;              // drive = "suction"
+    double velocity;           // m/s
     std::optional<double> suctionPa;
-    double cellSize = 0.0;       // m; 0 = the flow command's default
-    std::string drag;            // drag law of the flow (empty: the case generator's default, Gidaspow)
-    std::string ergunPreset;     // with drag = "Ergun": ergun | macdonaldSmooth | macdonaldRough
-    // The granules' sphericity in the drag (surface of the equal-volume sphere over the granule's);
-    // empty: the flow's default, spheres.
+    double cellSize;           // m; 0: the flow command's default
+    std::string drag, ergunPreset;  // empty: the case generator's defaults
     std::optional<double> sphericity;
-    // Two-way coupling: the bed advances under drag and gravity until it is at rest (the suction
-    // compaction of a soft bed); the rigid bed's flow is run first, for the before-and-after.
-    bool twoWay = false;
-    std::optional<double> demTimePerExchange;  // s of DEM time per exchange
+    bool twoWay;               // coupling = "two-way"
+    std::optional<double> demTimePerExchange;
     std::optional<int> maxExchanges;
 };
 

@@ -11,6 +11,7 @@ add_library(sinterbed_granulation
   src/log_uniform_law.cpp
   src/material_file.cpp
   src/number_fractions.cpp
+  src/number_log_uniform_law.cpp
   src/rosin_rammler_law.cpp
   src/sauter_mean.cpp
   src/sieve_table.cpp

@@ -89,11 +89,18 @@ set_tests_properties(app.predict PROPERTIES LABELS "app" TIMEOUT 900
 # two files it hands on to, compiled in here; the pack recipe it writes is read back by the DEM's
 # parser; milliseconds).
 add_executable(sinterbed_run_recipe_tests test_run_recipe_moisture.cpp ${PROJECT_SOURCE_DIR}/app/run_recipe.cpp
+  ${PROJECT_SOURCE_DIR}/app/run_recipe_fields.cpp
   ${PROJECT_SOURCE_DIR}/app/prepare_granules.cpp ${PROJECT_SOURCE_DIR}/app/pack_recipe_writer.cpp)
 target_include_directories(sinterbed_run_recipe_tests PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(sinterbed_run_recipe_tests
   PRIVATE sinterbed_granulation sinterbed_dem fmt::fmt PkgConfig::TOMLPP GTest::gtest_main)
 gtest_discover_tests(sinterbed_run_recipe_tests TEST_PREFIX "app." PROPERTIES LABELS app)
+
+# The generated recipe reference is current, and every field in it is documented.
+add_test(NAME app.recipe_reference
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_recipe_reference.py)
+set_tests_properties(app.recipe_reference PROPERTIES LABELS "app" TIMEOUT 60
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 
 # `sinterbed run` with two-way coupling at the suction: a soft tiny bed shrinks, densifies and passes
 # less air; an exchange limit is reported as not at rest; bad two-way keys are refused before packing.

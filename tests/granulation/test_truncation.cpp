@@ -8,6 +8,7 @@
 #include "published_base_case.hpp"
 #include "sinterbed/granulation/input_error.hpp"
 #include "sinterbed/granulation/log_uniform_law.hpp"
+#include "sinterbed/granulation/number_log_uniform_law.hpp"
 #include "sinterbed/granulation/sauter_mean.hpp"
 #include "sinterbed/granulation/truncation.hpp"
 
@@ -82,6 +83,22 @@ TEST(Truncation, CutInsideAClassKeepsTheLogUniformShareAboveIt) {
   EXPECT_NEAR(t.classes()[3].mass_percent, kept_of_class / kept * 100, 1e-12);
   EXPECT_NEAR(t.classes()[0].mass_percent, 51.00 / kept * 100, 1e-12);
   EXPECT_EQ(t.classes()[4].mass_percent, 0.0);
+}
+
+TEST(Truncation, CutInsideAClassWithTheNumberLawKeepsItsCubicShareAboveIt) {
+  // Cut at 3 mm inside [2, 4.75]: numbers uniform in ln d put mass ~ d^2 dd, so
+  // (4.75^3 - 3^3) / (4.75^3 - 2^3) = 0.8084 of the class's 39.64 % stays, against 0.5313 by
+  // the mass-log-uniform law; [3, 4.75] then holds 0.3859 of the truncated mass (not 0.2922).
+  const double share = (4.75 * 4.75 * 4.75 - 27.0) / (4.75 * 4.75 * 4.75 - 8.0);
+  const double kept = 51.00 + 39.64 * share;
+  const SizeDistribution t =
+      truncateBelow(test::publishedBaseCaseDistribution(), 3e-3, NumberLogUniformLaw{});
+  ASSERT_EQ(t.classes().size(), 7u);
+  EXPECT_DOUBLE_EQ(t.classes()[1].lower_m, 3e-3);
+  EXPECT_DOUBLE_EQ(t.classes()[1].upper_m, 4.75e-3);
+  EXPECT_NEAR(t.classes()[1].mass_percent, 39.64 * share / kept * 100, 1e-12);
+  EXPECT_NEAR(t.massFractions()[1], 0.3859, 5e-5);
+  EXPECT_EQ(t.classes()[2].mass_percent, 0.0);
 }
 
 TEST(Truncation, ACutARoundingStepOffAnApertureDoesNotSplitTheClass) {

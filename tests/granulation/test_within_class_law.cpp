@@ -9,6 +9,7 @@
 #include "published_base_case.hpp"
 #include "sinterbed/granulation/input_error.hpp"
 #include "sinterbed/granulation/log_uniform_law.hpp"
+#include "sinterbed/granulation/number_log_uniform_law.hpp"
 #include "sinterbed/granulation/rosin_rammler_law.hpp"
 #include "sinterbed/granulation/size_law_selection.hpp"
 
@@ -33,10 +34,9 @@ TEST(LogUniformLaw, GeometricMidpointSplitsTheMassInHalf) {
   EXPECT_EQ(law.massFractionAbove(kOneToTwoMm, 3e-3), 0.0);
 }
 
-TEST(LogUniformLaw, SampledNumberShareBelowTheMidpointMatchesItsNumberCdf) {
-  // Number density ~ d^-4 on [1, 2] mm: P(d < sqrt 2) = (1 - 2^-1.5) / (1 - 2^-3) = 0.7388.
-  const double p = (1 - std::pow(2.0, -1.5)) / (1 - 0.125);
-  const LogUniformLaw law;
+// Draws n diameters from [1, 2] mm; expects all inside and the share below sqrt(2) mm to be p
+// within five binomial standard deviations.
+void expectSampledShareBelowTheGeometricMidpoint(const WithinClassSizeLaw& law, double p) {
   RandomStream random(42);
   const int n = 100000;
   int below = 0;
@@ -48,6 +48,38 @@ TEST(LogUniformLaw, SampledNumberShareBelowTheMidpointMatchesItsNumberCdf) {
   }
   const double sigma = std::sqrt(p * (1 - p) / n);  // binomial
   EXPECT_NEAR(static_cast<double>(below) / n, p, 5 * sigma);
+}
+
+TEST(LogUniformLaw, SampledNumberShareBelowTheMidpointMatchesItsNumberCdf) {
+  // Number density ~ d^-4 on [1, 2] mm: P(d < sqrt 2) = (1 - 2^-1.5) / (1 - 2^-3) = 0.7388.
+  expectSampledShareBelowTheGeometricMidpoint(LogUniformLaw{},
+                                              (1 - std::pow(2.0, -1.5)) / (1 - 0.125));
+}
+
+// Numbers uniform in ln d (the DEM's default sampler): number density 1 / (d ln(b/a)), so the
+// mass density is 3 d^2 / (b^3 - a^3).
+TEST(NumberLogUniformLaw, MomentsOfTheOneToTwoMillimetreClass) {
+  const NumberLogUniformLaw law;
+  // E_mass[1/d] = integral of d / 7 * 3 from 1 to 2 mm = 3 (4 - 1) / (2 * 7) per mm.
+  EXPECT_NEAR(law.massMeanOfInversePower(kOneToTwoMm, 1) / 1e3, 9.0 / 14.0, 1e-12);
+  // E_mass[1/d^3] = 3 ln 2 / 7 per mm^3: one over the DEM's number mean of d^3, 7 / (3 ln 2).
+  EXPECT_NEAR(law.massMeanOfInversePower(kOneToTwoMm, 3) / 1e9, 3 * std::log(2.0) / 7, 1e-12);
+}
+
+TEST(NumberLogUniformLaw, MassAboveACutGoesAsTheCubesOfTheSizes) {
+  const NumberLogUniformLaw law;
+  // Class [2, 4.75] mm cut at 3 mm: (4.75^3 - 3^3) / (4.75^3 - 2^3) = 0.8084 of its mass stays
+  // (the mass-log-uniform law keeps ln(4.75/3) / ln(4.75/2) = 0.5313).
+  const SizeClass c{2e-3, 4.75e-3, 39.64, false};
+  const double by_hand = (4.75 * 4.75 * 4.75 - 27.0) / (4.75 * 4.75 * 4.75 - 8.0);
+  EXPECT_NEAR(law.massFractionAbove(c, 3e-3), by_hand, 1e-12);
+  EXPECT_NEAR(law.massFractionAbove(c, 3e-3), 0.8084, 5e-5);
+  EXPECT_EQ(law.massFractionAbove(c, 1e-3), 1.0);
+  EXPECT_EQ(law.massFractionAbove(c, 5e-3), 0.0);
+}
+
+TEST(NumberLogUniformLaw, SampledNumberShareBelowTheGeometricMidpointIsOneHalf) {
+  expectSampledShareBelowTheGeometricMidpoint(NumberLogUniformLaw{}, 0.5);
 }
 
 // A sieve table made from F(d) = 1 - exp(-(d/d63)^n); top size far enough out that the mass
@@ -128,11 +160,12 @@ TEST(WithinClassLawSelection, LogUniformIsTheDefaultAndUnknownNamesAreRefused) {
   const SizeDistribution d = test::publishedBaseCaseDistribution();
   EXPECT_EQ(makeWithinClassLaw(kDefaultWithinClassLaw, d)->name(), LogUniformLaw{}.name());
   EXPECT_EQ(makeWithinClassLaw("rosin-rammler", d)->name(), "rosin-rammler");
+  EXPECT_EQ(makeWithinClassLaw("number-log-uniform", d)->name(), "number-log-uniform");
   try {
     makeWithinClassLaw("normal", d);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("allowed log-uniform (default), rosin-rammler"),
+    EXPECT_NE(std::string(e.what()).find("allowed log-uniform (default), number-log-uniform, rosin-rammler"),
               std::string::npos);
   }
 }

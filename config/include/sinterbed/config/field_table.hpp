@@ -72,6 +72,21 @@ public:
         f.value = [=](const T& v) { return std::optional<double>(double(v.*member)); };
         return add(std::move(f));
     }
+    /// A whole number that may be absent (`absent` says what applies then).
+    template <class I>
+    FieldTable& whole(const char* key, std::optional<I> T::*member, Range r, const char* absent, const char* doc)
+    {
+        Field f = numberField(key, unit::none, r, absent, doc);
+        f.doc.allowed = "a whole number, " + f.doc.allowed;
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
+            const double x = readNumber(n, unit::none, r, refuse);
+            if (x != std::floor(x)) refuse(numberText(x), "a whole number, " + r.text(""));
+            v.*member = static_cast<I>(x);
+        };
+        f.reset = [=](T& v) { v.*member = std::nullopt; };
+        f.value = [=](const T& v) { return v.*member ? std::optional<double>(double(*(v.*member))) : std::nullopt; };
+        return add(std::move(f));
+    }
     /// true or false (a TOML boolean: 1 or "yes" is a typo, not a truth value).
     FieldTable& flag(const char* key, bool T::*member, bool def, const char* doc)
     {

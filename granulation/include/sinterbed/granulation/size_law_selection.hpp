@@ -11,8 +11,9 @@ namespace sinterbed::granulation {
 
 inline constexpr std::string_view kDefaultWithinClassLaw = "log-uniform";
 
-// "log-uniform" (default) or "rosin-rammler" (fitted to `distribution`); throws InputError
-// naming the allowed names otherwise.
+// "log-uniform" (default: mass uniform in ln d), "number-log-uniform" (numbers uniform in ln d,
+// the DEM's default) or "rosin-rammler" (fitted to `distribution`); throws InputError naming the
+// allowed names otherwise.
 std::unique_ptr<WithinClassSizeLaw> makeWithinClassLaw(std::string_view name,
                                                        const SizeDistribution& distribution);
 
