@@ -171,6 +171,10 @@ void runGranulate(const GranulateOptions& options) {
              gran::sauterMeanOfLaw(truncated, *law) / kMm);
 
   const gran::SizeDistribution sampled_from = gran::coarseGrain(truncated, options.alpha);
+  // The law of the sizes sampled: a law fitted to the real sizes (Rosin-Rammler's d63) would
+  // shape the coarse-grained classes by the real curve; fitted to the coarse-grained table it is
+  // the same curve with its sizes x alpha.
+  const auto sampled_law = gran::makeWithinClassLaw(options.law, gran::coarseGrain(full, options.alpha));
   if (options.alpha != 1.0) {
     const gran::CohesionSimilarity similarity = parseSimilarity(options.similarity);
     fmt::print("coarse graining alpha = {} ({}): sizes x {}, particle count / {:.4g}\n",
@@ -180,12 +184,12 @@ void runGranulate(const GranulateOptions& options) {
     printMaterial(material);
   }
   fmt::print("particles per kg (truncated{}): {:.6g}\n", options.alpha != 1.0 ? ", coarse-grained" : "",
-             gran::particlesPerKilogram(sampled_from, *law, material.density_kg_m3));
+             gran::particlesPerKilogram(sampled_from, *sampled_law, material.density_kg_m3));
 
   if (!options.count && !options.mass_kg) return;
   const std::vector<double> diameters =
-      options.count ? gran::sampleDiametersByCount(sampled_from, *law, *options.count, options.seed)
-                    : gran::sampleDiametersByMass(sampled_from, *law, *options.mass_kg,
+      options.count ? gran::sampleDiametersByCount(sampled_from, *sampled_law, *options.count, options.seed)
+                    : gran::sampleDiametersByMass(sampled_from, *sampled_law, *options.mass_kg,
                                                   material.density_kg_m3, options.seed);
   double mass = 0.0;
   for (double d : diameters) mass += material.density_kg_m3 * kPi / 6.0 * d * d * d;

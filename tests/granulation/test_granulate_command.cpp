@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -65,6 +67,39 @@ TEST(GranulateCommand, AlphaScalesTheSampledSizes) {
   ASSERT_EQ(runGranulate({"base_case", "--alpha", "2", "--count", "300", "-o", path}), 0);
   for (double d : readDiameters(path)) EXPECT_GE(d, 1.0e-3 * (1 - 1e-8));  // 0.5 mm cut x 2
   std::remove(path.c_str());
+}
+
+TEST(GranulateCommand, AlphaScalesEveryLawsSampleAsASimilarity) {
+  // Coarse graining is a similarity: the same seed draws the same particles, each alpha times
+  // larger, whatever the within-class law, so the sample's Sauter mean is alpha times the real
+  // one and its count per kg 1 / alpha^3 times. A Rosin-Rammler curve fitted to the real sizes
+  // and left with the real d63 shapes the enlarged classes differently (Sauter 6.56 mm, not
+  // 2 x 3.73 mm).
+  const std::string pid = std::to_string(::getpid());
+  for (const std::string law : {"log-uniform", "number-log-uniform", "rosin-rammler"}) {
+    const std::string one = tempPath("similar_1_" + law + pid + ".csv");
+    const std::string two = tempPath("similar_2_" + law + pid + ".csv");
+    ASSERT_EQ(runGranulate({"base_case", "--law", law, "--count", "2000", "--seed", "3", "-o", one}), 0);
+    ASSERT_EQ(runGranulate({"base_case", "--law", law, "--alpha", "2", "--count", "2000", "--seed", "3",
+                            "-o", two}),
+              0);
+    const std::vector<double> d1 = readDiameters(one), d2 = readDiameters(two);
+    ASSERT_EQ(d1.size(), 2000u);
+    ASSERT_EQ(d2.size(), 2000u);
+    int dissimilar = 0;
+    double cubes1 = 0, squares1 = 0, cubes2 = 0, squares2 = 0;
+    for (std::size_t i = 0; i < d1.size(); ++i) {
+      dissimilar += std::abs(d2[i] - 2.0 * d1[i]) > 1e-8 * d2[i];
+      cubes1 += d1[i] * d1[i] * d1[i];
+      squares1 += d1[i] * d1[i];
+      cubes2 += d2[i] * d2[i] * d2[i];
+      squares2 += d2[i] * d2[i];
+    }
+    EXPECT_EQ(dissimilar, 0) << law;
+    EXPECT_NEAR((cubes2 / squares2) / (cubes1 / squares1), 2.0, 1e-8) << law;
+    std::remove(one.c_str());
+    std::remove(two.c_str());
+  }
 }
 
 TEST(GranulateCommand, CountAndMassTogetherAreRefused) {
