@@ -67,10 +67,12 @@ void addDemLaws(RunRecipeTable& t)
                           "the material's law");
     t.number("young_modulus_pa", &RunRecipe::youngModulus, unit::pascal, Range{1e3, 1e13}, "the material's",
              "overrides the material's Young's modulus");
-    t.number("force_fraction", &RunRecipe::forceFraction, unit::none, Range{0, 100}, "the material's",
+    // The material file's bounds: an adhesion up to the smaller particle's weight, acting across a
+    // gap (a material without adhesion says adhesion = "none", not a zero range).
+    t.number("force_fraction", &RunRecipe::forceFraction, unit::none, Range{0, 1}, "the material's",
              "overrides the adhesion force over the smaller particle's weight (force-fraction adhesion)");
-    t.number("adhesion_range_mm", &RunRecipe::adhesionRange, unit::millimetre, Range{0, 100}, "the material's",
-             "overrides the gap across which the force-fraction adhesion acts");
+    t.number("adhesion_range_mm", &RunRecipe::adhesionRange, unit::millimetre, Range{0, 100, true, false},
+             "the material's", "overrides the gap across which the force-fraction adhesion acts");
     t.number("wall_friction", &RunRecipe::wallFriction, unit::none, Range{0, 10}, "the granules' own",
              "particle-wall Coulomb friction coefficient");
     t.number("rolling_friction", &RunRecipe::rollingFriction, unit::none, Range{0, 10}, "the material's",

@@ -130,13 +130,19 @@ def measured_reference(cal):
     return None
 
 
+def plus_minus(stat, f):
+    """'mean ± sd' in format f; one seed has no spread, so its sd is left out."""
+    sd = stat.get("sd")
+    return f.format(stat["mean"]) + ("" if sd is None else f" ± {f.format(sd)}")
+
+
 def table(blends, cal):
     meas = measured_reference(cal)
     rows = ["| blend | material | Sauter mean (mm) | porosity | set-point velocity (m/s) | flow (m3/min) | JPU | n | measured JPU |",
             "|---|---|---|---|---|---|---|---|---|"]
     for b in blends:
         s = b["stats"]
-        pm = lambda q, f: f"{f.format(s[q]['mean'])} ± {f.format(s[q]['sd'])}"  # noqa: E731
+        pm = lambda q, f: plus_minus(s[q], f)  # noqa: E731
         m = f"{meas['jpu']:.1f}" if (meas and b["reference_blend"]) else ""
         rows.append(f"| {b['name']} | {b['material']} | {1e3 * (b['sauter_mean_packed_m'] or float('nan')):.3f} | "
                     f"{pm('porosity_overall', '{:.4f}')} | {pm('velocity_m_s', '{:.3f}')} | "
@@ -150,7 +156,7 @@ def figure(blends, cal, path):
     import matplotlib.pyplot as plt
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
     names = [b["name"] for b in blends]
-    ax1.bar(names, [b["stats"]["jpu"]["mean"] for b in blends], yerr=[b["stats"]["jpu"]["sd"] for b in blends],
+    ax1.bar(names, [b["stats"]["jpu"]["mean"] for b in blends], yerr=[b["stats"]["jpu"]["sd"] or 0.0 for b in blends],
             capsize=4, color="tab:blue", label="predicted (mean ± sd over seeds)")
     meas = measured_reference(cal)
     for k, b in enumerate(blends):
@@ -192,9 +198,10 @@ def main():
         print(f"== blend {name}: {a.seeds} seeds, dP(U) at {', '.join(f'{u:g}' for u in a.velocities)} m/s", flush=True)
         blends.append(predict_blend(a, cal, name, recipe))
         s = blends[-1]["stats"]
-        print(f"   set point over 535 mm: {s['velocity_m_s']['mean']:.3f} ± {s['velocity_m_s']['sd']:.3f} m/s, "
-              f"JPU {s['jpu']['mean']:.1f} ± {s['jpu']['sd']:.1f}, n = {s['exponent_n']['mean']:.2f}", flush=True)
-    params = ", ".join(f"{p['name']} = {p['value']:.4g} ± {p['sd']:.2g} (seed-to-seed sd)"
+        print(f"   set point over 535 mm: {plus_minus(s['velocity_m_s'], '{:.3f}')} m/s, "
+              f"JPU {plus_minus(s['jpu'], '{:.1f}')}, n = {s['exponent_n']['mean']:.2f}", flush=True)
+    params = ", ".join(f"{p['name']} = {p['value']:.4g}"
+                       + ("" if p.get("sd") is None else f" ± {p['sd']:.2g} (seed-to-seed sd)")
                        + (f", 95 % interval of the fit {p['ci95'][0]:.4g} to {p['ci95'][1]:.4g}" if p.get("ci95") else "")
                        + ("" if p.get("within_plausible", True) else
                           f", OUTSIDE its plausible {p['plausible'][0]:g}-{p['plausible'][1]:g}")

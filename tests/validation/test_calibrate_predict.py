@@ -195,3 +195,18 @@ def test_the_parameters_sd_is_labelled_seed_to_seed_with_the_mean_and_its_95_per
         f"95 % interval {lo:.4g}-{hi:.4g}, expected +- {t * se:.4g} about {p['value']:.4g}"
     assert c["se"] == p["se"] and c["ci95"] == p["ci95"]
     assert "seed-to-seed standard deviation" in r.stdout and "95 % interval" in r.stdout, r.stdout[-400:]
+
+
+def test_one_seed_predicts_without_a_spread(work):
+    """One seed has no spread: the table and the log give the mean alone, at the seed's own root."""
+    tmp, sim, _ = work
+    out = tmp / "pred1"
+    out.mkdir()
+    recipe = out / "base.toml"
+    recipe.write_text(recipe_text("base_case", young_modulus_pa=2e5))
+    hand_calibration(tmp / "cal_one.json", 2e5)
+    r, p = predict(sim, out, tmp / "cal_one.json", ("base", recipe), seeds=1)
+    want = set_point_root((2e5 / E0) ** S * SEED_FACTOR[1])
+    got = p["blends"][0]["stats"]["velocity_m_s"]["mean"]
+    assert abs(got / want - 1) < 1e-9, f"{got:.6f} m/s, the root {want:.6f} m/s"
+    assert f"{want:.3f} m/s" in r.stdout and "±" not in r.stdout.split("set point over 535 mm:")[1].split("\n")[0], r.stdout[-500:]
