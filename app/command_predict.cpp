@@ -57,6 +57,7 @@ struct PredictOptions {
     std::vector<std::string> blends, materials;
     std::vector<double> velocities{0.3, 0.5, 0.68, 0.9, 1.2};
     int seeds = 3, threads = 0;
+    double potDiameterMm = 140.0;  // the pot-grate study's pot
 };
 
 // The blend's run recipe in the calibration's setup, refused unless it parses, its granules can
@@ -107,7 +108,7 @@ void runPredict(const PredictOptions& o)
     std::vector<std::string> args{"--sinterbed", (sinterbed::app::toolDir() / "bin/sinterbed").string(), "--out",
                                   out.string(), "--calibration", fs::absolute(o.calibration).string(),
                                   "--seeds", std::to_string(o.seeds), "--threads", std::to_string(o.threads),
-                                  "--velocities"};
+                                  "--pot-diameter-m", fmt::format("{}", 1e-3 * o.potDiameterMm), "--velocities"};
     for (double u : o.velocities) args.push_back(fmt::format("{}", u));
     // Every blend is checked before the first is packed.
     std::set<std::string> used;
@@ -150,5 +151,9 @@ void addPredictCommand(CLI::App& app)
         ->check(CLI::Range(0.01, 20.0))
         ->expected(3, 20);
     cmd->add_option("--threads", o->threads, "DEM threads per pack (default: all cores)")->check(CLI::Range(0, 1024));
+    cmd->add_option("--pot-diameter-mm", o->potDiameterMm,
+                    "the pot the air flow is given for, mm (the velocity and the JPU do not depend on it)")
+        ->check(CLI::Range(10.0, 5000.0))
+        ->capture_default_str();
     cmd->callback([o] { runPredict(*o); });
 }

@@ -67,7 +67,8 @@ def predict_bed(a, recipe, seed_dir, curve_dir):
     # each case at its own gas, read at the set point's (as the single run's set point is)
     fa, fc = forchheimer_fit_gas(cases)
     u, fa, fb = set_point_of_law(fa, fc, POT_HEIGHT, SET_POINT)
-    area = math.pi * summary["bed"]["pot_diameter_m"] ** 2 / 4
+    # the flow through the pot the prediction stands for, not through the simulated column
+    area = math.pi * a.pot_diameter_m ** 2 / 4
     return dict(velocity_m_s=u, flow_m3_per_min=60 * u * area, jpu=jpu(u, POT_HEIGHT, SET_POINT),
                 exponent_n=power_exponent(cases), forchheimer=dict(a_Pa_s_per_m2=fa, b_Pa_s2_per_m3=fb),
                 porosity_overall=summary["bed"]["porosity_overall"], porosity_core=summary["bed"]["porosity_core"],
@@ -136,9 +137,10 @@ def plus_minus(stat, f):
     return f.format(stat["mean"]) + ("" if sd is None else f" ± {f.format(sd)}")
 
 
-def table(blends, cal):
+def table(blends, cal, pot_diameter_m):
     meas = measured_reference(cal)
-    rows = ["| blend | material | Sauter mean (mm) | porosity | set-point velocity (m/s) | flow (m3/min) | JPU | n | measured JPU |",
+    rows = ["| blend | material | Sauter mean (mm) | porosity | set-point velocity (m/s) | "
+            f"flow through the {1e3 * pot_diameter_m:g} mm pot (m3/min) | JPU | n | measured JPU |",
             "|---|---|---|---|---|---|---|---|---|"]
     for b in blends:
         s = b["stats"]
@@ -188,6 +190,8 @@ def main():
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--velocities", type=float, nargs="+", required=True)
+    ap.add_argument("--pot-diameter-m", type=float, default=PUB["pot_diameter_m"],
+                    help="the pot the flow is given for (the pot-grate study's, 140 mm, by default)")
     ap.add_argument("--blend", nargs=2, action="append", metavar=("NAME", "RECIPE"), required=True)
     a = ap.parse_args()
     if len(a.velocities) < 3:
@@ -207,7 +211,7 @@ def main():
                           f", OUTSIDE its plausible {p['plausible'][0]:g}-{p['plausible'][1]:g}")
                        for p in cal["parameters"])
     result = dict(calibration=os.path.abspath(a.calibration), parameters=cal["parameters"], laws=cal["laws"],
-                  setup=cal["setup"], set_point_Pa=SET_POINT, pot_height_m=POT_HEIGHT, seeds=a.seeds,
+                  setup=cal["setup"], set_point_Pa=SET_POINT, pot_height_m=POT_HEIGHT, pot_diameter_m=a.pot_diameter_m, seeds=a.seeds,
                   velocities_m_s=a.velocities, blends=blends)
     with open(os.path.join(a.out, "prediction.json"), "w") as f:
         json.dump(result, f, indent=1)
@@ -217,10 +221,10 @@ def main():
           f"Mean ± sample sd over {a.seeds} seeds per blend; the set point is Forchheimer's law fitted through "
           f"the flow at {', '.join(f'{u:g}' for u in a.velocities)} m/s on each bed, solved for 1000 mm H2O over "
           f"{1e3 * POT_HEIGHT:.0f} mm; n is the slope of ln dP on ln U over the same velocities (the JPU's "
-          "definition assumes 1/0.6 = 1.67).\n\n" + table(blends, cal) + "\n\n![prediction](prediction.png)\n")
+          "definition assumes 1/0.6 = 1.67).\n\n" + table(blends, cal, a.pot_diameter_m) + "\n\n![prediction](prediction.png)\n")
     with open(os.path.join(a.out, "prediction.md"), "w") as f:
         f.write(md)
-    print(table(blends, cal))
+    print(table(blends, cal, a.pot_diameter_m))
     print(f"prediction in {os.path.join(a.out, 'prediction.md')}")
 
 

@@ -210,3 +210,24 @@ def test_one_seed_predicts_without_a_spread(work):
     got = p["blends"][0]["stats"]["velocity_m_s"]["mean"]
     assert abs(got / want - 1) < 1e-9, f"{got:.6f} m/s, the root {want:.6f} m/s"
     assert f"{want:.3f} m/s" in r.stdout and "±" not in r.stdout.split("set point over 535 mm:")[1].split("\n")[0], r.stdout[-500:]
+
+
+def test_the_flow_is_given_through_the_pot_the_prediction_stands_for(work):
+    """The set-point velocity times the pot's section: the study's 140 mm pot unless another is
+    named, whatever column the beds were packed in (70 mm here)."""
+    tmp, sim, _ = work
+    recipe = tmp / "flow_base.toml"
+    recipe.write_text(recipe_text("base_case", young_modulus_pa=2e5))
+    hand_calibration(tmp / "cal_flow.json", 2e5)
+    for name, extra, d in (("pot140", (), 0.140), ("pot300", ("--pot-diameter-m", "0.3"), 0.300)):
+        out = tmp / name
+        out.mkdir()
+        args = ["--sinterbed", sim, "--out", str(out), "--calibration", str(tmp / "cal_flow.json"), "--seeds", "2",
+                "--velocities", "0.3", "0.68", "1.2", "--blend", "base", str(recipe), *extra]
+        r = run_module("predict", *args)
+        assert r.returncode == 0, r.stdout[-500:] + r.stderr[-500:]
+        p = json.load(open(os.path.join(out, "prediction.json")))
+        for bed in p["blends"][0]["seeds"]:
+            want = 60 * bed["velocity_m_s"] * math.pi * d * d / 4
+            assert abs(bed["flow_m3_per_min"] / want - 1) < 1e-12, f"{bed['flow_m3_per_min']} m3/min, {want} through {d} m"
+        assert f"flow through the {1e3 * d:g} mm pot" in open(os.path.join(out, "prediction.md")).read()
