@@ -91,7 +91,8 @@ void writeJson(const fs::path& file, const nlohmann::json& j) { std::ofstream(fi
 // pack recipe).
 struct RunPlan {
     std::string packRecipe;
-    double velocity = 0, cellSize = 0;
+    double velocity = 0;
+    std::optional<double> cellSize;
     bool suction = false;
     std::optional<double> suctionPa;
     std::vector<std::string> dragArgs, twoWayArgs;
@@ -250,7 +251,7 @@ double flowStage(const RunOptions& o, const fs::path& out, const std::string& se
     if (plan.suction && plan.suctionPa)
         argv.insert(argv.end(), {"--suction-mmH2O", fmt::format("{}", *plan.suctionPa / 9.80665)});
     else if (plan.velocity > 0) argv.insert(argv.end(), {"--velocity", fmt::format("{}", plan.velocity)});
-    if (plan.cellSize > 0) argv.insert(argv.end(), {"--cell-size-mm", fmt::format("{}", plan.cellSize * 1e3)});
+    if (plan.cellSize) argv.insert(argv.end(), {"--cell-size-mm", fmt::format("{}", *plan.cellSize * 1e3)});
     argv.insert(argv.end(), plan.dragArgs.begin(), plan.dragArgs.end());
     for (auto& w : splitWords(o.flowArgs)) argv.push_back(w);
     const auto& twoWayArgs = plan.twoWayArgs;

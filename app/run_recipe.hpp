@@ -50,7 +50,7 @@ struct RunRecipe {
     bool suction;              // drive = "suction"
     double velocity;           // m/s
     std::optional<double> suctionPa;
-    double cellSize;           // m; 0: the flow command's default
+    std::optional<double> cellSize;  // m; empty: the flow command's default
     std::string drag, ergunPreset;  // empty: the case generator's defaults
     std::optional<double> sphericity;
     bool twoWay;               // coupling = "two-way"

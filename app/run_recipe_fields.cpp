@@ -114,8 +114,8 @@ RunRecipeTable makeFlow()
     t.number("suction_mm_h2o", &RunRecipe::suctionPa, unit::millimetreOfWater, Range{1, 1e5},
              "the pot's gradient: 1000 x the bed's height / 535 mm",
              "the suction under the bed (suction drive only)");
-    t.number("cell_size_mm", &RunRecipe::cellSize, unit::millimetre, Range{0.1, 1000, false, false, true}, 0.0,
-             "mesh cell size; 0: the flow command's default");
+    t.number("cell_size_mm", &RunRecipe::cellSize, unit::millimetre, Range{0.1, 1000}, "the flow command's",
+             "mesh cell size");
     t.text("drag", &RunRecipe::drag, "", "`Gidaspow`, `Ergun`, `BeetstraVanDerHoefKuipers`, `EisfeldSchnitzlein`",
            "the gas-solid drag law (docs/theory/drag-closures.md), checked by the case generator", "`Gidaspow`");
     t.text("ergun_preset", &RunRecipe::ergunPreset, "", "`ergun` (150, 1.75), `macdonaldSmooth` (180, 1.8), "
