@@ -85,6 +85,26 @@ std::vector<std::string> splitWords(const std::string& s)
     return words;
 }
 
+// The further options for the flow stage. Those that run sets itself, or that the report's set point
+// is computed with (the drag and the sphericity, read from the recipe's [flow]), are refused: given
+// here they would change the flow while the report stated the recipe's values.
+std::vector<std::string> checkedFlowArgs(const std::string& flowArgs)
+{
+    static const char* const ruled[] = {"--drag", "--ergun-preset", "--ergun-A", "--ergun-B", "--sphericity",
+                                        "--velocity", "--drive", "--suction-mmH2O", "--bed-file", "--diameter-mm",
+                                        "--coupling", "-o", "--output"};
+    std::vector<std::string> words = splitWords(flowArgs);
+    for (const std::string& w : words)
+        for (const char* option : ruled)
+            if (w == option || w.rfind(std::string(option) + "=", 0) == 0)
+                throw std::invalid_argument(fmt::format(
+                    "--flow-args {}: run sets it itself or reports with it; give the drag, the sphericity, the "
+                    "drive and the coupling in the run recipe's [flow] table (or --velocity / --suction of run), or "
+                    "run `sinterbed flow` on the bed",
+                    option));
+    return words;
+}
+
 void writeJson(const fs::path& file, const nlohmann::json& j) { std::ofstream(file) << j.dump(2) << "\n"; }
 
 // What the granulation hands on to the pack and flow stages (from the command line for a DEM
@@ -253,7 +273,7 @@ double flowStage(const RunOptions& o, const fs::path& out, const std::string& se
     else if (plan.velocity > 0) argv.insert(argv.end(), {"--velocity", fmt::format("{}", plan.velocity)});
     if (plan.cellSize) argv.insert(argv.end(), {"--cell-size-mm", fmt::format("{}", *plan.cellSize * 1e3)});
     argv.insert(argv.end(), plan.dragArgs.begin(), plan.dragArgs.end());
-    for (auto& w : splitWords(o.flowArgs)) argv.push_back(w);
+    for (auto& w : checkedFlowArgs(o.flowArgs)) argv.push_back(w);
     const auto& twoWayArgs = plan.twoWayArgs;
     if (!twoWayArgs.empty()) {
         // The bed as packed first: the compaction's "before".
@@ -351,6 +371,7 @@ void addRunCommand(CLI::App& app)
     cmd->add_option("--flow-args", o->flowArgs, "further options for `sinterbed flow`, separated by spaces");
     cmd->callback([o] {
         const fs::path out = fs::absolute(o->out);
+        checkedFlowArgs(o->flowArgs);  // before any packing
         if (o->seeds > 1 && !o->bed.empty()) throw std::invalid_argument("--seeds and --bed-file: a given bed has one seed");
         if (o->seeds > 1 && !sinterbed::app::isRunRecipe(o->recipe))
             throw std::invalid_argument("--seeds needs a run recipe (with [granulation]); " + o->recipe +

@@ -8,6 +8,20 @@ def ergun(us, eps, d, mu, rho):
     return 150 * mu * (1 - eps) ** 2 * us / (eps ** 3 * d * d) + 1.75 * rho * (1 - eps) * us * us / (eps ** 3 * d)
 
 
+# Ergun's constants (A, B) of dP/L = A mu (1-eps)^2 U / (eps^3 d^2) + B rho (1-eps) U^2 / (eps^3 d):
+# Ergun (1952), and Macdonald et al. (1979) for smooth and rough particles; the drag presets'.
+ERGUN_CONSTANTS = {"ergun": (150.0, 1.75), "macdonaldSmooth": (180.0, 1.8), "macdonaldRough": (180.0, 4.0)}
+
+
+def eisfeld_schnitzlein_constants(eps, d, D):
+    """The wall-corrected (A, B) Eisfeld & Schnitzlein's law amounts to at porosity eps and d/D:
+    A = K1 A_w^2, B = A_w / B_w with K1 = 154, A_w = 1 + 2 d / (3 D (1 - eps)),
+    B_w = (1.15 (d/D)^2 + 0.87)^2 (spheres)."""
+    aw = 1 + 2 * d / (3 * D * (1 - eps))
+    bw = (1.15 * (d / D) ** 2 + 0.87) ** 2
+    return 154 * aw ** 2, aw / bw
+
+
 def eisfeld_schnitzlein(us, eps, d, D, mu, rho):
     """Eisfeld & Schnitzlein (2001), spheres: K1 = 154, k1 = 1.15, k2 = 0.87 (wall-corrected Ergun)."""
     re = rho * us * d / mu

@@ -6,7 +6,7 @@ blend, the published numbers beside ours. Also the quantities whose spread over 
 of a `run --seeds N` folder gives."""
 import math
 
-from .correlations import AMBIENT_PA, air
+from .correlations import AMBIENT_PA, ERGUN_CONSTANTS, air, eisfeld_schnitzlein_constants
 from .published import PUB, SET_POINT
 from .set_point import PA_PER_MM_H2O, ergun_split, jpu, set_point_air, set_point_of_law
 
@@ -14,7 +14,26 @@ POT_HEIGHT = PUB["bed_height_m"]  # the pot-grate test's bed, 535 mm
 BASE = PUB["base_case"]
 
 
-def set_point(flow, sauter_m, sphericity=1.0):
+def drag_split(laws, eps, d_drag, pot_diameter_m):
+    """(A, B, words) of the Ergun form the run's drag takes in the bed, which shares its gradient
+    between the viscous and the inertial term: Gidaspow's dense branch is Ergun's (150, 1.75); the
+    Ergun law has its preset's constants; Eisfeld and Schnitzlein's are wall-corrected at the
+    bed's porosity and d/D. Beetstra-van der Hoef-Kuipers has no such form: Ergun's ratio is then
+    an approximation, and the words say so."""
+    drag = (laws or {}).get("drag") or "Gidaspow"
+    if drag == "Ergun":
+        preset = (laws or {}).get("ergun_preset") or "ergun"
+        a, b = ERGUN_CONSTANTS[preset]
+        return a, b, f"Ergun's form with the {preset} constants ({a:g}, {b:g})"
+    if drag == "EisfeldSchnitzlein" and pot_diameter_m:
+        a, b = eisfeld_schnitzlein_constants(eps, d_drag, pot_diameter_m)
+        return a, b, f"Eisfeld and Schnitzlein's wall-corrected constants ({a:.4g}, {b:.4g})"
+    if drag == "Gidaspow":
+        return 150.0, 1.75, "Ergun's constants (150, 1.75) of Gidaspow's dense branch"
+    return 150.0, 1.75, f"Ergun's constants (150, 1.75), an approximation for the {drag} drag"
+
+
+def set_point(flow, sauter_m, sphericity=1.0, laws=None, pot_diameter_m=None):
     """The set-point velocity and JPU over the pot's 535 mm from the run's one velocity: its gradient
     split into Ergun's viscous and inertial terms (set_point.ergun_split) at the CFD's mean bed
     porosity, the drag's diameter (sphericity times the bed's Sauter diameter: the drag takes
@@ -30,19 +49,21 @@ def set_point(flow, sauter_m, sphericity=1.0):
         gas_note = "air at the run's mean bed pressure (the flow summary names no gas)"
     rho_sp = set_point_air()[1]
     d_drag = sphericity * sauter_m
-    a, b_run = ergun_split(u0, g0, eps, d_drag, mu, rho)
+    big_a, big_b, split_words = drag_split(laws, eps, d_drag, pot_diameter_m)
+    a, b_run = ergun_split(u0, g0, eps, d_drag, mu, rho, constants=(big_a, big_b))
     u, a, b = set_point_of_law(a, b_run / rho, POT_HEIGHT)
     return dict(set_point_Pa=SET_POINT, set_point_mmH2O=SET_POINT / PA_PER_MM_H2O, bed_height_m=POT_HEIGHT,
                 velocity_m_s=u, flow_per_area_m_per_min=60 * u, jpu=jpu(u, POT_HEIGHT, SET_POINT),
                 law=dict(form="dP/L = a U + b U^2", a_Pa_s_per_m2=a, b_Pa_s2_per_m3=b,
-                         split="Ergun's ratio b/a = 1.75 rho phi d32 / (150 mu (1 - porosity))",
+                         split=f"b/a = B rho phi d32 / (A mu (1 - porosity)) with {split_words}",
+                         ergun_A=big_a, ergun_B=big_b,
                          porosity=eps, sauter_diameter_m=sauter_m, sphericity=sphericity,
                          drag_diameter_m=d_drag, gas_viscosity_Pa_s=mu,
                          gas_density_run_kg_m3=rho, gas_density_set_point_kg_m3=rho_sp, gas=gas_note,
                          run_velocity_m_s=u0, run_gradient_Pa_per_m=g0,
                          viscous_share_at_set_point=a * u / (a * u + b * u * u)),
                 method=(f"The run's bed gradient ({g0:,.0f} Pa/m at {u0:.3f} m/s) is split into a viscous and an "
-                        f"inertial term in Ergun's ratio at the bed's porosity ({eps:.3f}, CFD mean) and the drag's "
+                        f"inertial term in the ratio of {split_words} at the bed's porosity ({eps:.3f}, CFD mean) and the drag's "
                         f"diameter ({1e3 * d_drag:.2f} mm: sphericity {sphericity:.3g} times the Sauter diameter "
                         f"{1e3 * sauter_m:.2f} mm), the inertial term carried to the gas at the set point's "
                         f"mean bed pressure, and dP/L = a U + b U^2 solved for {SET_POINT:,.2f} Pa "
@@ -143,7 +164,7 @@ def single_results(r):
     # the fill height takes that out: what the pot filled to its rim would show.
     if run.get("fill_height_m") and h_bed > 0:
         s["flow"]["dp_at_fill_height_Pa"] = flow["dp_bed_Pa"] * run["fill_height_m"] / h_bed
-    s["set_point"] = set_point(flow, sauter, drag_sphericity(run, bed, d))
+    s["set_point"] = set_point(flow, sauter, drag_sphericity(run, bed, d), run.get("laws"), run.get("pot_diameter_m"))
     if r.get("compaction"):
         s["compaction"] = compaction(r["compaction"], flow)
     s["published"] = published_beside(s, run)

@@ -4,7 +4,7 @@ over the pot's height, and the JPU read there. A bed's gradient is Forchheimer's
 g(U) = dP/L = a U + c rho U^2 (Ergun's form: a viscous term and an inertial one that goes with the
 gas density rho); a and c come either from a least-squares fit through flow cases at several
 velocities, each at its own gas (forchheimer_fit_gas), or, for a run at one velocity, from that
-run's gradient split by Ergun's ratio of the two terms at the bed's own porosity, drag diameter
+run's gradient split in the ratio of the two terms of the run's drag in Ergun's form at the bed's own porosity, drag diameter
 (sphericity times Sauter diameter) and gas (ergun_split). Either law is read at the gas of the set
 point itself (set_point_of_law), so a curve and a single run answer for the same air."""
 import math
@@ -63,17 +63,18 @@ def set_point_of_law(a, c, height, dp=SET_POINT):
     return set_point_root(a, b, height, dp), a, b
 
 
-def ergun_split(u, gradient, eps, d, mu, rho, rho_at=None):
+def ergun_split(u, gradient, eps, d, mu, rho, rho_at=None, constants=(150.0, 1.75)):
     """(a, b) of g(U) = a U + b U^2 through one measured point (u, gradient), the point's gradient
-    shared between the two terms as Ergun's are at porosity eps, drag diameter d (the sphericity
-    times the Sauter diameter: the drag's Ergun branch takes phi d) and gas (mu, rho):
-    b / a = 1.75 rho d / (150 mu (1 - eps)). The inertial term goes with the gas density, so
-    rho_at (the density at the point the law is used at) scales b by rho_at / rho."""
+    shared between the two terms as an Ergun-form law's with `constants` (A, B) are at porosity
+    eps, drag diameter d (the sphericity times the Sauter diameter: the drag's Ergun branch takes
+    phi d) and gas (mu, rho): b / a = B rho d / (A mu (1 - eps)). The inertial term goes with the
+    gas density, so rho_at (the density at the point the law is used at) scales b by rho_at / rho."""
     if not (u > 0 and gradient > 0 and 0 < eps < 1 and d > 0 and mu > 0 and rho > 0):
         raise ValueError(f"ergun_split: needs U > 0, dP/L > 0, 0 < porosity < 1, d > 0, mu > 0, rho > 0; got "
                          f"U {u:g} m/s, dP/L {gradient:g} Pa/m, porosity {eps:g}, d {d:g} m, mu {mu:g} Pa s, "
                          f"rho {rho:g} kg/m3")
-    ratio = 1.75 * rho * d / (150 * mu * (1 - eps))  # b / a
+    big_a, big_b = constants
+    ratio = big_b * rho * d / (big_a * mu * (1 - eps))  # b / a
     viscous_share = 1 / (1 + ratio * u)               # a u / (a u + b u^2)
     a = viscous_share * gradient / u
     b = (1 - viscous_share) * gradient / (u * u)

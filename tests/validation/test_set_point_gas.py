@@ -37,14 +37,15 @@ def rho_at(dp):
     return (P0 - dp / 2) / (R_AIR * T)
 
 
-def case(u, h=H):
+def case(u, h=H, law=(A, C)):
     """(gradient, gas density) of the bed at velocity u: the density at the mean bed pressure,
     which depends on the drop (a fixed point, converged to rounding)."""
+    a, c = law
     rho = rho_at(0)
     for _ in range(60):
-        g = A * u + C * rho * u * u
+        g = a * u + c * rho * u * u
         rho = rho_at(g * h)
-    return A * u + C * rho * u * u, rho
+    return a * u + c * rho * u * u, rho
 
 
 RHO_SP = rho_at(SET_POINT)
@@ -130,10 +131,11 @@ diameter = {D32}
 """
 
 
-def write_run(folder, run_sphericity, bed_sphericity):
-    """A run folder of one velocity (0.68 m/s) on a bed of 4 mm granules (d32 = 4 mm exactly)."""
+def write_run(folder, run_sphericity, bed_sphericity, law=(A, C), laws=None):
+    """A run folder of one velocity (0.68 m/s) on a bed of 4 mm granules (d32 = 4 mm exactly) whose
+    gradient follows `law` (a, c); run.json names the drag `laws` when given."""
     u = 0.68
-    g, rho = case(u)
+    g, rho = case(u, law=law)
     n = 400
     os.makedirs(os.path.join(folder, "bed"))
     os.makedirs(os.path.join(folder, "case/postProcessing/potGrate"))
@@ -160,6 +162,8 @@ def write_run(folder, run_sphericity, bed_sphericity):
                fill_height_m=H, velocity_m_s=u, suction=False)
     if run_sphericity is not None:
         run["sphericity"] = run_sphericity
+    if laws is not None:
+        run["laws"] = laws
     with open(os.path.join(folder, "run.json"), "w") as f:
         json.dump(run, f)
 
@@ -173,3 +177,38 @@ def test_the_single_runs_set_point_splits_at_the_sphericity_times_d32(tmp_path, 
     sp = json.load(open(os.path.join(folder, "summary.json")))["set_point"]
     assert abs(sp["velocity_m_s"] / U_SP - 1) < 1e-9 and abs(sp["jpu"] / JPU_SP - 1) < 1e-9, \
         f"({where}) U {sp['velocity_m_s']:.6f} m/s, JPU {sp['jpu']:.4f}; closed form {U_SP:.6f} m/s, {JPU_SP:.4f}"
+
+
+def ergun_form(big_a, big_b, d):
+    """(a, c) of an Ergun-form law with constants (A, B) at the module's porosity and gas, drag diameter d."""
+    return big_a * MU * (1 - EPS) ** 2 / (EPS ** 3 * d * d), big_b * (1 - EPS) / (EPS ** 3 * d)
+
+
+def root(a, c):
+    b = c * RHO_SP
+    return (-a + math.sqrt(a * a + 4 * b * G_SP)) / (2 * b)
+
+
+def eisfeld_schnitzlein(d):
+    """Eisfeld and Schnitzlein (2001), spheres: K1 = 154, k1 = 1.15, k2 = 0.87, at d / D_POT."""
+    aw = 1 + 2 * d / (3 * D_POT * (1 - EPS))
+    bw = (1.15 * (d / D_POT) ** 2 + 0.87) ** 2
+    return ergun_form(154 * aw ** 2, aw / bw, d)
+
+
+@pytest.mark.parametrize("laws, law", [
+    (dict(drag="Ergun", ergun_preset="macdonaldRough"), ergun_form(180, 4.0, D32)),
+    (dict(drag="Ergun", ergun_preset="macdonaldSmooth"), ergun_form(180, 1.8, D32)),
+    (dict(drag="Ergun", ergun_preset=""), ergun_form(150, 1.75, D32)),
+    (dict(drag="EisfeldSchnitzlein", ergun_preset=""), eisfeld_schnitzlein(D32)),
+], ids=["macdonaldRough", "macdonaldSmooth", "ergun", "EisfeldSchnitzlein"])
+def test_the_single_runs_set_point_splits_in_the_ratio_of_the_runs_own_drag(tmp_path, laws, law):
+    """Macdonald's rough constants put 1.9 times Ergun's share into the inertial term; splitting a
+    rough bed's one velocity in Ergun's ratio had put its set point 2.4 % high."""
+    folder = str(tmp_path / "run")
+    write_run(folder, 1.0, None, law=law, laws=laws)
+    r = run_module("plots.run_report", folder)
+    assert r.returncode == 0, r.stderr[-500:]
+    sp = json.load(open(os.path.join(folder, "summary.json")))["set_point"]
+    want = root(*law)
+    assert abs(sp["velocity_m_s"] / want - 1) < 1e-9, f"U {sp['velocity_m_s']:.6f} m/s; closed form {want:.6f} m/s"
