@@ -194,3 +194,11 @@ def test_its_summary_has_both_seeds_and_their_jpu_spread(two_seeds):
     st = s2["spread"]["JPU at the set point over 535 mm"]
     assert (s2["folders"] == ["seed-1", "seed-2"] and st["n"] == 2 and abs(st["mean"] - sum(per) / 2) < 1e-9
             and st["min"] == min(per) and st["max"] == max(per)), f"{st}; per seed {per}; folders {s2['folders']}"
+
+
+@pytest.mark.parametrize("option", ["--sphericity 0.7", "--drag Ergun", "--ergun-preset=macdonaldRough", "--velocity 2"])
+def test_flow_args_that_the_report_would_misstate_are_refused_before_packing(run, workdir, recipe, option):
+    folder = os.path.join(workdir, "flow_args")
+    r = run(recipe, "-o", folder, "--flow-args", option)
+    assert r.returncode != 0 and f"--flow-args {option.split('=')[0].split()[0]}" in r.stderr, r.stderr[-400:]
+    assert not os.path.exists(os.path.join(folder, "bed")), "a pack was started"
