@@ -112,13 +112,16 @@ void overrideFlowAndSolver(const CaseOptions& o, CaseSpec& c)
     if (o.transient) c.solver.steady = false;
 }
 
-// Every particle of the DEM bed in FILE inside the case's pot; returns their mean diameter.
-double meanDiameterInPot(const sinterbed::coupling::ParticleBed& bed, const std::string& file, double potDiameter)
+// Every particle of the DEM bed in FILE inside the case's pot; returns their Sauter mean diameter
+// (sum d^3 / sum d^2: the bed's volume over its surface, as the drag takes it).
+double sauterDiameterInPot(const sinterbed::coupling::ParticleBed& bed, const std::string& file, double potDiameter)
 {
-    double dsum = 0;
+    double d2 = 0, d3 = 0;
     for (std::size_t i = 0; i < bed.radius.size(); ++i) {
         const auto& x = bed.position[i];
-        dsum += 2 * bed.radius[i];
+        const double d = 2 * bed.radius[i];
+        d2 += d * d;
+        d3 += d * d * d;
         // The bed's reader checks the pot the bed was packed in; this case's pot (--diameter-mm
         // or the case recipe) may be narrower, and a particle as wide as it blocks the pot.
         if (!(2 * bed.radius[i] < potDiameter))
@@ -134,7 +137,7 @@ double meanDiameterInPot(const sinterbed::coupling::ParticleBed& bed, const std:
                 "--bed-file: particle {} (radius {} m) at r = {} m does not fit the pot of diameter {} m",
                 i, bed.radius[i], std::hypot(x[0], x[1]), potDiameter));
     }
-    return dsum / double(bed.radius.size());
+    return d3 / d2;
 }
 
 // With a DEM bed the porosity, the particle size and the wall's loosening come from its
@@ -191,7 +194,10 @@ void takeDemBed(const CaseOptions& o, CaseSpec& c)
             "--bed-height-mm {}: the DEM bed in {} is {:.2f} mm tall, taller than the pot's bed section; "
             "leave --bed-height-mm out to take the DEM bed's height",
             *o.bedHeightMm, file, 1e3 * bed.bedHeight));
-    c.bed.particleDiameter = meanDiameterInPot(bed, file, c.pot.diameter);
+    // The coupling maps the bed cell by cell; the bed's own means go into the prescribed entries,
+    // so that a case switched to source prescribed by hand is the same bed on average.
+    c.bed.particleDiameter = sauterDiameterInPot(bed, file, c.pot.diameter);
+    c.bed.porosity = bed.porosityOverall;
     if (c.bed.coupling == "two-way") {
         const auto ckpt = std::filesystem::absolute(file).parent_path() / "checkpoint.h5";
         if (!std::filesystem::exists(ckpt))

@@ -107,3 +107,18 @@ def test_a_particle_as_wide_as_the_pot_is_refused_when_the_bed_names_no_pot(work
     write_bed(small_only, big=False, pot_recipe="")
     rc, out, written = case(work, "narrow_small", small_only, "--diameter-mm", 10)
     assert rc == 0 and written, out[-300:]
+
+
+def test_the_cases_prescribed_entries_hold_the_beds_own_sauter_diameter_and_porosity(work, bed_in_100_mm_pot):
+    """Unused while the coupling maps the bed, but a case switched to source prescribed by hand
+    must be the same bed on average: sum d^3 / sum d^2 (not the number mean) and the bed's porosity."""
+    rc, out, written = case(work, "prescribed_means", bed_in_100_mm_pot)
+    assert rc == 0, out[-300:]
+    with h5py.File(bed_in_100_mm_pot, "r") as f:
+        d = 2 * f["particles/radius"][:]
+        porosity = float(f["report"].attrs["porosity_overall"])
+    text = open(os.path.join(work, "prescribed_means", "constant", "bedProperties")).read()
+    block = text[text.index("prescribed\n{"):]
+    values = {line.split()[0]: float(line.split()[1].rstrip(";")) for line in block.splitlines()[2:4]}
+    assert abs(values["diameter"] / ((d ** 3).sum() / (d ** 2).sum()) - 1) < 1e-12, values
+    assert abs(values["porosity"] - porosity) < 1e-12, values
