@@ -108,6 +108,22 @@ TEST(FieldTable, ValuesSetInCodeAreCheckedInTheFieldsOwnUnit)
     }
 }
 
+TEST(FieldTable, WordsSetInCodeAreCheckedAgainstTheOptions)
+{
+    const auto t = potTable();
+    Pot p;
+    t.applyDefaults(p);
+    p.law = "linear";
+    EXPECT_NO_THROW(t.check(p, ""));
+    p.law = "Hertz";  // the options are case-sensitive, as a file's are
+    try {
+        t.check(p, "--law");
+        FAIL() << "a word no option names accepted";
+    } catch (const ConfigError& e) {
+        EXPECT_STREQ(e.what(), "--law: pot.law = \"Hertz\": allowed \"hertz\", \"linear\"");
+    }
+}
+
 TEST(FieldTable, OpenEndsAndAZeroForNoneAreHonoured)
 {
     const Range unitInterval{0, 1, true, false};

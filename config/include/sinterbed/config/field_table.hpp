@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -132,6 +133,14 @@ public:
             refuse(quotedText(word), names);
         };
         f.reset = [=](T& v) { v.*member = def; };
+        // A word set in code (a command-line option) is checked too; `def` stands for itself.
+        f.word = [=](const T& v) -> std::optional<std::pair<std::string, std::string>> {
+            if (v.*member == def) return std::nullopt;
+            for (const auto& o : options)
+                if (v.*member == o.value) return std::nullopt;
+            if constexpr (std::is_same_v<V, std::string>) return std::make_pair(quotedText(v.*member), names);
+            else return std::make_pair(std::string("a value no option names"), names);
+        };
         return add(std::move(f));
     }
 
@@ -161,11 +170,13 @@ public:
         return given;
     }
 
-    /// Checks numbers set in code (from command-line options) against the declared ranges; the
-    /// message shows the value in the field's own unit.
+    /// Checks numbers and choices set in code (from command-line options) against the declared
+    /// ranges and options; the message shows a number in the field's own unit.
     void check(const T& v, const std::string& source) const
     {
         for (const auto& f : fields_) {
+            if (f.word)
+                if (const auto bad = f.word(v)) refuseField(source, name_, f.doc.key, bad->first, bad->second);
             if (!f.value) continue;
             const std::optional<double> x = f.value(v);
             if (x && !(std::isfinite(*x) && f.range.contains(*x)))
@@ -195,6 +206,8 @@ private:
         std::function<void(T&)> reset;
         std::function<std::optional<double>(const T&)> value;  // numbers only, in the field's unit
         Range range{0, 0};
+        // choices only: the value as shown and the allowed words, when it is no option's
+        std::function<std::optional<std::pair<std::string, std::string>>(const T&)> word{};
     };
 
     Field numberField(const char* key, Unit u, Range r, std::string defaultText, const char* doc) const
