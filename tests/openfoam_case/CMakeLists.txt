@@ -1,4 +1,4 @@
-add_executable(sinterbed_case_tests test_case_generator.cpp)
+add_executable(sinterbed_case_tests test_case_generator.cpp test_case_fields.cpp)
 target_link_libraries(sinterbed_case_tests PRIVATE sinterbed_case GTest::gtest_main)
 gtest_discover_tests(sinterbed_case_tests TEST_PREFIX "case." DISCOVERY_TIMEOUT 60)
 

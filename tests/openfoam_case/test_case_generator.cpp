@@ -44,6 +44,28 @@ void expectRejected(CaseSpec spec, const std::string& needle1, const std::string
     }
 }
 
+// A pot of the given diameter, bed height, freeboard and plenum (m).
+PotGeometry pot(double diameter, double bedHeight, double freeboard, double plenum)
+{
+    PotGeometry p;
+    p.diameter = diameter;
+    p.bedHeight = bedHeight;
+    p.freeboard = freeboard;
+    p.plenum = plenum;
+    return p;
+}
+
+// The default O-grid at a cell size (m), the axial size the same.
+MeshSpec cells(double cellSize)
+{
+    MeshSpec m;
+    m.cellSize = cellSize;
+    m.axialCellSize = 0;
+    m.innerSquare = 0.45;
+    m.wallGrading = 1;
+    return m;
+}
+
 struct Vertex { double x, y, z; };
 
 std::vector<Vertex> vertices(const std::string& dict)
@@ -66,35 +88,35 @@ TEST(CaseGenerator, RejectsBadValuesNamingTheField)
 {
     CaseSpec s;
     s.pot.diameter = -0.1;
-    expectRejected(s, "pot.diameter = -0.1 m", "[0.01, 5] m");
+    expectRejected(s, "pot.diameter_mm = -100:", "10 .. 5000 mm");
     s = {};
     s.bed.porosity = 0;
-    expectRejected(s, "bed.porosity = 0", "(0, 1]");
+    expectRejected(s, "bed.porosity = 0:", "(0, 1]");
     s = {};
     s.bed.porosity = 1.01;
     expectRejected(s, "bed.porosity = 1.01", "(0, 1]");
     s = {};
     s.bed.particleDiameter = 0.2;
-    expectRejected(s, "bed.particle_diameter", "smaller than the pot diameter");
+    expectRejected(s, "bed.particle_diameter_mm = 200:", "smaller than the pot diameter (pot.diameter_mm = 140)");
     s = {};
     s.bed.source = "dem";
-    expectRejected(s, "bed.source = 'dem'", "prescribed, fields, registry");
+    expectRejected(s, "bed.source = \"dem\"", "\"prescribed\", \"fields\", \"registry\"");
     s = {};
     s.flow.drive = Drive::Suction;
     s.flow.suction = 2e5;
-    expectRejected(s, "flow.suction", "below the ambient pressure");
+    expectRejected(s, "flow.suction_mm_h2o = 20394.3:", "below the ambient pressure");
     s = {};
     s.mesh.cellSize = 0.05;
-    expectRejected(s, "mesh.cell_size", "quarter of the pot diameter");
+    expectRejected(s, "mesh.cell_size_mm = 50:", "quarter of the pot diameter (pot.diameter_mm = 140)");
     s = {};
     s.solver.np = 0;
-    expectRejected(s, "solver.np = 0", "[1, 1024]");
+    expectRejected(s, "solver.np = 0:", "a whole number, 1 .. 1024");
 }
 
 TEST(CaseGenerator, OGridHasFacesAtGridAndBedTop)
 {
     CaseSpec s;
-    s.pot = {0.140, 0.535, 0.030, 0.050};
+    s.pot = pot(0.140, 0.535, 0.030, 0.050);
     const fs::path dir = freshDir("ogrid");
     writePotGrateCase(s, dir);
     const std::string dict = slurp(dir / "system/blockMeshDict");
@@ -166,7 +188,7 @@ TEST(CaseRecipe, ReadsMillimetresAndRejectsUnknownKeys)
     fs::create_directories(dir);
     {
         std::ofstream(dir / "ok.toml") << "[pot]\ndiameter_mm = 70\nbed_height_mm = 200\n"
-                                          "[flow]\ndrive = \"suction\"\nsuction_mmH2O = 1000\n";
+                                          "[flow]\ndrive = \"suction\"\nsuction_mm_h2o = 1000\n";
     }
     const CaseSpec c = loadCaseRecipe(dir / "ok.toml");
     EXPECT_NEAR(c.pot.diameter, 0.070, 1e-15);
@@ -180,7 +202,7 @@ TEST(CaseRecipe, ReadsMillimetresAndRejectsUnknownKeys)
         loadCaseRecipe(dir / "typo.toml");
         FAIL() << "typo accepted";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("pot.diametre_mm: unknown entry"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("unknown key pot.diametre_mm: allowed diameter_mm"), std::string::npos) << e.what();
     }
     {
         std::ofstream(dir / "text.toml") << "[bed]\nporosity = \"loose\"\n";
@@ -206,7 +228,7 @@ double blockCells(const std::string& dict)
 TEST(CaseLimits, CellCountEstimateIsTheWrittenMeshs)
 {
     CaseSpec s;
-    s.pot = {0.070, 0.200, 0.040, 0.020};
+    s.pot = pot(0.070, 0.200, 0.040, 0.020);
     s.mesh.cellSize = 0.004;
     s.mesh.axialCellSize = 0.006;
     const fs::path dir = freshDir("cellcount");
@@ -220,7 +242,7 @@ TEST(CaseLimits, MeshBeyondTheCellLimitIsRefusedBeforeWriting)
 {
     CaseSpec s;
     s.mesh.cellSize = 1e-12;  // 1e-9 mm: ~1e28 cells, an int overflow in blockMeshDict
-    expectRejected(s, "mesh.cell_size = 1e-12 m (1e-09 mm)", "more than the limit of 2e+07");
+    expectRejected(s, "mesh.cell_size_mm = 1e-09:", "more than the limit of 2e+07");
     try {
         validate(s);
     } catch (const std::invalid_argument& e) {
@@ -240,7 +262,7 @@ TEST(CaseLimits, MeshBeyondTheCellLimitIsRefusedBeforeWriting)
     // 10 % finer does not.
     s = {};
     double ok = 0.005;
-    while (meshCellCount(s.pot, {ok * 0.99, 0, 0.45, 1}) <= limits::maxCells) ok *= 0.99;
+    while (meshCellCount(s.pot, cells(ok * 0.99)) <= limits::maxCells) ok *= 0.99;
     s.mesh.cellSize = ok;
     EXPECT_NO_THROW(validate(s)) << meshCellCount(s.pot, s.mesh);
     s.mesh.cellSize = ok * 0.9;
@@ -248,29 +270,29 @@ TEST(CaseLimits, MeshBeyondTheCellLimitIsRefusedBeforeWriting)
     // A fine axial size alone is caught too.
     s = {};
     s.mesh.axialCellSize = 1e-9;
-    expectRejected(s, "mesh.cell_size", "more than the limit");
+    expectRejected(s, "mesh.cell_size_mm = 5: allowed larger cells: with axial cells of 1e-06 mm", "more than the limit");
 }
 
 TEST(CaseLimits, GeometryOutsidePhysicalRanges)
 {
     CaseSpec s;
     s.pot.diameter = 1e297;  // 1e300 mm
-    expectRejected(s, "pot.diameter = 1e+297 m", "[0.01, 5] m");
+    expectRejected(s, "pot.diameter_mm = 1e+300:", "10 .. 5000 mm");
     s = {};
     s.pot.bedHeight = 1e297;
-    expectRejected(s, "pot.bed_height = 1e+297 m", "[0.01, 5] m");
+    expectRejected(s, "pot.bed_height_mm = 1e+300:", "10 .. 5000 mm");
     s = {};
     s.pot.bedHeight = 0.005;
-    expectRejected(s, "pot.bed_height = 0.005 m (5 mm)", "[0.01, 5] m");
+    expectRejected(s, "pot.bed_height_mm = 5:", "10 .. 5000 mm");
     s = {};
     s.pot.diameter = std::nan("");
-    expectRejected(s, "pot.diameter = nan", "[0.01, 5] m");
+    expectRejected(s, "pot.diameter_mm = nan:", "10 .. 5000 mm");
     s = {};
     s.pot.freeboard = std::numeric_limits<double>::infinity();
-    expectRejected(s, "pot.freeboard = inf", "[0, 5] m");
+    expectRejected(s, "pot.freeboard_mm = inf:", "0 or 1 .. 5000 mm");
     s = {};
     s.pot.plenum = -0.01;
-    expectRejected(s, "pot.plenum = -0.01", "[0, 5] m");
+    expectRejected(s, "pot.plenum_mm = -10:", "0 or 1 .. 5000 mm");
     s = {};
     s.pot.diameter = 5.0;
     s.pot.bedHeight = 5.0;
@@ -282,36 +304,36 @@ TEST(CaseLimits, GasStateOutsideTheAirModelsRange)
 {
     CaseSpec s;
     s.flow.temperature = 1e300;
-    expectRejected(s, "flow.temperature = 1e+300 K", "[170, 1900] K");
+    expectRejected(s, "flow.temperature_k = 1e+300:", "170 .. 1900 K");
     s.flow.temperature = 100;
-    expectRejected(s, "flow.temperature = 100 K", "Sutherland");
+    expectRejected(s, "flow.temperature_k = 100:", "170 .. 1900 K");
     s.flow.temperature = std::nan("");
-    expectRejected(s, "flow.temperature = nan K", "[170, 1900] K");
+    expectRejected(s, "flow.temperature_k = nan:", "170 .. 1900 K");
     s = {};
     s.flow.temperature = 1900;
     EXPECT_NO_THROW(validate(s));
     s = {};
     s.flow.ambientPressure = 1e300;
-    expectRejected(s, "flow.ambient_pressure = 1e+300 Pa", "[10000, 1000000] Pa");
+    expectRejected(s, "flow.ambient_pressure_pa = 1e+300:", "10000 .. 1e+06 Pa");
     s = {};
     s.flow.superficialVelocity = 1e300;
-    expectRejected(s, "flow.superficial_velocity = 1e+300 m/s", "(0, 30] m/s");
+    expectRejected(s, "flow.velocity_m_s = 1e+300:", "(0, 30] m/s");
     s.flow.superficialVelocity = std::numeric_limits<double>::infinity();
-    expectRejected(s, "flow.superficial_velocity = inf m/s", "(0, 30] m/s");
+    expectRejected(s, "flow.velocity_m_s = inf:", "(0, 30] m/s");
     s.flow.superficialVelocity = 0;
-    expectRejected(s, "flow.superficial_velocity = 0 m/s", "(0, 30] m/s");
+    expectRejected(s, "flow.velocity_m_s = 0:", "(0, 30] m/s");
     s = {};
     s.flow.drive = Drive::Suction;
     s.flow.suction = 0.6 * s.flow.ambientPressure;
-    expectRejected(s, "flow.suction = 60795 Pa", "(0, 50662.5] Pa");
+    expectRejected(s, "flow.suction_mm_h2o = 6199.36:", "at most half the ambient pressure, 5166.14 mm H2O");
     s.flow.suction = std::nan("");
-    expectRejected(s, "flow.suction = nan", "> 0");
+    expectRejected(s, "flow.suction_mm_h2o = nan:", "(0, inf) mm H2O");
     s = {};
     s.flow.rho = 1e300;
-    expectRejected(s, "flow.rho = 1e+300 kg/m3", "[0.01, 100] kg/m3");
+    expectRejected(s, "flow.density_kg_m3 = 1e+300:", "0.01 .. 100 kg/m3");
     s = {};
     s.flow.effectiveViscosityFactor = std::nan("");
-    expectRejected(s, "flow.effective_viscosity_factor = nan", "(0, 100]");
+    expectRejected(s, "flow.effective_viscosity_factor = nan:", "(0, 100]");
 }
 
 TEST(CaseLimits, NonFiniteBedAndSolverValues)
@@ -319,35 +341,35 @@ TEST(CaseLimits, NonFiniteBedAndSolverValues)
     const double inf = std::numeric_limits<double>::infinity(), nan = std::nan("");
     CaseSpec s;
     s.bed.porosity = nan;
-    expectRejected(s, "bed.porosity = nan", "(0, 1]");
+    expectRejected(s, "bed.porosity = nan:", "(0, 1]");
     s = {};
     s.bed.particleDiameter = 1e-9;
-    expectRejected(s, "bed.particle_diameter = 1e-09 m", "[1e-06, 0.14] m");
+    expectRejected(s, "bed.particle_diameter_mm = 1e-06:", "0.001 .. 5000 mm");
     s = {};
     s.bed.decayLength = inf;
-    expectRejected(s, "bed.decay_length = inf", "[1e-06, 0.07] m");
+    expectRejected(s, "bed.decay_length_mm = inf:", "0.001 .. 2500 mm");
     s = {};
     s.bed.smoothingWidth = inf;
-    expectRejected(s, "bed.smoothing_width = inf", "[0, 100]");
+    expectRejected(s, "bed.smoothing_width = inf:", "0 .. 100");
     s = {};
     s.bed.source = "registry";
     s.bed.bedFile = "bed.h5";
     s.bed.coupling = "two-way";
     s.bed.demTimePerExchange = inf;
-    expectRejected(s, "bed.dem_time_per_exchange = inf s", "(0, 10] s");
+    expectRejected(s, "bed.dem_time_per_exchange_s = inf:", "(0, 10] s");
     s.bed.demTimePerExchange = 0.01;
     s.bed.settledDisplacement = nan;
-    expectRejected(s, "bed.settled_displacement = nan", "[0, 1]");
+    expectRejected(s, "bed.settled_displacement = nan:", "0 .. 1");
     s = {};
     s.solver.pressureDropTolerance = inf;
-    expectRejected(s, "solver.pressure_drop_tolerance = inf", "[0, 1]");
+    expectRejected(s, "solver.pressure_drop_tolerance = inf:", "0 .. 1");
     s = {};
     s.solver.steady = false;
     s.solver.transientEndTime = 3600;  // the longest run, at a step of 0.1 ms: 3.6e7 steps
     s.solver.transientDeltaT = 1e-4;
-    expectRejected(s, "solver.end_time = 3600 s", "time steps, more than the limit of 1e+07");
+    expectRejected(s, "solver.end_time_s = 3600:", "3.6e+07 time steps, more than the limit of 1e+07");
     s.solver.transientEndTime = inf;
-    expectRejected(s, "solver.end_time = inf s", "(0, 3600] s");
+    expectRejected(s, "solver.end_time_s = inf:", "(0, 3600] s");
 }
 
 TEST(CaseLimits, RecipeCountsMustBeWholeNumbers)
@@ -361,7 +383,7 @@ TEST(CaseLimits, RecipeCountsMustBeWholeNumbers)
         loadCaseRecipe(dir / "huge.toml");
         FAIL() << "1e300 iterations accepted";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("solver.max_iterations = 1e+300: must be a whole number"),
+        EXPECT_NE(std::string(e.what()).find("solver.max_iterations = 1e+300: allowed 1 .. 1e+09"),
                   std::string::npos) << e.what();
     }
     {
@@ -369,13 +391,13 @@ TEST(CaseLimits, RecipeCountsMustBeWholeNumbers)
     }
     EXPECT_THROW(loadCaseRecipe(dir / "half.toml"), std::invalid_argument);
     {
-        std::ofstream(dir / "hot.toml") << "[flow]\ntemperature_K = 1e300\n";
+        std::ofstream(dir / "hot.toml") << "[flow]\ntemperature_k = 1e300\n";
     }
     try {
         loadCaseRecipe(dir / "hot.toml");
         FAIL() << "1e300 K accepted";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("flow.temperature = 1e+300 K"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("hot.toml: flow.temperature_k = 1e+300: allowed 170 .. 1900 K"), std::string::npos) << e.what();
     }
 }
 
@@ -581,33 +603,34 @@ TEST(CaseDrag, BadLawsAndConstantsAreRefusedNamingWhatIsAllowed)
 {
     CaseSpec s;
     s.flow.drag = "Stokes";
-    expectRejected(s, "flow.drag = 'Stokes'", "Gidaspow, Ergun, BeetstraVanDerHoefKuipers, EisfeldSchnitzlein");
+    expectRejected(s, "flow.drag = \"Stokes\"", "\"Gidaspow\", \"Ergun\", \"BeetstraVanDerHoefKuipers\", \"EisfeldSchnitzlein\"");
     s.flow.drag = "Ergun";
     s.flow.ergunPreset = "kozeny";
-    expectRejected(s, "flow.ergun_preset = 'kozeny'", "ergun, macdonaldSmooth, macdonaldRough");
+    expectRejected(s, "flow.ergun_preset = \"kozeny\"", "\"ergun\", \"macdonaldSmooth\", \"macdonaldRough\"");
     s.flow.ergunPreset = "ergun";
     s.flow.ergunA = 150;
-    expectRejected(s, "flow.ergun_preset = 'ergun' and flow.ergun_A/ergun_B given together", "not both");
+    expectRejected(s, "flow.ergun_preset = \"ergun\": allowed a preset or flow.ergun_A and flow.ergun_B", "not both");
     s.flow.ergunPreset.clear();
-    expectRejected(s, "flow.ergun_A given without flow.ergun_B", "both A and B");
+    expectRejected(s, "flow.ergun_A = 150: allowed only together with flow.ergun_B", "both A and B");
     s.flow.ergunB = 1.75;
     s.flow.ergunA = -150;
-    expectRejected(s, "flow.ergun_A = -150", "> 0");
+    expectRejected(s, "flow.ergun_A = -150:", "(0, inf)");
     s.flow.ergunA = 150;
     s.flow.ergunB = -1;
-    expectRejected(s, "flow.ergun_B = -1", ">= 0");
+    expectRejected(s, "flow.ergun_B = -1:", "[0, inf)");
     s.flow.ergunB = 1.75;
     EXPECT_NO_THROW(validate(s));
     s.flow.drag = "Gidaspow";
-    expectRejected(s, "Ergun's constants apply with flow.drag = 'Ergun' only", "not with flow.drag = 'Gidaspow'");
+    expectRejected(s, "flow.ergun_A = 150: allowed only with flow.drag = \"Ergun\"", "not with flow.drag = \"Gidaspow\"");
 
     CaseSpec w;
     w.flow.drag = "EisfeldSchnitzlein";
     w.bed.radialProfile = "exponential";
-    expectRejected(w, "bed.radial_profile = 'exponential' with flow.drag = 'EisfeldSchnitzlein'", "count twice");
+    expectRejected(w, "bed.radial_profile = \"exponential\": allowed \"none\" with flow.drag = \"EisfeldSchnitzlein\"",
+                   "count twice");
     w.bed.radialProfile = "none";
     w.bed.switching = "blended";
-    expectRejected(w, "bed.switching = 'blended'", "flow.drag is 'EisfeldSchnitzlein'");
+    expectRejected(w, "bed.switching = \"blended\"", "not with flow.drag = \"EisfeldSchnitzlein\"");
 }
 
 TEST(CaseDrag, RecipeKeys)
@@ -628,7 +651,7 @@ TEST(CaseDrag, RecipeKeys)
         loadCaseRecipe(dir / "bad.toml");
         FAIL() << "a lower-case law name accepted";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("flow.drag = 'ergun': allowed values are Gidaspow, Ergun"), std::string::npos)
+        EXPECT_NE(std::string(e.what()).find("flow.drag = \"ergun\": allowed \"Gidaspow\", \"Ergun\""), std::string::npos)
             << e.what();
     }
 }
@@ -647,8 +670,11 @@ TEST(CaseRecipe, SteadyMustBeATomlBoolean)
             loadCaseRecipe(dir / name);
             ADD_FAILURE() << name << ": accepted";
         } catch (const std::invalid_argument& e) {
-            EXPECT_NE(std::string(e.what()).find("solver.steady: must be true or false"), std::string::npos)
-                << name << ": " << e.what();
+            const std::string msg = e.what();
+            EXPECT_NE(msg.find(std::string("solver.steady = ") + (name == std::string("one.toml") ? "1" : "\"true\"") +
+                               ": allowed true or false"),
+                      std::string::npos)
+                << name << ": " << msg;
         }
     }
     EXPECT_FALSE(loadCaseRecipe(dir / "false.toml").solver.steady);
@@ -660,7 +686,7 @@ TEST(CaseLimits, SuperficialVelocityIsCheckedWhateverTheDrive)
     s.flow.drive = Drive::Suction;
     for (double v : {std::nan(""), std::numeric_limits<double>::infinity(), -1.0, 1e300, -1e300}) {
         s.flow.superficialVelocity = v;
-        expectRejected(s, "flow.superficial_velocity = ", "(0, 30] m/s");
+        expectRejected(s, "flow.velocity_m_s = ", "(0, 30] m/s");
     }
     s.flow.superficialVelocity = 30;
     EXPECT_NO_THROW(validate(s));
@@ -672,34 +698,34 @@ TEST(CaseLimits, TwoWaySettingsAreCheckedWithOneWayCouplingToo)
     ASSERT_EQ(base.bed.coupling, "one-way");
     CaseSpec s = base;
     s.bed.demTimePerExchange = -1;
-    expectRejected(s, "bed.dem_time_per_exchange = -1 s", "(0, 10] s");
+    expectRejected(s, "bed.dem_time_per_exchange_s = -1:", "(0, 10] s");
     s.bed.demTimePerExchange = 1e300;
-    expectRejected(s, "bed.dem_time_per_exchange = 1e+300 s", "(0, 10] s");
+    expectRejected(s, "bed.dem_time_per_exchange_s = 1e+300:", "(0, 10] s");
     s.bed.demTimePerExchange = std::nan("");
-    expectRejected(s, "bed.dem_time_per_exchange = nan s", "(0, 10] s");
+    expectRejected(s, "bed.dem_time_per_exchange_s = nan:", "(0, 10] s");
     s = base;
     s.bed.maxExchanges = 0;
-    expectRejected(s, "bed.max_exchanges = 0", "[1, 2147483647]");
+    expectRejected(s, "bed.max_exchanges = 0:", "a whole number, 1 .. 1e+09");
     s = base;
     s.bed.couplingInterval = -1;
-    expectRejected(s, "bed.coupling_interval = -1", "[1, 2147483647]");
+    expectRejected(s, "bed.coupling_interval = -1:", "a whole number, 1 .. 1e+09");
     s = base;
     s.bed.settledDisplacement = std::numeric_limits<double>::infinity();
-    expectRejected(s, "bed.settled_displacement = inf", "[0, 1]");
+    expectRejected(s, "bed.settled_displacement = inf:", "0 .. 1");
     s.bed.settledDisplacement = 1e300;
-    expectRejected(s, "bed.settled_displacement = 1e+300", "[0, 1]");
+    expectRejected(s, "bed.settled_displacement = 1e+300:", "0 .. 1");
 }
 
 TEST(CaseLimits, AFreeboardOrPlenumIsNoneOrAtLeastAMillimetre)
 {
     CaseSpec s;
     s.pot.plenum = 1e-303;  // 1e-300 mm
-    expectRejected(s, "pot.plenum = 1e-303 m", "0 (none) or at least 1 mm");
+    expectRejected(s, "pot.plenum_mm = 1e-300:", "0 or 1 .. 5000 mm");
     s.pot.plenum = 0.0009;
-    expectRejected(s, "pot.plenum = 0.0009 m (0.9 mm)", "0 (none) or at least 1 mm");
+    expectRejected(s, "pot.plenum_mm = 0.9:", "0 or 1 .. 5000 mm");
     s = {};
     s.pot.freeboard = 1e-303;
-    expectRejected(s, "pot.freeboard = 1e-303 m", "0 (none) or at least 1 mm");
+    expectRejected(s, "pot.freeboard_mm = 1e-300:", "0 or 1 .. 5000 mm");
     for (double h : {0.0, 0.001, 0.05}) {
         s = {};
         s.pot.freeboard = h;
@@ -716,33 +742,35 @@ TEST(CaseLimits, MeshSolverBedAndGasValuesHaveAPhysicalRangeWhateverIsRead)
     ASSERT_EQ(base.bed.radialProfile, "none");
     CaseSpec s = base;
     s.mesh.axialCellSize = 1e297;  // 1e300 mm
-    expectRejected(s, "mesh.axial_cell_size = 1e+297 m", "at most the bed height 0.535 m");
+    expectRejected(s, "mesh.axial_cell_size_mm = 1e+300:", "at most the bed height (pot.bed_height_mm = 535)");
     s = base;
     s.solver.transientEndTime = 1e300;
-    expectRejected(s, "solver.end_time = 1e+300 s", "(0, 3600] s");
+    expectRejected(s, "solver.end_time_s = 1e+300:", "(0, 3600] s");
     s = base;
     s.solver.transientDeltaT = 1e-300;
-    expectRejected(s, "solver.delta_t = 1e-300 s", "[1e-09, 1] s");
+    expectRejected(s, "solver.delta_t_s = 1e-300:", "1e-09 .. 1 s");
     s.solver.transientDeltaT = 1e300;
-    expectRejected(s, "solver.delta_t = 1e+300 s", "[1e-09, 1] s");
+    expectRejected(s, "solver.delta_t_s = 1e+300:", "1e-09 .. 1 s");
     s = base;
     s.solver.transientDeltaT = 0.6;  // beyond end_time 0.5 s
-    expectRejected(s, "solver.delta_t = 0.6 s", "at most solver.end_time = 0.5 s");
+    expectRejected(s, "solver.delta_t_s = 0.6:", "at most solver.end_time_s = 0.5");
     s = base;
     s.solver.pressureDropTolerance = 1e300;
-    expectRejected(s, "solver.pressure_drop_tolerance = 1e+300", "[0, 1]");
+    expectRejected(s, "solver.pressure_drop_tolerance = 1e+300:", "0 .. 1");
     s = base;
     s.solver.residualTolerance = 1e300;
-    expectRejected(s, "solver.residual_tolerance = 1e+300", "[0, 1]");
+    expectRejected(s, "solver.residual_tolerance = 1e+300:", "0 .. 1");
     s = base;
     s.bed.smoothingWidth = 1e300;
-    expectRejected(s, "bed.smoothing_width = 1e+300", "[0, 100]");
+    expectRejected(s, "bed.smoothing_width = 1e+300:", "0 .. 100");
     s = base;
     s.bed.decayLength = 1e297;
-    expectRejected(s, "bed.decay_length = 1e+297 m", "[1e-06, 0.07] m");
+    expectRejected(s, "bed.decay_length_mm = 1e+300:", "0.001 .. 2500 mm");
+    s.bed.decayLength = 0.0701;  // beyond the 140 mm pot's radius
+    expectRejected(s, "bed.decay_length_mm = 70.1:", "at most the pot's radius, 70 mm");
     s = base;
     s.flow.rho = 1e-300;
-    expectRejected(s, "flow.rho = 1e-300 kg/m3", "[0.01, 100] kg/m3");
+    expectRejected(s, "flow.density_kg_m3 = 1e-300:", "0.01 .. 100 kg/m3");
     // the edges of the ranges are allowed
     s = base;
     s.mesh.axialCellSize = base.pot.bedHeight;
@@ -776,20 +804,20 @@ TEST(CaseRecipe, TextValuesAreShownEscapedAndCut)
         return std::string();
     };
     const std::string escaped = message("escape.toml");
-    EXPECT_NE(escaped.find("flow.drive = 'a\\u001b[31mred'"), std::string::npos) << escaped;
+    EXPECT_NE(escaped.find("flow.drive = \"a\\u001b[31mred\""), std::string::npos) << escaped;
     EXPECT_EQ(escaped.find('\x1b'), std::string::npos) << escaped;
     const std::string cut = message("long.toml");
-    EXPECT_NE(cut.find("bed.radial_profile = 'xxx"), std::string::npos) << cut.substr(0, 200);
+    EXPECT_NE(cut.find("bed.radial_profile = \"xxx"), std::string::npos) << cut.substr(0, 200);
     EXPECT_NE(cut.find("(102400 characters)"), std::string::npos) << cut.substr(0, 200);
     EXPECT_LT(cut.size(), 400u) << cut.substr(0, 200);
     const std::string key = message("key.toml");
-    EXPECT_NE(key.find("pot.a\\u001bkey: unknown entry"), std::string::npos) << key;
+    EXPECT_NE(key.find("unknown key pot.a\\u001bkey"), std::string::npos) << key;
     EXPECT_EQ(key.find('\x1b'), std::string::npos) << key;
     // the messages validate() makes of a spec built in code, too
     CaseSpec s;
     s.bed.coupling = std::string("two\0way", 7);
-    expectRejected(s, "bed.coupling = 'two\\u0000way'", "one-way, two-way");
+    expectRejected(s, "bed.coupling = \"two\\u0000way\"", "\"one-way\", \"two-way\"");
     s = {};
     s.flow.drag = "Ergun\x1b";
-    expectRejected(s, "flow.drag = 'Ergun\\u001b'", "Gidaspow");
+    expectRejected(s, "flow.drag = \"Ergun\\u001b\"", "\"Gidaspow\"");
 }
