@@ -34,6 +34,17 @@ def test_every_run_recipe_key_is_listed(printed):
         assert key in keys, key
 
 
+def test_every_case_recipe_key_is_listed(printed):
+    case = printed[printed.index("## Case recipe"):]
+    keys = {row.split("`")[1] for row in field_rows(case)}
+    for key in ("pot.diameter_mm", "mesh.cell_size_mm", "flow.velocity_m_s", "flow.suction_mm_h2o",
+                "flow.temperature_k", "flow.density_model", "flow.density_kg_m3", "bed.dem_time_per_exchange_s",
+                "solver.end_time_s", "solver.delta_t_s", "solver.np"):
+        assert key in keys, key
+    for old in ("flow.superficial_velocity", "flow.suction_mmH2O", "flow.rho", "solver.delta_t"):
+        assert old not in keys, old
+
+
 def test_every_field_has_a_default_what_is_allowed_and_a_meaning(printed):
     rows = field_rows(printed)
     assert len(rows) > 30
