@@ -166,12 +166,12 @@ def generator(r):
 
     refused = [
         ("unknown law", ["--drag", "Stokes"],
-         ["flow.drag = 'Stokes'", "Gidaspow, Ergun, BeetstraVanDerHoefKuipers, EisfeldSchnitzlein"]),
+         ['flow.drag = "Stokes"', '"Gidaspow", "Ergun", "BeetstraVanDerHoefKuipers", "EisfeldSchnitzlein"']),
         ("unknown Ergun preset", ["--drag", "Ergun", "--ergun-preset", "kozeny"],
-         ["flow.ergun_preset = 'kozeny'", "ergun, macdonaldSmooth, macdonaldRough"]),
+         ['flow.ergun_preset = "kozeny"', '"ergun", "macdonaldSmooth", "macdonaldRough"']),
         ("Ergun preset with another law", ["--ergun-preset", "macdonaldRough"],
-         ["flow.drag = 'Ergun' only", "Gidaspow"]),
-        ("A without B", ["--drag", "Ergun", "--ergun-A", 180], ["flow.ergun_A given without flow.ergun_B"]),
+         ['flow.ergun_preset = "macdonaldRough": allowed only with flow.drag = "Ergun"', '"Gidaspow"']),
+        ("A without B", ["--drag", "Ergun", "--ergun-A", 180], ["flow.ergun_A = 180: allowed only together with flow.ergun_B"]),
     ]
     for label, options, needles in refused:
         out = os.path.join(r.workdir, "refused_" + label.replace(" ", "_"))
@@ -187,7 +187,7 @@ def generator(r):
     shutil.rmtree(out, ignore_errors=True)
     res = subprocess.run([r.sinterbed, "case", recipe, "-o", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          text=True)
-    check("a recipe's unknown Ergun preset is refused", res.returncode != 0 and "flow.ergun_preset = 'carman'" in res.stdout
+    check("a recipe's unknown Ergun preset is refused", res.returncode != 0 and 'flow.ergun_preset = "carman"' in res.stdout
           and "macdonaldRough" in res.stdout and not os.path.exists(out), res.stdout.strip()[-300:])
 
 

@@ -28,11 +28,11 @@ POSITIVE = {
     "blend": {"top_size_mm", "apertures_mm"},
     "material": {"density_kg_m3", "young_modulus_pa", "range_mm", "pull_off_distance_mm",
                  "bridge_volume_mm3", "surface_tension_n_m"},
-    "case": {"diameter_mm", "bed_height_mm", "cell_size_mm", "temperature_K", "particle_diameter_mm",
-             "sphericity", "porosity", "suction_mmH2O", "inner_square", "wall_grading", "ambient_pressure_Pa",
-             "rho", "effective_viscosity_factor", "wall_porosity", "decay_length_mm", "samples_per_particle",
-             "coupling_interval", "dem_time_per_exchange", "max_exchanges", "max_iterations",
-             "pressure_drop_window", "write_interval", "end_time", "delta_t", "np"},
+    "case": {"diameter_mm", "bed_height_mm", "cell_size_mm", "temperature_k", "particle_diameter_mm",
+             "sphericity", "porosity", "suction_mm_h2o", "inner_square", "wall_grading", "ambient_pressure_pa",
+             "density_kg_m3", "effective_viscosity_factor", "wall_porosity", "decay_length_mm", "samples_per_particle",
+             "coupling_interval", "dem_time_per_exchange_s", "max_exchanges", "max_iterations",
+             "pressure_drop_window", "write_interval", "end_time_s", "delta_t_s", "np"},
 }
 # A value of 1e-300 in these is below any physical scale (a cell or particle far below a
 # micrometre, a density or modulus of nothing), so it is impossible though positive.
@@ -46,14 +46,14 @@ TINY_IMPOSSIBLE = {
     "material": {"density_kg_m3", "young_modulus_pa"},
     # a freeboard or plenum of 0 is none; 1e-300 mm is a layer of cells no mesher can build
     "case": {"diameter_mm", "bed_height_mm", "freeboard_mm", "plenum_mm", "cell_size_mm",
-             "axial_cell_size_mm", "temperature_K", "particle_diameter_mm", "ambient_pressure_Pa", "rho",
-             "delta_t"},
+             "axial_cell_size_mm", "temperature_k", "particle_diameter_mm", "ambient_pressure_pa", "density_kg_m3",
+             "delta_t_s"},
 }
 # Fields that may be negative (a downward release speed).
 NEGATIVE_OK = {"pack": {"initial_velocity"}}
 # Whole numbers: 2.5 is impossible.
 INTEGER = {"seed", "max_attempts", "target_count", "np", "max_iterations", "samples_per_particle",
-           "coupling_interval", "max_exchanges", "pressure_drop_window", "write_interval"}
+           "coupling_start", "coupling_interval", "max_exchanges", "pressure_drop_window", "write_interval"}
 # Free text: any string is allowed, so "bogus" or "" need not be refused.
 FREE_TEXT = {
     "run": set(),
@@ -88,16 +88,17 @@ OPTIONAL = {
              ("embedding", "min_size_ratio", "4.0"), ("embedding", "overlap_of_radius", "0.2"),
              ("interactions", "rolling_friction", "0.1")],
     "case": [("mesh", "axial_cell_size_mm", "5"), ("mesh", "inner_square", "0.45"), ("mesh", "wall_grading", "1.5"),
-             ("flow", "ambient_pressure_Pa", "101325"), ("flow", "density", '"constant"'), ("flow", "rho", "1.2"),
+             ("flow", "ambient_pressure_pa", "101325"), ("flow", "density_model", '"constant"'), ("flow", "density_kg_m3", "1.2"),
              ("flow", "effective_viscosity_factor", "1.0"), ("bed", "wall_porosity", "0.6"),
              ("bed", "decay_length_mm", "1.5"), ("bed", "end_cells", '"cellMean"'), ("bed", "switching", '"blended"'),
              ("bed", "smoothing_width", "1.0"), ("bed", "samples_per_particle", "64"),
-             ("bed", "coupling", '"one-way"'), ("bed", "coupling_interval", "10"),
-             ("bed", "dem_time_per_exchange", "0.01"), ("bed", "settled_displacement", "0.001"),
+             ("bed", "coupling", '"one-way"'), ("bed", "coupling_start", "50"),
+             ("bed", "coupling_interval", "10"),
+             ("bed", "dem_time_per_exchange_s", "0.01"), ("bed", "settled_displacement", "0.001"),
              ("bed", "max_exchanges", "200"), ("solver", "max_iterations", "3000"),
              ("solver", "pressure_drop_tolerance", "1e-4"), ("solver", "pressure_drop_window", "50"),
              ("solver", "residual_tolerance", "1e-5"), ("solver", "write_interval", "500"),
-             ("solver", "end_time", "0.5"), ("solver", "delta_t", "0.001")],
+             ("solver", "end_time_s", "0.5"), ("solver", "delta_t_s", "0.001")],
 }
 
 
