@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "run_recipe_fields.hpp"
 #include "sinterbed/foamcase/case_fields.hpp"
+#include "sinterbed/granulation/file_fields.hpp"
 
 #include <fmt/core.h>
 
@@ -34,5 +35,16 @@ void addReferenceCommand(CLI::App& app)
                    "[case.md](case.md)); every table and key is optional, and the command-line options override "
                    "them.\n{}",
                    sinterbed::config::markdownReference(sinterbed::foamcase::caseRecipeDocs()));
+        namespace gran = sinterbed::granulation;
+        fmt::print("\n## Blend file\n\nA sieve table (`granulation/blends/NAME.toml`, or any path a run recipe's "
+                   "`granulation.blend` names); every key is required but `description`.\n");
+        for (const auto& t : gran::blendFileDocs()) fmt::print("{}", sinterbed::config::markdownTable(t.heading, t.fields));
+        fmt::print("\n## Material file\n\nA granule or bead material (`granulation/materials/NAME.toml`, or any path "
+                   "a run recipe's `granulation.material` names): `[material]`, and `[adhesion]` with its `law` "
+                   "(`none`, `constant_force_fraction`, `linear_cohesion`, `jkr_cohesion`, `capillary_bridge`) and "
+                   "that law's fields. A material that declares its moisture and no `[adhesion]` bonds by "
+                   "capillary bridges of water.\n");
+        for (const auto& t : gran::materialFileDocs())
+            fmt::print("{}", sinterbed::config::markdownTable(t.heading, t.fields));
     });
 }

@@ -8,6 +8,7 @@ add_library(sinterbed_granulation
   src/coarse_graining.cpp
   src/data_dir.cpp
   src/diameter_sampler.cpp
+  src/file_fields.cpp
   src/log_uniform_law.cpp
   src/material_file.cpp
   src/number_fractions.cpp
@@ -17,7 +18,7 @@ add_library(sinterbed_granulation
   src/sieve_table.cpp
   src/size_distribution.cpp
   src/size_law_selection.cpp
-  src/toml_fields.cpp
+  src/toml_text.cpp
   src/truncation.cpp
 )
 add_library(sinterbed::granulation ALIAS sinterbed_granulation)

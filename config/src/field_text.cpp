@@ -19,11 +19,10 @@ bool Range::contains(double v) const
 std::string Range::text(const char* unit) const
 {
     const std::string u = (unit && *unit) ? std::string(" ") + unit : std::string();
-    std::string interval;
-    if (loOpen || hiOpen)
-        interval = fmt::format("{}{}, {}{}", loOpen ? "(" : "[", numberText(lo), numberText(hi), hiOpen ? ")" : "]");
-    else
-        interval = fmt::format("{} .. {}", numberText(lo), numberText(hi));
+    // An infinite end is never reached: open whatever the flag says.
+    const bool openHi = hiOpen || std::isinf(hi);
+    const std::string interval =
+        fmt::format("{}{}, {}{}", loOpen ? "(" : "[", numberText(lo), numberText(hi), openHi ? ")" : "]");
     return (zeroToo ? "0 or " : "") + interval + u;
 }
 
@@ -43,6 +42,13 @@ void refuseField(const std::string& source, const std::string& table, const std:
                                   messageText(key), shownValue, allowed));
 }
 
+void refuseMissing(const std::string& source, const std::string& table, const std::string& key,
+                   const std::string& allowed)
+{
+    throw ConfigError(fmt::format("{}{}.{} is missing: allowed {}", source.empty() ? "" : source + ": ", table, key,
+                                  allowed));
+}
+
 namespace {
 
 // A table cell may not hold a bare '|' (it would start a new column).
@@ -55,17 +61,21 @@ std::string cell(const std::string& text)
 
 }  // namespace
 
+std::string markdownTable(const std::string& heading, const std::vector<FieldDoc>& fields)
+{
+    std::string out = fmt::format("\n### {}\n\n| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n",
+                                  heading);
+    for (const auto& f : fields)
+        out += fmt::format("| `{}.{}` | {} | {} | {} | {} |\n", f.table, f.key, cell(f.unit), cell(f.defaultValue),
+                           cell(f.allowed), cell(f.doc));
+    return out;
+}
+
 std::string markdownReference(const std::vector<std::vector<FieldDoc>>& tables)
 {
     std::string out;
-    for (const auto& fields : tables) {
-        if (fields.empty()) continue;
-        out += fmt::format("\n### [{}]\n\n| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n",
-                           fields.front().table);
-        for (const auto& f : fields)
-            out += fmt::format("| `{}.{}` | {} | {} | {} | {} |\n", f.table, f.key, cell(f.unit), cell(f.defaultValue),
-                               cell(f.allowed), cell(f.doc));
-    }
+    for (const auto& fields : tables)
+        if (!fields.empty()) out += markdownTable("[" + fields.front().table + "]", fields);
     return out;
 }
 

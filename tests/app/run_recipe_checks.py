@@ -82,7 +82,7 @@ expect_error("fast-fines allowance above 1 %", recipe(dem="settle_fast_mass_frac
              "settle_fast_mass_fraction = 0.5", "allowed")
 expect_error("misspelt key", recipe(dem="young_modulus = 1e5"), "unknown key dem.young_modulus")
 expect_error("adhesion above the particle's weight", recipe(dem="force_fraction = 2.0"), "force_fraction = 2",
-             "allowed 0 .. 1")
+             "allowed [0, 1]")
 expect_error("adhesion across no gap", recipe(dem="adhesion_range_mm = 0.0"), "adhesion_range_mm = 0",
              "allowed (0, 100] mm")
 expect_error("a table given as a value", "pot = 5\n[granulation]\nblend = \"base_case\"\n", "pot must be a table")

@@ -77,9 +77,9 @@ TEST(FieldTable, GivenFieldsAreConvertedFromTheirUnits)
 
 TEST(FieldTable, BadValuesAreRefusedNamingFileFieldValueAndWhatIsAllowed)
 {
-    EXPECT_EQ(errorOf("[pot]\ndiameter_mm = 0.5\n"), "r.toml: pot.diameter_mm = 0.5: allowed 1 .. 5000 mm");
-    EXPECT_EQ(errorOf("[pot]\ndiameter_mm = \"wide\"\n"), "r.toml: pot.diameter_mm = \"wide\": allowed a number, 1 .. 5000 mm");
-    EXPECT_EQ(errorOf("[pot]\nranks = 2.5\n"), "r.toml: pot.ranks = 2.5: allowed a whole number, 1 .. 64");
+    EXPECT_EQ(errorOf("[pot]\ndiameter_mm = 0.5\n"), "r.toml: pot.diameter_mm = 0.5: allowed [1, 5000] mm");
+    EXPECT_EQ(errorOf("[pot]\ndiameter_mm = \"wide\"\n"), "r.toml: pot.diameter_mm = \"wide\": allowed a number, [1, 5000] mm");
+    EXPECT_EQ(errorOf("[pot]\nranks = 2.5\n"), "r.toml: pot.ranks = 2.5: allowed a whole number, [1, 64]");
     EXPECT_EQ(errorOf("[pot]\nwet = 1\n"), "r.toml: pot.wet = 1: allowed true or false");
     EXPECT_EQ(errorOf("[pot]\nlaw = \"jkr\"\n"), "r.toml: pot.law = \"jkr\": allowed \"hertz\", \"linear\"");
     EXPECT_EQ(errorOf("[pot]\nlaw = \"\"\n"), "r.toml: pot.law = \"\": allowed a non-empty string");
@@ -89,8 +89,8 @@ TEST(FieldTable, BadValuesAreRefusedNamingFileFieldValueAndWhatIsAllowed)
 
 TEST(FieldTable, InfiniteAndNanAreOutOfEveryRange)
 {
-    EXPECT_EQ(errorOf("[pot]\ndiameter_mm = inf\n"), "r.toml: pot.diameter_mm = inf: allowed 1 .. 5000 mm");
-    EXPECT_EQ(errorOf("[pot]\ndiameter_mm = nan\n"), "r.toml: pot.diameter_mm = nan: allowed 1 .. 5000 mm");
+    EXPECT_EQ(errorOf("[pot]\ndiameter_mm = inf\n"), "r.toml: pot.diameter_mm = inf: allowed [1, 5000] mm");
+    EXPECT_EQ(errorOf("[pot]\ndiameter_mm = nan\n"), "r.toml: pot.diameter_mm = nan: allowed [1, 5000] mm");
 }
 
 TEST(FieldTable, ValuesSetInCodeAreCheckedInTheFieldsOwnUnit)
@@ -104,7 +104,7 @@ TEST(FieldTable, ValuesSetInCodeAreCheckedInTheFieldsOwnUnit)
         t.check(p, "--diameter-mm");
         FAIL() << "a 6 m pot accepted";
     } catch (const ConfigError& e) {
-        EXPECT_STREQ(e.what(), "--diameter-mm: pot.diameter_mm = 6000: allowed 1 .. 5000 mm");
+        EXPECT_STREQ(e.what(), "--diameter-mm: pot.diameter_mm = 6000: allowed [1, 5000] mm");
     }
 }
 
@@ -133,7 +133,7 @@ TEST(FieldTable, OpenEndsAndAZeroForNoneAreHonoured)
     const Range zeroOrCell{0.1, 1000, false, false, true};
     EXPECT_TRUE(zeroOrCell.contains(0));
     EXPECT_FALSE(zeroOrCell.contains(0.05));
-    EXPECT_EQ(zeroOrCell.text("mm"), "0 or 0.1 .. 1000 mm");
+    EXPECT_EQ(zeroOrCell.text("mm"), "0 or [0.1, 1000] mm");
 }
 
 TEST(FieldTable, AFieldWithoutADocStringOrDeclaredTwiceIsAProgrammingError)
@@ -148,8 +148,8 @@ TEST(FieldTable, TheReferenceListsEveryFieldWithItsUnitDefaultAndRange)
 {
     const std::string md = markdownReference({potTable().docs()});
     EXPECT_NE(md.find("### [pot]"), std::string::npos);
-    EXPECT_NE(md.find("| `pot.diameter_mm` | mm | 70 | 1 .. 5000 mm | inner diameter |"), std::string::npos) << md;
-    EXPECT_NE(md.find("| `pot.suction_mm_h2o` | mm H2O | the pot's | 1 .. 100000 mm H2O | suction |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| `pot.diameter_mm` | mm | 70 | [1, 5000] mm | inner diameter |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| `pot.suction_mm_h2o` | mm H2O | the pot's | [1, 100000] mm H2O | suction |"), std::string::npos) << md;
     EXPECT_NE(md.find("| `pot.law` |  | `hertz` | `hertz`, `linear` | contact law |"), std::string::npos) << md;
 }
 

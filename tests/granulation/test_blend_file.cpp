@@ -72,21 +72,21 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadBlend{"apertures_mm", "apertures_mm = [4.75, 1.00, 2.00, 0.50, 0.25]", "apertures_mm[2] = 2: allowed a size below apertures_mm[1] = 1"},
         BadBlend{"apertures_mm", "apertures_mm = [4.75, 2.00, 1.00, 0.50, -0.25]", "blend.apertures_mm[4] = -0.25"},
-        BadBlend{"apertures_mm", "apertures_mm = [4.75, 2.00, 1.00, 0.50, \"fine\"]", "blend.apertures_mm[4] = \"fine\" is not a number"},
-        BadBlend{"apertures_mm", "apertures_mm = 4.75", "blend.apertures_mm = 4.75 is not an array"},
+        BadBlend{"apertures_mm", "apertures_mm = [4.75, 2.00, 1.00, 0.50, \"fine\"]", "blend.apertures_mm[4] = \"fine\": allowed a number"},
+        BadBlend{"apertures_mm", "apertures_mm = 4.75", "blend.apertures_mm = 4.75: allowed an array of numbers"},
         BadBlend{"apertures_mm", "apertures_mm = [12.0, 2.00, 1.00, 0.50, 0.25]", "apertures_mm[0] = 12: allowed a size below top_size_mm = 10"},
-        BadBlend{"retained_mass_percent", "retained_mass_percent = [51.00, -1.0, 7.85, 1.23, 0.18]", "blend.retained_mass_percent[1] = -1: allowed a number in [0, 100] mass %"},
+        BadBlend{"retained_mass_percent", "retained_mass_percent = [51.00, -1.0, 7.85, 1.23, 0.18]", "blend.retained_mass_percent[1] = -1: allowed [0, 100] mass %"},
         BadBlend{"retained_mass_percent", "retained_mass_percent = [41.00, 39.64, 7.85, 1.23, 0.18]", "sum to 89.98: allowed 100 +- 0.5"},
         BadBlend{"retained_mass_percent", "retained_mass_percent = [51.00, 39.64, 7.85, 1.41]", "retained_mass_percent has 4 entries"},
         BadBlend{"pan_mass_percent", "pan_mass_percent = -0.08", "blend.pan_mass_percent = -0.08"},
         BadBlend{"top_size_mm", "", "blend.top_size_mm is missing"},
-        BadBlend{"top_size_mm", "top_size_mm = 0", "blend.top_size_mm = 0: allowed a number in [0.001, 1000] mm"},
-        BadBlend{"top_size_mm", "top_size_mm = 1e300", "blend.top_size_mm = 1e+300: allowed a number in [0.001, 1000] mm"},
-        BadBlend{"pan_lower_size_mm", "pan_lower_size_mm = 1e-300", "blend.pan_lower_size_mm = 1e-300: allowed a number in [0.001, 1000] mm"},
+        BadBlend{"top_size_mm", "top_size_mm = 0", "blend.top_size_mm = 0: allowed [0.001, 1000] mm"},
+        BadBlend{"top_size_mm", "top_size_mm = 1e300", "blend.top_size_mm = 1e+300: allowed [0.001, 1000] mm"},
+        BadBlend{"pan_lower_size_mm", "pan_lower_size_mm = 1e-300", "blend.pan_lower_size_mm = 1e-300: allowed [0.001, 1000] mm"},
         BadBlend{"pan_lower_size_mm", "pan_lower_size_mm = 0.3", "pan_lower_size_mm = 0.3: allowed a size of at least 0.001 mm and below the finest aperture 0.25 mm"},
         BadBlend{"pan_lower_size_mm", "", "blend.pan_lower_size_mm is missing"},
         BadBlend{"name", "", "blend.name is missing"},
-        BadBlend{"name", "nmae = \"x\"", "blend.nmae = \"x\" is not a known key"}),
+        BadBlend{"name", "nmae = \"x\"", "unknown key blend.nmae"}),
     [](const ::testing::TestParamInfo<BadBlend>& info) {
       return info.param.key + "_" + std::to_string(info.index);
     });
@@ -103,7 +103,7 @@ TEST(BlendFile, UnknownBlendNameIsRefusedWithTheList) {
 }
 
 TEST(BlendFile, MissingBlendTableIsRefused) {
-  EXPECT_NE(refusal("name = \"x\"\n").find("not a known key"), std::string::npos);
+  EXPECT_NE(refusal("name = \"x\"\n").find("unknown table [name]"), std::string::npos);
   EXPECT_NE(refusal("").find("[blend] is missing"), std::string::npos);
 }
 

@@ -548,15 +548,15 @@ def generator_limits(r):
     cases = [
         ("cell size 1e-9 mm", ["--cell-size-mm", "1e-9"],
          ["mesh.cell_size_mm = 1e-09:", "cells, more than the limit of 2e+07"]),
-        ("pot diameter 1e300 mm", ["--diameter-mm", "1e300"], ["pot.diameter_mm = 1e+300:", "10 .. 5000 mm"]),
-        ("bed height 1e300 mm", ["--bed-height-mm", "1e300"], ["pot.bed_height_mm = 1e+300:", "10 .. 5000 mm"]),
-        ("bed height 2 mm", ["--bed-height-mm", "2"], ["pot.bed_height_mm = 2:", "10 .. 5000 mm"]),
-        ("temperature 1e300 K", ["--temperature-K", "1e300"], ["flow.temperature_k = 1e+300:", "170 .. 1900 K"]),
-        ("temperature 20 K", ["--temperature-K", "20"], ["flow.temperature_k = 20:", "170 .. 1900 K"]),
+        ("pot diameter 1e300 mm", ["--diameter-mm", "1e300"], ["pot.diameter_mm = 1e+300:", "[10, 5000] mm"]),
+        ("bed height 1e300 mm", ["--bed-height-mm", "1e300"], ["pot.bed_height_mm = 1e+300:", "[10, 5000] mm"]),
+        ("bed height 2 mm", ["--bed-height-mm", "2"], ["pot.bed_height_mm = 2:", "[10, 5000] mm"]),
+        ("temperature 1e300 K", ["--temperature-K", "1e300"], ["flow.temperature_k = 1e+300:", "[170, 1900] K"]),
+        ("temperature 20 K", ["--temperature-K", "20"], ["flow.temperature_k = 20:", "[170, 1900] K"]),
         ("velocity 1e300 m/s", ["--velocity", "1e300"], ["flow.velocity_m_s = 1e+300:", "(0, 30] m/s"]),
         ("suction 9000 mm H2O", ["--drive", "suction", "--suction-mmH2O", "9000"],
          ["flow.suction_mm_h2o = 9000:", "at most half the ambient pressure, 5166.14 mm H2O"]),
-        ("particle 1e-5 mm", ["--particle-diameter-mm", "1e-5"], ["bed.particle_diameter_mm = 1e-05:", "0.001 .. 5000 mm"]),
+        ("particle 1e-5 mm", ["--particle-diameter-mm", "1e-5"], ["bed.particle_diameter_mm = 1e-05:", "[0.001, 5000] mm"]),
     ]
     for label, args, needles in cases:
         out = os.path.join(r.workdir, "limit_" + label.replace(" ", "_"))

@@ -88,7 +88,7 @@ TEST(CaseGenerator, RejectsBadValuesNamingTheField)
 {
     CaseSpec s;
     s.pot.diameter = -0.1;
-    expectRejected(s, "pot.diameter_mm = -100:", "10 .. 5000 mm");
+    expectRejected(s, "pot.diameter_mm = -100:", "[10, 5000] mm");
     s = {};
     s.bed.porosity = 0;
     expectRejected(s, "bed.porosity = 0:", "(0, 1]");
@@ -110,7 +110,7 @@ TEST(CaseGenerator, RejectsBadValuesNamingTheField)
     expectRejected(s, "mesh.cell_size_mm = 50:", "quarter of the pot diameter (pot.diameter_mm = 140)");
     s = {};
     s.solver.np = 0;
-    expectRejected(s, "solver.np = 0:", "a whole number, 1 .. 1024");
+    expectRejected(s, "solver.np = 0:", "a whole number, [1, 1024]");
 }
 
 TEST(CaseGenerator, OGridHasFacesAtGridAndBedTop)
@@ -277,22 +277,22 @@ TEST(CaseLimits, GeometryOutsidePhysicalRanges)
 {
     CaseSpec s;
     s.pot.diameter = 1e297;  // 1e300 mm
-    expectRejected(s, "pot.diameter_mm = 1e+300:", "10 .. 5000 mm");
+    expectRejected(s, "pot.diameter_mm = 1e+300:", "[10, 5000] mm");
     s = {};
     s.pot.bedHeight = 1e297;
-    expectRejected(s, "pot.bed_height_mm = 1e+300:", "10 .. 5000 mm");
+    expectRejected(s, "pot.bed_height_mm = 1e+300:", "[10, 5000] mm");
     s = {};
     s.pot.bedHeight = 0.005;
-    expectRejected(s, "pot.bed_height_mm = 5:", "10 .. 5000 mm");
+    expectRejected(s, "pot.bed_height_mm = 5:", "[10, 5000] mm");
     s = {};
     s.pot.diameter = std::nan("");
-    expectRejected(s, "pot.diameter_mm = nan:", "10 .. 5000 mm");
+    expectRejected(s, "pot.diameter_mm = nan:", "[10, 5000] mm");
     s = {};
     s.pot.freeboard = std::numeric_limits<double>::infinity();
-    expectRejected(s, "pot.freeboard_mm = inf:", "0 or 1 .. 5000 mm");
+    expectRejected(s, "pot.freeboard_mm = inf:", "0 or [1, 5000] mm");
     s = {};
     s.pot.plenum = -0.01;
-    expectRejected(s, "pot.plenum_mm = -10:", "0 or 1 .. 5000 mm");
+    expectRejected(s, "pot.plenum_mm = -10:", "0 or [1, 5000] mm");
     s = {};
     s.pot.diameter = 5.0;
     s.pot.bedHeight = 5.0;
@@ -304,17 +304,17 @@ TEST(CaseLimits, GasStateOutsideTheAirModelsRange)
 {
     CaseSpec s;
     s.flow.temperature = 1e300;
-    expectRejected(s, "flow.temperature_k = 1e+300:", "170 .. 1900 K");
+    expectRejected(s, "flow.temperature_k = 1e+300:", "[170, 1900] K");
     s.flow.temperature = 100;
-    expectRejected(s, "flow.temperature_k = 100:", "170 .. 1900 K");
+    expectRejected(s, "flow.temperature_k = 100:", "[170, 1900] K");
     s.flow.temperature = std::nan("");
-    expectRejected(s, "flow.temperature_k = nan:", "170 .. 1900 K");
+    expectRejected(s, "flow.temperature_k = nan:", "[170, 1900] K");
     s = {};
     s.flow.temperature = 1900;
     EXPECT_NO_THROW(validate(s));
     s = {};
     s.flow.ambientPressure = 1e300;
-    expectRejected(s, "flow.ambient_pressure_pa = 1e+300:", "10000 .. 1e+06 Pa");
+    expectRejected(s, "flow.ambient_pressure_pa = 1e+300:", "[10000, 1e+06] Pa");
     s = {};
     s.flow.superficialVelocity = 1e300;
     expectRejected(s, "flow.velocity_m_s = 1e+300:", "(0, 30] m/s");
@@ -330,7 +330,7 @@ TEST(CaseLimits, GasStateOutsideTheAirModelsRange)
     expectRejected(s, "flow.suction_mm_h2o = nan:", "(0, inf) mm H2O");
     s = {};
     s.flow.rho = 1e300;
-    expectRejected(s, "flow.density_kg_m3 = 1e+300:", "0.01 .. 100 kg/m3");
+    expectRejected(s, "flow.density_kg_m3 = 1e+300:", "[0.01, 100] kg/m3");
     s = {};
     s.flow.effectiveViscosityFactor = std::nan("");
     expectRejected(s, "flow.effective_viscosity_factor = nan:", "(0, 100]");
@@ -344,13 +344,13 @@ TEST(CaseLimits, NonFiniteBedAndSolverValues)
     expectRejected(s, "bed.porosity = nan:", "(0, 1]");
     s = {};
     s.bed.particleDiameter = 1e-9;
-    expectRejected(s, "bed.particle_diameter_mm = 1e-06:", "0.001 .. 5000 mm");
+    expectRejected(s, "bed.particle_diameter_mm = 1e-06:", "[0.001, 5000] mm");
     s = {};
     s.bed.decayLength = inf;
-    expectRejected(s, "bed.decay_length_mm = inf:", "0.001 .. 2500 mm");
+    expectRejected(s, "bed.decay_length_mm = inf:", "[0.001, 2500] mm");
     s = {};
     s.bed.smoothingWidth = inf;
-    expectRejected(s, "bed.smoothing_width = inf:", "0 .. 100");
+    expectRejected(s, "bed.smoothing_width = inf:", "[0, 100]");
     s = {};
     s.bed.source = "registry";
     s.bed.bedFile = "bed.h5";
@@ -359,10 +359,10 @@ TEST(CaseLimits, NonFiniteBedAndSolverValues)
     expectRejected(s, "bed.dem_time_per_exchange_s = inf:", "(0, 10] s");
     s.bed.demTimePerExchange = 0.01;
     s.bed.settledDisplacement = nan;
-    expectRejected(s, "bed.settled_displacement = nan:", "0 .. 1");
+    expectRejected(s, "bed.settled_displacement = nan:", "[0, 1]");
     s = {};
     s.solver.pressureDropTolerance = inf;
-    expectRejected(s, "solver.pressure_drop_tolerance = inf:", "0 .. 1");
+    expectRejected(s, "solver.pressure_drop_tolerance = inf:", "[0, 1]");
     s = {};
     s.solver.steady = false;
     s.solver.transientEndTime = 3600;  // the longest run, at a step of 0.1 ms: 3.6e7 steps
@@ -383,7 +383,7 @@ TEST(CaseLimits, RecipeCountsMustBeWholeNumbers)
         loadCaseRecipe(dir / "huge.toml");
         FAIL() << "1e300 iterations accepted";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("solver.max_iterations = 1e+300: allowed 1 .. 1e+09"),
+        EXPECT_NE(std::string(e.what()).find("solver.max_iterations = 1e+300: allowed [1, 1e+09]"),
                   std::string::npos) << e.what();
     }
     {
@@ -397,7 +397,7 @@ TEST(CaseLimits, RecipeCountsMustBeWholeNumbers)
         loadCaseRecipe(dir / "hot.toml");
         FAIL() << "1e300 K accepted";
     } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("hot.toml: flow.temperature_k = 1e+300: allowed 170 .. 1900 K"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("hot.toml: flow.temperature_k = 1e+300: allowed [170, 1900] K"), std::string::npos) << e.what();
     }
 }
 
@@ -705,27 +705,27 @@ TEST(CaseLimits, TwoWaySettingsAreCheckedWithOneWayCouplingToo)
     expectRejected(s, "bed.dem_time_per_exchange_s = nan:", "(0, 10] s");
     s = base;
     s.bed.maxExchanges = 0;
-    expectRejected(s, "bed.max_exchanges = 0:", "a whole number, 1 .. 1e+09");
+    expectRejected(s, "bed.max_exchanges = 0:", "a whole number, [1, 1e+09]");
     s = base;
     s.bed.couplingInterval = -1;
-    expectRejected(s, "bed.coupling_interval = -1:", "a whole number, 1 .. 1e+09");
+    expectRejected(s, "bed.coupling_interval = -1:", "a whole number, [1, 1e+09]");
     s = base;
     s.bed.settledDisplacement = std::numeric_limits<double>::infinity();
-    expectRejected(s, "bed.settled_displacement = inf:", "0 .. 1");
+    expectRejected(s, "bed.settled_displacement = inf:", "[0, 1]");
     s.bed.settledDisplacement = 1e300;
-    expectRejected(s, "bed.settled_displacement = 1e+300:", "0 .. 1");
+    expectRejected(s, "bed.settled_displacement = 1e+300:", "[0, 1]");
 }
 
 TEST(CaseLimits, AFreeboardOrPlenumIsNoneOrAtLeastAMillimetre)
 {
     CaseSpec s;
     s.pot.plenum = 1e-303;  // 1e-300 mm
-    expectRejected(s, "pot.plenum_mm = 1e-300:", "0 or 1 .. 5000 mm");
+    expectRejected(s, "pot.plenum_mm = 1e-300:", "0 or [1, 5000] mm");
     s.pot.plenum = 0.0009;
-    expectRejected(s, "pot.plenum_mm = 0.9:", "0 or 1 .. 5000 mm");
+    expectRejected(s, "pot.plenum_mm = 0.9:", "0 or [1, 5000] mm");
     s = {};
     s.pot.freeboard = 1e-303;
-    expectRejected(s, "pot.freeboard_mm = 1e-300:", "0 or 1 .. 5000 mm");
+    expectRejected(s, "pot.freeboard_mm = 1e-300:", "0 or [1, 5000] mm");
     for (double h : {0.0, 0.001, 0.05}) {
         s = {};
         s.pot.freeboard = h;
@@ -748,29 +748,29 @@ TEST(CaseLimits, MeshSolverBedAndGasValuesHaveAPhysicalRangeWhateverIsRead)
     expectRejected(s, "solver.end_time_s = 1e+300:", "(0, 3600] s");
     s = base;
     s.solver.transientDeltaT = 1e-300;
-    expectRejected(s, "solver.delta_t_s = 1e-300:", "1e-09 .. 1 s");
+    expectRejected(s, "solver.delta_t_s = 1e-300:", "[1e-09, 1] s");
     s.solver.transientDeltaT = 1e300;
-    expectRejected(s, "solver.delta_t_s = 1e+300:", "1e-09 .. 1 s");
+    expectRejected(s, "solver.delta_t_s = 1e+300:", "[1e-09, 1] s");
     s = base;
     s.solver.transientDeltaT = 0.6;  // beyond end_time 0.5 s
     expectRejected(s, "solver.delta_t_s = 0.6:", "at most solver.end_time_s = 0.5");
     s = base;
     s.solver.pressureDropTolerance = 1e300;
-    expectRejected(s, "solver.pressure_drop_tolerance = 1e+300:", "0 .. 1");
+    expectRejected(s, "solver.pressure_drop_tolerance = 1e+300:", "[0, 1]");
     s = base;
     s.solver.residualTolerance = 1e300;
-    expectRejected(s, "solver.residual_tolerance = 1e+300:", "0 .. 1");
+    expectRejected(s, "solver.residual_tolerance = 1e+300:", "[0, 1]");
     s = base;
     s.bed.smoothingWidth = 1e300;
-    expectRejected(s, "bed.smoothing_width = 1e+300:", "0 .. 100");
+    expectRejected(s, "bed.smoothing_width = 1e+300:", "[0, 100]");
     s = base;
     s.bed.decayLength = 1e297;
-    expectRejected(s, "bed.decay_length_mm = 1e+300:", "0.001 .. 2500 mm");
+    expectRejected(s, "bed.decay_length_mm = 1e+300:", "[0.001, 2500] mm");
     s.bed.decayLength = 0.0701;  // beyond the 140 mm pot's radius
     expectRejected(s, "bed.decay_length_mm = 70.1:", "at most the pot's radius, 70 mm");
     s = base;
     s.flow.rho = 1e-300;
-    expectRejected(s, "flow.density_kg_m3 = 1e-300:", "0.01 .. 100 kg/m3");
+    expectRejected(s, "flow.density_kg_m3 = 1e-300:", "[0.01, 100] kg/m3");
     // the edges of the ranges are allowed
     s = base;
     s.mesh.axialCellSize = base.pot.bedHeight;

@@ -41,7 +41,7 @@ struct Range {
     bool zeroToo = false; ///< 0 allowed besides [lo, hi] (a field's "none")
 
     bool contains(double v) const;
-    /// "1 .. 5000 mm", "(0, 1]", "0 or 0.001 .. 5 mm"
+    /// "[1, 5000] mm", "(0, 1]", "0 or [0.001, 5] mm"
     std::string text(const char* unit) const;
 };
 
@@ -66,8 +66,15 @@ std::string quotedText(const std::string& v);
 [[noreturn]] void refuseField(const std::string& source, const std::string& table, const std::string& key,
                               const std::string& shownValue, const std::string& allowed);
 
-/// The reference of the given tables as Markdown: a heading per table and a row per field
-/// (key, unit, default, allowed, meaning).
+/// The error for a required field that is absent: "<source>: <table>.<key> is missing: allowed <allowed>".
+[[noreturn]] void refuseMissing(const std::string& source, const std::string& table, const std::string& key,
+                                const std::string& allowed);
+
+/// One table of the reference as Markdown: a heading and a row per field (key, unit, default,
+/// allowed, meaning).
+std::string markdownTable(const std::string& heading, const std::vector<FieldDoc>& fields);
+
+/// The reference of the given tables, each headed by its name ("[pot]").
 std::string markdownReference(const std::vector<std::vector<FieldDoc>>& tables);
 
 }  // namespace sinterbed::config

@@ -7,6 +7,7 @@
 #include "sinterbed/config/field.hpp"
 #include "sinterbed/config/message_text.hpp"
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <cmath>
@@ -58,6 +59,44 @@ public:
         f.value = [=](const T& v) { return v.*member ? std::optional<double>(*(v.*member) / u.toSi) : std::nullopt; };
         return add(std::move(f));
     }
+    /// A number written in `u` that `set` stores (in SI) where no one member holds it; absent,
+    /// nothing is set and `absent` says what applies.
+    FieldTable& number(const char* key, std::function<void(T&, double)> set, Unit u, Range r, const char* absent,
+                       const char* doc)
+    {
+        Field f = numberField(key, u, r, absent, doc);
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) { set(v, readNumber(n, u, r, refuse)); };
+        f.reset = [](T&) {};
+        return add(std::move(f));
+    }
+    /// An array of numbers written in `u`, each in `r`, stored in SI.
+    FieldTable& numbers(const char* key, std::vector<double> T::*member, Unit u, Range r, const char* doc)
+    {
+        Field f = numberField(key, u, r, "", doc);
+        f.doc.allowed = "an array of numbers, each " + f.doc.allowed;
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
+            const auto* array = n.as_array();
+            if (!array) refuse(shown(n), "an array of numbers, each " + r.text(u.name));
+            std::vector<double> xs;
+            for (std::size_t i = 0; i < array->size(); ++i) {
+                const Refuse element{[&](const std::string& value, const std::string& allowed) {
+                                         refuse.element(i, value, allowed);
+                                     },
+                                     refuse.element};
+                xs.push_back(readNumber(*array->get(i), u, r, element));
+            }
+            v.*member = std::move(xs);
+        };
+        f.reset = [=](T& v) { (v.*member).clear(); };
+        return add(std::move(f));
+    }
+    /// The field declared last must be given: absent, it is refused (and documented so).
+    FieldTable& required()
+    {
+        fields_.back().required = true;
+        fields_.back().doc.defaultValue = "required";
+        return *this;
+    }
     /// A whole number in `r` (an integer, or a float with no fraction).
     template <class I>
     FieldTable& whole(const char* key, I T::*member, Range r, I def, const char* doc)
@@ -102,11 +141,16 @@ public:
     }
     /// A non-empty string checked elsewhere (a file name, a law another stage knows); `allowed`
     /// says what it may be. An empty `def` shows as `absent`.
+    /// `valid`, when given, is what else the string must be (`allowed` says it in words).
     FieldTable& text(const char* key, std::string T::*member, std::string def, const char* allowed, const char* doc,
-                     const char* absent = "")
+                     const char* absent = "", std::function<bool(const std::string&)> valid = {})
     {
         Field f{{name_, key, "", allowed, def.empty() ? absent : "`" + def + "`", doc}, {}, {}, {}};
-        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) { v.*member = readText(n, refuse); };
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
+            std::string s = readText(n, refuse);
+            if (valid && !valid(s)) refuse(quotedText(s), allowed);
+            v.*member = std::move(s);
+        };
         f.reset = [=](T& v) { v.*member = def; };
         return add(std::move(f));
     }
@@ -161,12 +205,17 @@ public:
             const std::string key(k.str());
             const Field* f = find(key);
             if (!f) refuseUnknown(source, key);
-            const Refuse refuse = [&](const std::string& value, const std::string& allowed) {
-                refuseField(source, name_, key, value, allowed);
-            };
+            const Refuse refuse{[&](const std::string& value, const std::string& allowed) {
+                                    refuseField(source, name_, key, value, allowed);
+                                },
+                                [&](std::size_t i, const std::string& value, const std::string& allowed) {
+                                    refuseField(source, name_, key + "[" + std::to_string(i) + "]", value, allowed);
+                                }};
             f->read(node, v, refuse);
             given.insert(key);
         }
+        for (const auto& f : fields_)
+            if (f.required && !given.count(f.doc.key)) refuseMissing(source, name_, f.doc.key, f.doc.allowed);
         return given;
     }
 
@@ -199,13 +248,19 @@ public:
     }
 
 private:
-    using Refuse = std::function<void(const std::string& value, const std::string& allowed)>;
+    // How a reader refuses a value: the field's own, or an element of its array.
+    struct Refuse {
+        std::function<void(const std::string& value, const std::string& allowed)> field;
+        std::function<void(std::size_t i, const std::string& value, const std::string& allowed)> element;
+        void operator()(const std::string& value, const std::string& allowed) const { field(value, allowed); }
+    };
     struct Field {
         FieldDoc doc;
         std::function<void(const toml::node&, T&, const Refuse&)> read;
         std::function<void(T&)> reset;
         std::function<std::optional<double>(const T&)> value;  // numbers only, in the field's unit
         Range range{0, 0};
+        bool required = false;
         // choices only: the value as shown and the allowed words, when it is no option's
         std::function<std::optional<std::pair<std::string, std::string>>(const T&)> word{};
     };
@@ -242,6 +297,9 @@ private:
     static std::string shown(const toml::node& n)
     {
         if (const auto* s = n.as_string()) return quotedText(s->get());
+        if (n.is_table()) return "a table";
+        if (n.is_array()) return "an array";
+        if (const auto* f = n.as_floating_point()) return fmt::format("{}", f->get());  // shortest round trip
         std::ostringstream o;
         n.visit([&](const auto& x) { o << x; });
         return messageText(o.str());

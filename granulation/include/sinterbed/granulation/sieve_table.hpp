@@ -10,6 +10,7 @@ namespace sinterbed::granulation {
 // particle). Sizes in metres; the blend file holds them in mm and converts once on reading.
 struct SieveTable {
   std::string name;
+  std::string description;
   double top_size_m = 0.0;
   std::vector<double> apertures_m;            // strictly decreasing, all below top_size_m
   std::vector<double> retained_mass_percent;  // one per aperture
