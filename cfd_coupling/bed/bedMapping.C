@@ -64,9 +64,10 @@ Foam::sinterbed::bedMapping::deposit Foam::sinterbed::bedMapping::depositSamples
     deposit raw{scalarField(nCells, 0.0), scalarField(nCells, 0.0), scalarField(nCells, 0.0),
                 vectorField(nCells, Zero)};
     const scalar m = samples.perParticle();
-    // The granules' sphericities: their range and volume-weighted mean (cells
-    // without solid take the mean, which no drag sees there).
-    scalar psiMin = 1, psiMax = 0, psiVolume = 0;
+    // The granules' sphericities: their range and the bed's mean as the drag's
+    // psi dp takes it (the surface-weighted harmonic mean, below; cells without
+    // solid take it, which no drag sees there).
+    scalar psiMin = 1, psiMax = 0, areaTotal = 0, areaOverPsiTotal = 0;
     for (label i = 0; i < n; ++i)
     {
         const scalar r = bed.radius[i];
@@ -76,7 +77,8 @@ Foam::sinterbed::bedMapping::deposit Foam::sinterbed::bedMapping::depositSamples
         const scalar Vp = 4.0/3.0*M_PI*r*r*r, Ap = 4*M_PI*r*r, psi = samples.sphericity(bed, i);
         psiMin = min(psiMin, psi);
         psiMax = max(psiMax, psi);
-        psiVolume += psi*Vp;
+        areaTotal += Ap;
+        areaOverPsiTotal += Ap/psi;
         for (label k = 0; k < cells_.perParticle(); ++k)
         {
             const label celli = cells_.cell(i, k);
@@ -84,16 +86,16 @@ Foam::sinterbed::bedMapping::deposit Foam::sinterbed::bedMapping::depositSamples
             raw.solid[celli] += Vp/m;
             raw.area[celli] += Ap/m;
             raw.momentum[celli] += Vp/m*v;
-            raw.psiSolid[celli] += psi*Vp/m;
+            raw.areaOverPsi[celli] += Ap/psi/m;
         }
     }
     raw.solid /= mesh_.V().field();
     raw.area /= mesh_.V().field();
-    raw.psiSolid /= mesh_.V().field();
+    raw.areaOverPsi /= mesh_.V().field();
     raw.momentum /= mesh_.V().field();
     summary_.sphericityMin = psiMin;
     summary_.sphericityMax = psiMax;
-    summary_.sphericityMean = psiVolume/summary_.solidParticles;
+    summary_.sphericityMean = areaTotal/areaOverPsiTotal;
     return raw;
 }
 
@@ -120,7 +122,10 @@ void Foam::sinterbed::bedMapping::store
     const volScalarField solidRaw(cellField("solidFractionRaw", dimless, raw.solid));
     const volScalarField solid(smoothed(solidRaw, L));
     const volScalarField area(smoothed(cellField("specificAreaRaw", dimless/dimLength, raw.area), L));
-    const volScalarField psiSolid(smoothed(cellField("sphericitySolidRaw", dimless, raw.psiSolid), L));
+    const volScalarField areaOverPsi
+    (
+        smoothed(cellField("areaOverSphericityRaw", dimless/dimLength, raw.areaOverPsi), L)
+    );
     volVectorField momS(IOobject("momSmooth", mesh_.time().timeName(), mesh_), mesh_,
         dimensionedVector("0", dimVelocity, Zero), zeroGradientFvPatchVectorField::typeName);
     for (direction d = 0; d < 3; ++d)
@@ -146,9 +151,11 @@ void Foam::sinterbed::bedMapping::store
         if (alpha[celli] < s.alphaMin) { alpha[celli] = s.alphaMin; ++floored; }
         dp[celli] = area[celli] > 1e-9/dMean ? 6*sf/area[celli] : dMean;
         if (!(dp[celli] > 0)) dp[celli] = dMean;
+        // The psi of psi dp: with dp = 6 V/A over the cell's equal-volume spheres, the psi for
+        // which psi dp is the cell's true volume over surface, sum(A)/sum(A/psi).
         phi[celli] = bed.shaped()
-            ? (sf > 1e-6
-               ? min(max(psiSolid[celli]/sf, summary_.sphericityMin), summary_.sphericityMax)
+            ? (sf > 1e-6 && areaOverPsi[celli] > 0
+               ? min(max(area[celli]/areaOverPsi[celli], summary_.sphericityMin), summary_.sphericityMax)
                : summary_.sphericityMean)
             : s.sphericity;
         Up[celli] = sf > 1e-6 ? momS[celli]/sf : vector::zero;

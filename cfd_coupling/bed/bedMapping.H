@@ -8,9 +8,11 @@ Description
 
         alpha.air     1 - solid fraction, floored at alphaMin
         dp            local Sauter diameter 6 V_s/A_s (of equal-volume spheres)
-        sphericity    a shaped bed's: each cell's volume-weighted sphericity of
-                      the granules in it; a bed of spheres: the `sphericity`
-                      setting, the shape those spheres stand for
+        sphericity    a shaped bed's: each cell's surface-weighted harmonic mean
+                      sum(A)/sum(A/psi) of the granules in it (A their
+                      equal-volume spheres' surfaces), the psi for which psi dp
+                      is the cell's volume over true surface; a bed of spheres:
+                      the `sphericity` setting, the shape those spheres stand for
         U.particles   volume-weighted particle velocity
 
     and carries the gas's drag back to the particles through the transpose
@@ -67,6 +69,7 @@ public:
         scalar sauterDiameter = 0;
         scalar smoothingLength = 0;
         label floored = 0;           // cells at alphaMin
+        // a shaped bed's: range and surface-weighted harmonic mean
         scalar sphericityMin = 1, sphericityMax = 0, sphericityMean = 1;
         label lost = 0;              // samples no processor holds
     };
@@ -77,7 +80,7 @@ private:
     {
         scalarField solid;        // solid fraction
         scalarField area;         // specific surface [1/m]
-        scalarField psiSolid;     // sphericity times solid fraction
+        scalarField areaOverPsi;  // specific surface over sphericity [1/m]
         vectorField momentum;     // particle velocity times solid fraction
     };
 

@@ -149,7 +149,7 @@ void Foam::functionObjects::sinterbedCoupling::reportMapping() const
     if (bed_.shaped())
     {
         Info<< "    shaped granules: sphericity " << m.sphericityMin << " .. " << m.sphericityMax
-            << ", volume-weighted mean " << m.sphericityMean << "; each cell's from the granules in it"
+            << ", surface-weighted harmonic mean " << m.sphericityMean << "; each cell's from the granules in it"
             << endl;
     }
     if (m.lost > 0)

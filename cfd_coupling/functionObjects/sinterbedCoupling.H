@@ -9,9 +9,11 @@ Description
 
         alpha.air     1 - solid fraction
         dp            local Sauter diameter 6 V_s/A_s (of equal-volume spheres)
-        sphericity    a shaped bed's: each cell's volume-weighted sphericity of
-                      the granules in it; a bed of spheres: `sphericity`
-                      (default 1), the shape those spheres stand for
+        sphericity    a shaped bed's: each cell's surface-weighted harmonic mean
+                      sum(A)/sum(A/psi) of the granules in it (A their
+                      equal-volume spheres' surfaces), the psi for which psi dp
+                      is the cell's volume over true surface; a bed of spheres:
+                      `sphericity` (default 1), the shape those spheres stand for
         U.particles   volume-weighted particle velocity
 
     Volume fraction. Each particle is split into `samplesPerParticle`

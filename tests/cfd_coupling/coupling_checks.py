@@ -514,7 +514,7 @@ def shaped_bed(env):
     rel = c_shape["solid_volume_smoothed_m3"] / c_shape["solid_volume_particles_m3"] - 1
     check("the cubes' solid volume is kept", abs(rel) < 1e-6, f"relative error {rel:.2e}")
     with open(os.path.join(env.a.workdir, "cubes_flow", "log.packedBedFoam")) as f:
-        line = re.search(r"shaped granules: sphericity (\S+) \.\. (\S+), volume-weighted mean ([-+.0-9eE]+)", f.read())
+        line = re.search(r"shaped granules: sphericity (\S+) \.\. (\S+), surface-weighted harmonic mean ([-+.0-9eE]+)", f.read())
     check("every cell of the bed carries the cube's sphericity", line is not None
           and all(abs(float(v) / psi - 1) < 1e-9 for v in line.groups()),
           f"{line.groups() if line else 'no sphericity line in the log'} vs the bed file's {psi:.6f}")
