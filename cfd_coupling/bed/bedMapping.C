@@ -119,25 +119,45 @@ void Foam::sinterbed::bedMapping::store
     const scalar dMean = summary_.sauterDiameter;
     const scalar L = s.smoothingWidth*dMean;
     summary_.smoothingLength = L;
-    const volScalarField solidRaw(cellField("solidFractionRaw", dimless, raw.solid));
-    const volScalarField solid(smoothed(solidRaw, L));
-    const volScalarField area(smoothed(cellField("specificAreaRaw", dimless/dimLength, raw.area), L));
-    const volScalarField areaOverPsi
-    (
-        smoothed(cellField("areaOverSphericityRaw", dimless/dimLength, raw.areaOverPsi), L)
-    );
-    volVectorField momS(IOobject("momSmooth", mesh_.time().timeName(), mesh_), mesh_,
-        dimensionedVector("0", dimVelocity, Zero), zeroGradientFvPatchVectorField::typeName);
+    auto spread = [&](const word& name, const dimensionSet& dims, const scalarField& values)
+    {
+        return scalarField(smoothed(cellField(name, dims, values), L)().primitiveField());
+    };
+    scalarField solid(spread("solidFractionRaw", dimless, raw.solid));
+    scalarField area(spread("specificAreaRaw", dimless/dimLength, raw.area));
+    scalarField areaOverPsi(bed.shaped() ? spread("areaOverSphericityRaw", dimless/dimLength, raw.areaOverPsi)
+                                         : scalarField(mesh_.nCells(), 0.0));
+    vectorField momS(mesh_.nCells(), Zero);
     for (direction d = 0; d < 3; ++d)
     {
-        tmp<volScalarField> cs = smoothed
-        (
-            cellField("momRaw" + Foam::name(d), dimVelocity, raw.momentum.component(d)()), L
-        );
-        momS.primitiveFieldRef().replace(d, cs().primitiveField());
+        momS.replace(d, spread("momRaw" + Foam::name(d), dimVelocity, raw.momentum.component(d)()));
     }
-    summary_.solidDeposited = gSum(solidRaw.primitiveField()*mesh_.V().field());
-    summary_.solidSmoothed = gSum(solid.primitiveField()*mesh_.V().field());
+    // The kernel is isotropic, and at the bed top and the grid the solid
+    // fraction drops from about 0.5 to 0: left alone it spreads solid out of
+    // the bed into the free gas, the bed's end layers come out looser and the
+    // bed's drop hangs on L. So each axial cell layer is given back, after the
+    // smoothing, the solid (and the surface, and a shaped bed's surface over
+    // sphericity) its deposit put there: the smoothing still evens out the
+    // few-particle noise and shapes the wall's radial profile within a layer,
+    // while no layer gains or loses solid. The mesh has face planes at the
+    // bed's ends, so no layer straddles one. Rescaling layer by layer rather
+    // than cutting the kernel's faces at the ends needs no bed height: in
+    // two-way mode the bed top moves off the plane the mesh was made for, and
+    // the layer totals come from the current deposit wherever the top is.
+    // The mapping is R K (R the cells' layer factors), so its transpose, for
+    // the drag, is K R (particleForces).
+    solidScale_ = scalarField(mesh_.nCells(), 1.0);
+    if (L > 0)
+    {
+        if (!layers_) layers_.reset(new cellLayers(mesh_));
+        solidScale_ = layers_->keepTotals(raw.solid, solid);
+        solid *= solidScale_;
+        momS *= solidScale_;   // the particle velocity keeps the smoothed mom/solid
+        area *= layers_->keepTotals(raw.area, area);
+        if (bed.shaped()) areaOverPsi *= layers_->keepTotals(raw.areaOverPsi, areaOverPsi);
+    }
+    summary_.solidDeposited = gSum(raw.solid*mesh_.V().field());
+    summary_.solidSmoothed = gSum(solid*mesh_.V().field());
 
     volScalarField& alpha = mesh_.lookupObjectRef<volScalarField>(bedFields::alphaName);
     volScalarField& dp = mesh_.lookupObjectRef<volScalarField>(bedFields::dpName);
@@ -176,13 +196,14 @@ Foam::vector Foam::sinterbed::bedMapping::particleForces
     std::vector<std::array<double, 3>>& force
 ) const
 {
-    // Smoothed by the kernel that smoothed the solid fraction (its transpose
-    // in the volume-weighted inner product).
+    // Through the transpose of the solid's mapping R K in the volume-weighted
+    // inner product: the layer factors R, then the (self-adjoint) kernel K.
     for (direction d = 0; d < 3; ++d)
     {
         tmp<volScalarField> cs = smoothed
         (
-            cellField("dragPerSolid" + Foam::name(d), dimForce/dimVolume, g.primitiveField().component(d)()),
+            cellField("dragPerSolid" + Foam::name(d), dimForce/dimVolume,
+                      g.primitiveField().component(d)()*solidScale_),
             summary_.smoothingLength
         );
         g.primitiveFieldRef().replace(d, cs().primitiveField());

@@ -23,10 +23,13 @@ Description
     the cell that holds it (sampleCells; points beyond the polygonal wall are
     pulled inside it, potBounds). The deposited fields are smoothed by the
     screened-Poisson kernel with L = smoothingWidth x the bed's Sauter-mean
-    diameter (bedSmoothing), which keeps the total exactly.
+    diameter (bedSmoothing), and each axial cell layer is then scaled back to
+    the solid (and surface) its deposit put there (cellLayers), so that no
+    solid crosses the bed top or the grid.
 
-    Drag. Given the force per unit solid volume of each cell, g, the same
-    (self-adjoint) kernel smooths it and each sample takes g at its cell
+    Drag. Given the force per unit solid volume of each cell, g, the
+    transpose of the solid's mapping (the layer factors, then the
+    self-adjoint kernel) smooths it and each sample takes g at its cell
     times its volume, so the particles' forces sum to the gas-side exchange
     force.
 
@@ -37,6 +40,8 @@ Description
 #include "fvMesh.H"
 #include "volFields.H"
 #include "sampleCells.H"
+#include "bedSmoothing.H"
+#include "autoPtr.H"
 #include "sinterbed/cfd/particle_bed.hpp"
 
 #include <array>
@@ -87,6 +92,8 @@ private:
     const fvMesh& mesh_;
     sampleCells cells_;
     summary summary_;
+    autoPtr<cellLayers> layers_;   // built at the first smoothed map
+    scalarField solidScale_;       // the last map's per-cell layer factors of the solid
 
     void measure
     (

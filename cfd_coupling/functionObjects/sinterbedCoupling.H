@@ -26,13 +26,16 @@ Description
     fields are then smoothed by the screened-Poisson kernel
         (1 - L^2 lap) f_s = f_raw,   L = smoothingWidth x Sauter-mean diameter,
     with zero-flux walls, which keeps the total exactly (the Laplacian's
-    face fluxes cancel). The report gives the solid volume before and after.
+    face fluxes cancel); then each axial cell layer is scaled back to the
+    solid (surface, surface over sphericity) its deposit put there, so that
+    no solid crosses the bed top or the grid and the bed's drop does not
+    hang on L. The report gives the solid volume before and after.
 
     Drag. At each write the exchange force per cell volume,
     f = rho Kd (U - Up) (packedBedFoam's registered Kd), goes back to the
     particles through the transpose of the mapping: g = f/(1 - alpha) is the
-    force per unit solid volume, smoothed by the same (self-adjoint) kernel,
-    and each sub-particle sample takes g at its cell times its volume. The
+    force per unit solid volume, scaled by the layer factors and smoothed by
+    the same (self-adjoint) kernel, and each sub-particle sample takes g at its cell times its volume. The
     sum over all particles then equals the gas-side exchange force exactly
     (up to the alphaMin floor and the linear-solver tolerance), and is
     reported beside it, and the forces go to `forcesFile` (HDF5,

@@ -77,10 +77,10 @@ class Env:
                            check=True, stdout=subprocess.DEVNULL)
         return h5
 
-    def flow(self, name, bed, *args, expect_fail=False):
+    def flow(self, name, bed, *args, expect_fail=False, freeboard_mm=40):
         path = os.path.join(self.a.workdir, name)
         res = subprocess.run([self.a.sinterbed, "flow", "-o", path, "--bed-file", bed, "--diameter-mm", "70",
-                              "--freeboard-mm", "40", *map(str, args)], stdout=subprocess.PIPE,
+                              "--freeboard-mm", str(freeboard_mm), *map(str, args)], stdout=subprocess.PIPE,
                              stderr=subprocess.STDOUT, text=True)
         if expect_fail:
             return res
@@ -406,14 +406,15 @@ def drag_vtp(env):
 
 
 def superficial_inlet(env):
-    """The velocity drive delivers the requested superficial velocity with a DEM bed. The
-    smoothed solid fraction of the bed's top particles reaches the cells at the pot's mouth
-    (40 mm of freeboard, 10 mm cells), so the porosity there is below 1 and varies across the
-    inlet; the inlet sets U = U_s/alpha face by face, and the flow is U A to the solver's
-    continuity (fixing the interstitial U at U_s would deliver 0.16 % less air here)."""
+    """The velocity drive delivers the requested superficial velocity with a DEM bed. The bed's
+    top particles stick up above the bed top into the cells at the pot's mouth (10 mm of
+    freeboard in two layers; the smoothing moves no solid out of its layer, so a taller
+    freeboard's mouth is bare), so the porosity there is below 1 and varies across the inlet;
+    the inlet sets U = U_s/alpha face by face, and the flow is U A to the solver's continuity
+    (fixing the interstitial U at U_s would deliver 0.12 % less air here)."""
     u = 0.68
     bed = env.bed(0.006)
-    s, c = env.flow("superficial_inlet", bed, "--velocity", u, "--cell-size-mm", 10)
+    s, c = env.flow("superficial_inlet", bed, "--velocity", u, "--cell-size-mm", 10, freeboard_mm=10)
     case = os.path.join(env.a.workdir, "superficial_inlet")
     with open(os.path.join(case, "postProcessing/potGrate/axialProfile.csv")) as f:
         rows = [line.split(",") for line in f if line[0] not in "#z"]
