@@ -17,6 +17,12 @@ if(SINTERBED_WITH_OPENFOAM)
   endforeach()
   # The longest coupling check (seconds on a 2 GHz Zen 1 core): `ctest -j` starts it early.
   set_tests_properties(coupling.two_way PROPERTIES COST 110)
+  # The mapped bed against bed.h5 alone: the DEM's solid in the bed for every smoothing width, a
+  # drop that barely depends on it, a two-shape bed's cell sphericity in closed form.
+  add_test(NAME coupling.bed_mapping
+    COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_bed_mapping.py)
+  set_tests_properties(coupling.bed_mapping PROPERTIES LABELS "coupling" TIMEOUT 1800
+    ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bed_mapping_checks;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 endif()
 
 # Dense-bed drag laws in tiny uniform pot cases, each a CTest test labelled "drag"
