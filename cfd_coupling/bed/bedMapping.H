@@ -8,9 +8,11 @@ Description
 
         alpha.air     1 - solid fraction, floored at alphaMin
         dp            local Sauter diameter 6 V_s/A_s (of equal-volume spheres)
-        sphericity    a shaped bed's: each cell's volume-weighted sphericity of
-                      the granules in it; a bed of spheres: the `sphericity`
-                      setting, the shape those spheres stand for
+        sphericity    a shaped bed's: each cell's surface-weighted harmonic mean
+                      sum(A)/sum(A/psi) of the granules in it (A their
+                      equal-volume spheres' surfaces), the psi for which psi dp
+                      is the cell's volume over true surface; a bed of spheres:
+                      the `sphericity` setting, the shape those spheres stand for
         U.particles   volume-weighted particle velocity
 
     and carries the gas's drag back to the particles through the transpose
@@ -21,10 +23,13 @@ Description
     the cell that holds it (sampleCells; points beyond the polygonal wall are
     pulled inside it, potBounds). The deposited fields are smoothed by the
     screened-Poisson kernel with L = smoothingWidth x the bed's Sauter-mean
-    diameter (bedSmoothing), which keeps the total exactly.
+    diameter (bedSmoothing), and each axial cell layer is then scaled back to
+    the solid (and surface) its deposit put there (cellLayers), so that no
+    solid crosses the bed top or the grid.
 
-    Drag. Given the force per unit solid volume of each cell, g, the same
-    (self-adjoint) kernel smooths it and each sample takes g at its cell
+    Drag. Given the force per unit solid volume of each cell, g, the
+    transpose of the solid's mapping (the layer factors, then the
+    self-adjoint kernel) smooths it and each sample takes g at its cell
     times its volume, so the particles' forces sum to the gas-side exchange
     force.
 
@@ -35,6 +40,8 @@ Description
 #include "fvMesh.H"
 #include "volFields.H"
 #include "sampleCells.H"
+#include "bedSmoothing.H"
+#include "autoPtr.H"
 #include "sinterbed/cfd/particle_bed.hpp"
 
 #include <array>
@@ -67,6 +74,7 @@ public:
         scalar sauterDiameter = 0;
         scalar smoothingLength = 0;
         label floored = 0;           // cells at alphaMin
+        // a shaped bed's: range and surface-weighted harmonic mean
         scalar sphericityMin = 1, sphericityMax = 0, sphericityMean = 1;
         label lost = 0;              // samples no processor holds
     };
@@ -77,13 +85,15 @@ private:
     {
         scalarField solid;        // solid fraction
         scalarField area;         // specific surface [1/m]
-        scalarField psiSolid;     // sphericity times solid fraction
+        scalarField areaOverPsi;  // specific surface over sphericity [1/m]
         vectorField momentum;     // particle velocity times solid fraction
     };
 
     const fvMesh& mesh_;
     sampleCells cells_;
     summary summary_;
+    autoPtr<cellLayers> layers_;   // built at the first smoothed map
+    scalarField solidScale_;       // the last map's per-cell layer factors of the solid
 
     void measure
     (

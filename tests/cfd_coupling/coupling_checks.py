@@ -77,10 +77,10 @@ class Env:
                            check=True, stdout=subprocess.DEVNULL)
         return h5
 
-    def flow(self, name, bed, *args, expect_fail=False):
+    def flow(self, name, bed, *args, expect_fail=False, freeboard_mm=40):
         path = os.path.join(self.a.workdir, name)
         res = subprocess.run([self.a.sinterbed, "flow", "-o", path, "--bed-file", bed, "--diameter-mm", "70",
-                              "--freeboard-mm", "40", *map(str, args)], stdout=subprocess.PIPE,
+                              "--freeboard-mm", str(freeboard_mm), *map(str, args)], stdout=subprocess.PIPE,
                              stderr=subprocess.STDOUT, text=True)
         if expect_fail:
             return res
@@ -218,8 +218,8 @@ def bad_input(env):
     bed = env.bed(0.006)
     res = subprocess.run([env.a.sinterbed, "flow", "-o", os.path.join(env.a.workdir, "bad_small"), "--bed-file", bed,
                           "--diameter-mm", "50"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    check("bed wider than the pot", res.returncode != 0 and "does not fit the pot" in res.stdout,
-          res.stdout.strip()[-200:])
+    check("bed wider than the pot", res.returncode != 0 and "was packed in a 70 mm pot" in res.stdout
+          and "--diameter-mm 50" in res.stdout, res.stdout.strip()[-200:])
     res = subprocess.run([env.a.sinterbed, "flow", "-o", os.path.join(env.a.workdir, "bad_tall"), "--bed-file", bed,
                           "--diameter-mm", "70", "--bed-height-mm", "50"], stdout=subprocess.PIPE,
                          stderr=subprocess.STDOUT, text=True)
@@ -406,14 +406,15 @@ def drag_vtp(env):
 
 
 def superficial_inlet(env):
-    """The velocity drive delivers the requested superficial velocity with a DEM bed. The
-    smoothed solid fraction of the bed's top particles reaches the cells at the pot's mouth
-    (40 mm of freeboard, 10 mm cells), so the porosity there is below 1 and varies across the
-    inlet; the inlet sets U = U_s/alpha face by face, and the flow is U A to the solver's
-    continuity (fixing the interstitial U at U_s would deliver 0.16 % less air here)."""
+    """The velocity drive delivers the requested superficial velocity with a DEM bed. The bed's
+    top particles stick up above the bed top into the cells at the pot's mouth (10 mm of
+    freeboard in two layers; the smoothing moves no solid out of its layer, so a taller
+    freeboard's mouth is bare), so the porosity there is below 1 and varies across the inlet;
+    the inlet sets U = U_s/alpha face by face, and the flow is U A to the solver's continuity
+    (fixing the interstitial U at U_s would deliver 0.12 % less air here)."""
     u = 0.68
     bed = env.bed(0.006)
-    s, c = env.flow("superficial_inlet", bed, "--velocity", u, "--cell-size-mm", 10)
+    s, c = env.flow("superficial_inlet", bed, "--velocity", u, "--cell-size-mm", 10, freeboard_mm=10)
     case = os.path.join(env.a.workdir, "superficial_inlet")
     with open(os.path.join(case, "postProcessing/potGrate/axialProfile.csv")) as f:
         rows = [line.split(",") for line in f if line[0] not in "#z"]
@@ -514,7 +515,7 @@ def shaped_bed(env):
     rel = c_shape["solid_volume_smoothed_m3"] / c_shape["solid_volume_particles_m3"] - 1
     check("the cubes' solid volume is kept", abs(rel) < 1e-6, f"relative error {rel:.2e}")
     with open(os.path.join(env.a.workdir, "cubes_flow", "log.packedBedFoam")) as f:
-        line = re.search(r"shaped granules: sphericity (\S+) \.\. (\S+), volume-weighted mean ([-+.0-9eE]+)", f.read())
+        line = re.search(r"shaped granules: sphericity (\S+) \.\. (\S+), surface-weighted harmonic mean ([-+.0-9eE]+)", f.read())
     check("every cell of the bed carries the cube's sphericity", line is not None
           and all(abs(float(v) / psi - 1) < 1e-9 for v in line.groups()),
           f"{line.groups() if line else 'no sphericity line in the log'} vs the bed file's {psi:.6f}")
