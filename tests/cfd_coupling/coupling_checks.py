@@ -407,14 +407,14 @@ def drag_vtp(env):
 
 def superficial_inlet(env):
     """The velocity drive delivers the requested superficial velocity with a DEM bed. The bed's
-    top particles stick up above the bed top into the cells at the pot's mouth (10 mm of
+    top particles (6 mm) stick up above the bed top into the cells at the pot's mouth (5 mm of
     freeboard in two layers; the smoothing moves no solid out of its layer, so a taller
-    freeboard's mouth is bare), so the porosity there is below 1 and varies across the inlet;
+    freeboard's mouth can be bare), so the porosity there is below 1 and varies across the inlet;
     the inlet sets U = U_s/alpha face by face, and the flow is U A to the solver's continuity
-    (fixing the interstitial U at U_s would deliver 0.12 % less air here)."""
+    (fixing the interstitial U at U_s would deliver less air)."""
     u = 0.68
     bed = env.bed(0.006)
-    s, c = env.flow("superficial_inlet", bed, "--velocity", u, "--cell-size-mm", 10, freeboard_mm=10)
+    s, c = env.flow("superficial_inlet", bed, "--velocity", u, "--cell-size-mm", 10, freeboard_mm=5)
     case = os.path.join(env.a.workdir, "superficial_inlet")
     with open(os.path.join(case, "postProcessing/potGrate/axialProfile.csv")) as f:
         rows = [line.split(",") for line in f if line[0] not in "#z"]
