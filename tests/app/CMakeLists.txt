@@ -72,10 +72,9 @@ set_tests_properties(app.run_seeds PROPERTIES LABELS "app" TIMEOUT 900)
 
 # `validate --only` takes its parts from validation/parts.json, the suite's own list.
 add_test(NAME app.validate_parts
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validate_parts_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed> --parts ${PROJECT_SOURCE_DIR}/validation/parts.json
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/validate_parts_checks)
-set_tests_properties(app.validate_parts PROPERTIES LABELS "app" TIMEOUT 120)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_validate_parts.py)
+set_tests_properties(app.validate_parts PROPERTIES LABELS "app" TIMEOUT 120
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/validate_parts_checks;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 
 # `sinterbed calibrate` (sphericity) then `sinterbed predict` on a tiny column: the reference blend back
 # at its measured JPU, a coarser blend more permeable, bad calibrations and blends refused before packing.
