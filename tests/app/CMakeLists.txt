@@ -1,8 +1,8 @@
 # The `sinterbed` program's own input checks (run recipes).
 add_test(NAME app.run_recipe_bad_input
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_recipe_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed> --workdir ${CMAKE_CURRENT_BINARY_DIR}/run_recipe_checks)
-set_tests_properties(app.run_recipe_bad_input PROPERTIES LABELS "app" TIMEOUT 600)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_run_recipe_bad_input.py)
+set_tests_properties(app.run_recipe_bad_input PROPERTIES LABELS "app" TIMEOUT 600
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_recipe_checks")
 
 # A pack killed by SIGTERM resumes from its checkpoint to the bit-identical bed.
 add_test(NAME app.pack_interrupt_resume
