@@ -14,9 +14,9 @@ set_tests_properties(app.pack_interrupt_resume PROPERTIES LABELS "app;dem" TIMEO
 
 # `sinterbed analyse` on a hand-built lattice bed: porosities against geometry, --update, bad input.
 add_test(NAME app.analyse_bed
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analyse_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed> --workdir ${CMAKE_CURRENT_BINARY_DIR}/analyse_checks)
-set_tests_properties(app.analyse_bed PROPERTIES LABELS "app;dem" TIMEOUT 300)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_analyse_bed.py)
+set_tests_properties(app.analyse_bed PROPERTIES LABELS "app;dem" TIMEOUT 300
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/analyse_checks")
 
 # A write that fails (file-size limit, full tmpfs) exits 1 naming the file and the reason; earlier files stay.
 add_test(NAME app.bed_write_failure
