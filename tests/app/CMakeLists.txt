@@ -42,11 +42,9 @@ set_tests_properties(app.pack_long_recipe PROPERTIES LABELS "app;dem" TIMEOUT 30
 
 # One strict bed reader: analyse and flow --bed-file refuse impossible beds (schema, NaN, outside the pot, ...).
 add_test(NAME app.bed_schema_strict
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bed_schema_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed>
-          --recipe-maker ${PROJECT_SOURCE_DIR}/benchmarks/dem/make_pour_recipe.py
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/bed_schema_checks)
-set_tests_properties(app.bed_schema_strict PROPERTIES LABELS "app;dem" TIMEOUT 300)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_bed_schema_strict.py)
+set_tests_properties(app.bed_schema_strict PROPERTIES LABELS "app;dem" TIMEOUT 300
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bed_schema_checks;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 
 # `cmake --install` gives a tree that runs a whole run and its report on its own.
 add_test(NAME app.install_tree
