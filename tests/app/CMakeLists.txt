@@ -20,11 +20,9 @@ set_tests_properties(app.analyse_bed PROPERTIES LABELS "app;dem" TIMEOUT 300
 
 # A write that fails (file-size limit, full tmpfs) exits 1 naming the file and the reason; earlier files stay.
 add_test(NAME app.bed_write_failure
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bed_write_failure_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed>
-          --recipe-maker ${PROJECT_SOURCE_DIR}/benchmarks/dem/make_pour_recipe.py
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/bed_write_failure_checks)
-set_tests_properties(app.bed_write_failure PROPERTIES LABELS "app;dem" TIMEOUT 300)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_bed_write_failure.py)
+set_tests_properties(app.bed_write_failure PROPERTIES LABELS "app;dem" TIMEOUT 300
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bed_write_failure_checks;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 
 # Output folders whose names hold quotes and command substitutions are only paths.
 add_test(NAME app.child_process_argv
