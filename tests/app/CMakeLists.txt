@@ -32,11 +32,9 @@ set_tests_properties(app.child_process_argv PROPERTIES LABELS "app" TIMEOUT 600)
 
 # Recipe text longer than an HDF5 attribute holds (a long comment, material name, 2,000 sieve classes) is stored whole.
 add_test(NAME app.pack_long_recipe
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/long_text_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed>
-          --recipe-maker ${PROJECT_SOURCE_DIR}/benchmarks/dem/make_pour_recipe.py
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/long_text_checks)
-set_tests_properties(app.pack_long_recipe PROPERTIES LABELS "app;dem" TIMEOUT 300)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_pack_long_recipe.py)
+set_tests_properties(app.pack_long_recipe PROPERTIES LABELS "app;dem" TIMEOUT 300
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/long_text_checks;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 
 # One strict bed reader: analyse and flow --bed-file refuse impossible beds (schema, NaN, outside the pot, ...).
 add_test(NAME app.bed_schema_strict
