@@ -51,12 +51,9 @@ set_tests_properties(app.install_tree PROPERTIES LABELS "app" TIMEOUT 600)
 
 # bed.h5 describes itself (units, UTF-8 strings, labelled profile columns, code commit) and bed.xmf opens it in ParaView.
 add_test(NAME app.bed_self_describing
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bed_self_describing_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed>
-          --recipe-maker ${PROJECT_SOURCE_DIR}/benchmarks/dem/make_pour_recipe.py
-          --source-dir ${PROJECT_SOURCE_DIR}
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/bed_self_describing_checks)
-set_tests_properties(app.bed_self_describing PROPERTIES LABELS "app;dem" TIMEOUT 600)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_bed_self_describing.py)
+set_tests_properties(app.bed_self_describing PROPERTIES LABELS "app;dem" TIMEOUT 600
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/bed_self_describing_checks;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 
 # `run --seeds N`: N packings of one recipe and their spread in the report.
 add_test(NAME app.run_seeds
