@@ -102,6 +102,6 @@ set_tests_properties(app.two_way_run PROPERTIES LABELS "app;coupling" TIMEOUT 60
 
 # The LAMMPS pack engine: the bead pour on 1 and 2 ranks against this engine, the deck rerun by hand, refusals.
 add_test(NAME app.lammps_engine
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/lammps_engine_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed> --workdir ${CMAKE_CURRENT_BINARY_DIR}/lammps_engine_checks)
-set_tests_properties(app.lammps_engine PROPERTIES LABELS "app;dem" TIMEOUT 600)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_lammps_engine.py)
+set_tests_properties(app.lammps_engine PROPERTIES LABELS "app;dem" TIMEOUT 600
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/lammps_engine_checks")

@@ -1,6 +1,6 @@
 // The LAMMPS engine's translation: the damping coefficient, the refusals, the deck's
 // coefficients and pour batches, and the reading back of a dump. (The pour itself, LAMMPS
-// against this engine, is tests/app/lammps_engine_checks.py.)
+// against this engine, is tests/app/test_lammps_engine.py.)
 #include "sinterbed/dem/lammps/lammps_deck.hpp"
 #include "sinterbed/dem/lammps/lammps_dump.hpp"
 #include "sinterbed/dem/lammps/lammps_mapping.hpp"
