@@ -26,9 +26,9 @@ set_tests_properties(app.bed_write_failure PROPERTIES LABELS "app;dem" TIMEOUT 3
 
 # Output folders whose names hold quotes and command substitutions are only paths.
 add_test(NAME app.child_process_argv
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/child_process_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed> --workdir ${CMAKE_CURRENT_BINARY_DIR}/child_process_checks)
-set_tests_properties(app.child_process_argv PROPERTIES LABELS "app" TIMEOUT 600)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_child_process_argv.py)
+set_tests_properties(app.child_process_argv PROPERTIES LABELS "app" TIMEOUT 600
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/child_process_checks")
 
 # Recipe text longer than an HDF5 attribute holds (a long comment, material name, 2,000 sieve classes) is stored whole.
 add_test(NAME app.pack_long_recipe
