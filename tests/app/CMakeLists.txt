@@ -57,9 +57,9 @@ set_tests_properties(app.bed_self_describing PROPERTIES LABELS "app;dem" TIMEOUT
 
 # `run --seeds N`: N packings of one recipe and their spread in the report.
 add_test(NAME app.run_seeds
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/run_seeds_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed> --workdir ${CMAKE_CURRENT_BINARY_DIR}/run_seeds_checks)
-set_tests_properties(app.run_seeds PROPERTIES LABELS "app" TIMEOUT 900)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_run_seeds.py)
+set_tests_properties(app.run_seeds PROPERTIES LABELS "app" TIMEOUT 900
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/run_seeds_checks")
 
 # `validate --only` takes its parts from validation/parts.json, the suite's own list.
 add_test(NAME app.validate_parts
