@@ -44,10 +44,9 @@ set_tests_properties(app.bed_schema_strict PROPERTIES LABELS "app;dem" TIMEOUT 3
 
 # `cmake --install` gives a tree that runs a whole run and its report on its own.
 add_test(NAME app.install_tree
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/install_checks.py
-          --cmake ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --source ${PROJECT_SOURCE_DIR}
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/install_checks)
-set_tests_properties(app.install_tree PROPERTIES LABELS "app" TIMEOUT 600)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_install_tree.py)
+set_tests_properties(app.install_tree PROPERTIES LABELS "app" TIMEOUT 600
+  ENVIRONMENT "CMAKE=${CMAKE_COMMAND};SINTERBED_BUILD=${PROJECT_BINARY_DIR};SINTERBED_SOURCE=${PROJECT_SOURCE_DIR};WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/install_checks")
 
 # bed.h5 describes itself (units, UTF-8 strings, labelled profile columns, code commit) and bed.xmf opens it in ParaView.
 add_test(NAME app.bed_self_describing
