@@ -6,11 +6,9 @@ set_tests_properties(app.run_recipe_bad_input PROPERTIES LABELS "app" TIMEOUT 60
 
 # A pack killed by SIGTERM resumes from its checkpoint to the bit-identical bed.
 add_test(NAME app.pack_interrupt_resume
-  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/pack_interrupt_checks.py
-          --sinterbed $<TARGET_FILE:sinterbed>
-          --recipe-maker ${PROJECT_SOURCE_DIR}/benchmarks/dem/make_pour_recipe.py
-          --workdir ${CMAKE_CURRENT_BINARY_DIR}/pack_interrupt_checks)
-set_tests_properties(app.pack_interrupt_resume PROPERTIES LABELS "app;dem" TIMEOUT 900)
+  COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_pack_interrupt_resume.py)
+set_tests_properties(app.pack_interrupt_resume PROPERTIES LABELS "app;dem" TIMEOUT 900
+  ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/pack_interrupt_checks;SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
 
 # `sinterbed analyse` on a hand-built lattice bed: porosities against geometry, --update, bad input.
 add_test(NAME app.analyse_bed
