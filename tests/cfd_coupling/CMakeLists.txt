@@ -22,11 +22,15 @@ endif()
 # Dense-bed drag laws in tiny uniform pot cases, each a CTest test labelled "drag"
 # (and "openfoam": they run packedBedFoam).
 if(SINTERBED_WITH_OPENFOAM)
-  foreach(check laws bad_input generator)
+  # check:class of tests/cfd_coupling/test_drag_closures.py
+  foreach(pair laws:TestLaws bad_input:TestBadInput generator:TestGenerator)
+    string(REPLACE ":" ";" pair ${pair})
+    list(GET pair 0 check)
+    list(GET pair 1 class)
     add_test(NAME drag.${check}
-      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/drag_closure_checks.py ${check}
-              --sinterbed $<TARGET_FILE:sinterbed>
-              --workdir ${CMAKE_CURRENT_BINARY_DIR}/drag_${check})
-    set_tests_properties(drag.${check} PROPERTIES LABELS "drag;openfoam" TIMEOUT 600)
+      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+              ${CMAKE_CURRENT_SOURCE_DIR}/test_drag_closures.py::${class})
+    set_tests_properties(drag.${check} PROPERTIES LABELS "drag;openfoam" TIMEOUT 600
+      ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/drag_${check}")
   endforeach()
 endif()
