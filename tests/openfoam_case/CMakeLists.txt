@@ -7,14 +7,20 @@ gtest_discover_tests(sinterbed_case_tests TEST_PREFIX "case." DISCOVERY_TIMEOUT 
 # test labelled "openfoam".
 if(SINTERBED_WITH_OPENFOAM)
   find_program(PYTHON3_WITH_NUMPY /usr/bin/python3 REQUIRED)
-  foreach(check ergun_sweep end_cells suction radial_profile mesh_independence parallel transient gas_density bad_input
-                generator_limits rerun relocate allclean postprocess superficial_flux
-                superficial_inlet summary_json)
+  # check:class of tests/openfoam_case/test_potgrate.py
+  foreach(pair ergun_sweep:TestErgunSweep end_cells:TestEndCells suction:TestSuction
+               radial_profile:TestRadialProfile mesh_independence:TestMeshIndependence parallel:TestParallel
+               transient:TestTransient gas_density:TestGasDensity bad_input:TestBadInput
+               generator_limits:TestGeneratorLimits rerun:TestRerun relocate:TestRelocate allclean:TestAllclean
+               postprocess:TestPostprocess superficial_flux:TestSuperficialFlux
+               superficial_inlet:TestSuperficialInlet summary_json:TestSummaryJson)
+    string(REPLACE ":" ";" pair ${pair})
+    list(GET pair 0 check)
+    list(GET pair 1 class)
     add_test(NAME openfoam.${check}
-      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/potgrate_checks.py ${check}
-              --sinterbed $<TARGET_FILE:sinterbed>
-              --workdir ${CMAKE_CURRENT_BINARY_DIR}/cases_${check})
-    set_tests_properties(openfoam.${check} PROPERTIES LABELS "openfoam" TIMEOUT 1800)
+      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_potgrate.py::${class})
+    set_tests_properties(openfoam.${check} PROPERTIES LABELS "openfoam" TIMEOUT 1800
+      ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/cases_${check}")
   endforeach()
   # The longest solver check (seconds on a 2 GHz Zen 1 core): `ctest -j` starts it early.
   set_tests_properties(openfoam.mesh_independence PROPERTIES COST 450)
