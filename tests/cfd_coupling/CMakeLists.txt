@@ -6,14 +6,18 @@ gtest_discover_tests(sinterbed_cfd_tests TEST_PREFIX "cfd." DISCOVERY_TIMEOUT 60
 # DEM -> CFD coupling checks: a poured DEM bed mapped into the pot case and run, against
 # Ergun, conservation and the force balance; each a CTest test labelled "coupling".
 if(SINTERBED_WITH_OPENFOAM)
-  foreach(check ergun_velocities conservation force_balance mesh_cells parallel two_way bad_input
-                wall_fines postprocess relocate drag_vtp superficial_inlet json_reports shaped_bed)
+  # check:class of tests/cfd_coupling/test_coupling.py
+  foreach(pair ergun_velocities:TestErgunVelocities conservation:TestConservation force_balance:TestForceBalance
+               mesh_cells:TestMeshCells parallel:TestParallel two_way:TestTwoWay bad_input:TestBadInput
+               wall_fines:TestWallFines postprocess:TestPostprocess relocate:TestRelocate drag_vtp:TestDragVtp
+               superficial_inlet:TestSuperficialInlet json_reports:TestJsonReports shaped_bed:TestShapedBed)
+    string(REPLACE ":" ";" pair ${pair})
+    list(GET pair 0 check)
+    list(GET pair 1 class)
     add_test(NAME coupling.${check}
-      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/coupling_checks.py ${check}
-              --sinterbed $<TARGET_FILE:sinterbed>
-              --recipe-script ${PROJECT_SOURCE_DIR}/benchmarks/dem/make_pour_recipe.py
-              --workdir ${CMAKE_CURRENT_BINARY_DIR}/coupling_${check})
-    set_tests_properties(coupling.${check} PROPERTIES LABELS "coupling" TIMEOUT 1800)
+      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_coupling.py::${class})
+    set_tests_properties(coupling.${check} PROPERTIES LABELS "coupling" TIMEOUT 1800
+      ENVIRONMENT "SINTERBED=$<TARGET_FILE:sinterbed>;WORKDIR=${CMAKE_CURRENT_BINARY_DIR}/coupling_${check};SINTERBED_SOURCE=${PROJECT_SOURCE_DIR}")
   endforeach()
   # The longest coupling check (seconds on a 2 GHz Zen 1 core): `ctest -j` starts it early.
   set_tests_properties(coupling.two_way PROPERTIES COST 110)

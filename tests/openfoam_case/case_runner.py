@@ -1,13 +1,9 @@
-#!/usr/bin/python3
-"""What the case checks share: the tools' environment, a runner that writes a case with
-`sinterbed case`, edits its dictionaries and runs its Allrun, the check() tally and the command
-line (CHECK --sinterbed PATH --workdir DIR)."""
-import argparse
+"""What the case tests share: the tools' environment and a runner that writes a case with
+`sinterbed case`, edits its dictionaries and runs its Allrun."""
 import json
 import os
 import shutil
 import subprocess
-import sys
 
 
 def tool_env(sinterbed):
@@ -39,31 +35,11 @@ class CaseRunner:
                         os.path.join(path, dictionary)], check=True, stdout=subprocess.DEVNULL, env=self.env)
 
     def run(self, path, np=1, expect_fail=False):
+        """Allrun on np ranks: the summary it wrote, or with expect_fail its completed process."""
         res = subprocess.run([os.path.join(path, "Allrun"), str(np)], stdout=subprocess.PIPE,
                              stderr=subprocess.STDOUT, text=True, env=self.env)
         if expect_fail:
             return res
-        if res.returncode != 0:
-            sys.exit(f"FAIL: {path}/Allrun exited {res.returncode}:\n{res.stdout[-3000:]}")
+        assert res.returncode == 0, f"{path}/Allrun exited {res.returncode}:\n{res.stdout[-3000:]}"
         with open(os.path.join(path, "postProcessing/potGrate/summary.json")) as f:
             return json.load(f)
-
-
-failures = []
-
-
-def check(label, ok, detail):
-    print(f"{'ok  ' if ok else 'FAIL'} {label}: {detail}")
-    if not ok:
-        failures.append(label)
-
-
-def main(doc, checks, runner=CaseRunner):
-    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("check", choices=sorted(checks))
-    ap.add_argument("--sinterbed", required=True)
-    ap.add_argument("--workdir", required=True)
-    a = ap.parse_args()
-    checks[a.check](runner(a.sinterbed, a.workdir))
-    if failures:
-        sys.exit(f"{len(failures)} check(s) failed: {', '.join(failures)}")
