@@ -214,7 +214,8 @@ def test_report_md_leads_with_the_set_point_jpu_and_the_measured_pots(one, bed):
 
 def test_report_md_states_the_set_point_method(one):
     recipe_as, _, _, md = one
-    assert "Ergun's ratio" in md and "535 mm" in md, f"({recipe_as}) {md[:600]}"
+    # the synthetic run names no drag: Gidaspow's, whose dense branch is Ergun's (150, 1.75)
+    assert "Ergun's constants (150, 1.75)" in md and "535 mm" in md, f"({recipe_as}) {md[:600]}"
 
 
 def test_a_porosity_of_0_30_gives_another_set_point_velocity(work, bed):
