@@ -105,7 +105,7 @@ public:
         f.doc.allowed = "a whole number, " + f.doc.allowed;
         f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
             const double x = readNumber(n, unit::none, r, refuse);
-            if (x != std::floor(x)) refuse(numberText(x), "a whole number, " + r.text(""));
+            if (x != std::floor(x)) refuse(fileNumber(x), "a whole number, " + r.text(""));
             v.*member = static_cast<I>(x);
         };
         f.reset = [=](T& v) { v.*member = def; };
@@ -120,7 +120,7 @@ public:
         f.doc.allowed = "a whole number, " + f.doc.allowed;
         f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
             const double x = readNumber(n, unit::none, r, refuse);
-            if (x != std::floor(x)) refuse(numberText(x), "a whole number, " + r.text(""));
+            if (x != std::floor(x)) refuse(fileNumber(x), "a whole number, " + r.text(""));
             v.*member = static_cast<I>(x);
         };
         f.reset = [=](T& v) { v.*member = std::nullopt; };
@@ -305,11 +305,14 @@ private:
         return messageText(o.str());
     }
 
+    // A number from the file as the file has it (shortest round trip: 2000000, not 2e+06).
+    static std::string fileNumber(double x) { return std::isfinite(x) ? fmt::format("{}", x) : numberText(x); }
+
     static double readNumber(const toml::node& n, Unit u, const Range& r, const Refuse& refuse)
     {
         if (!n.is_number()) refuse(shown(n), "a number, " + r.text(u.name));
         const double x = n.value<double>().value();
-        if (!(std::isfinite(x) && r.contains(x))) refuse(numberText(x), r.text(u.name));
+        if (!(std::isfinite(x) && r.contains(x))) refuse(fileNumber(x), r.text(u.name));
         return x * u.toSi;
     }
 
