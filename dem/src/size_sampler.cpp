@@ -1,31 +1,45 @@
 #include "sinterbed/dem/size_sampler.hpp"
 
 #include "sinterbed/dem/types.hpp"
+#include "sinterbed/granulation/log_uniform_law.hpp"
+#include "sinterbed/granulation/number_log_uniform_law.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace sinterbed::dem {
+namespace {
 
-double SieveSampler::classMeanCube(const SizeClass& c, WithinClass law)
+namespace gran = sinterbed::granulation;
+
+const gran::NumberLogUniformLaw kNumberLogUniform;
+const gran::LogUniformLaw kMassLogUniform;
+
+gran::SizeClass granulationClass(const SieveSampler::SizeClass& c) { return {c.lower, c.upper, 100.0 * c.massFraction}; }
+
+// A class of one size (upper = lower) is monodisperse: the laws' means would be 0/0.
+bool oneSize(const SieveSampler::SizeClass& c) { return c.upper <= c.lower * (1 + 1e-12); }
+
+const gran::WithinClassSizeLaw& lawOf(SieveSampler::WithinClass w)
 {
-    // A degenerate class is monodisperse.
-    if (c.upper <= c.lower * (1 + 1e-12)) return c.lower * c.lower * c.lower;
-    const double a = c.lower, b = c.upper;
-    if (law == WithinClass::NumberLogUniform) // p(d) = 1 / (d ln(b/a)): E[d^3] = (b^3 - a^3) / (3 ln(b/a))
-        return (b * b * b - a * a * a) / (3.0 * std::log(b / a));
-    // p(d) ~ d^-4: E[d^3] = ln(b/a) / ((a^-3 - b^-3) / 3)
-    return 3.0 * std::log(b / a) / (1.0 / (a * a * a) - 1.0 / (b * b * b));
+    if (w == SieveSampler::WithinClass::NumberLogUniform) return kNumberLogUniform;
+    return kMassLogUniform;
 }
 
-double SieveSampler::classMeanSquare(const SizeClass& c, WithinClass law)
+} // namespace
+
+double SieveSampler::classMeanCube(const SizeClass& c) const
 {
-    if (c.upper <= c.lower * (1 + 1e-12)) return c.lower * c.lower;
-    const double a = c.lower, b = c.upper;
-    if (law == WithinClass::NumberLogUniform) // E[d^2] = (b^2 - a^2) / (2 ln(b/a))
-        return (b * b - a * a) / (2.0 * std::log(b / a));
-    // p(d) ~ d^-4: E[d^2] = (1/a - 1/b) / ((a^-3 - b^-3) / 3)
-    return 3.0 * (1.0 / a - 1.0 / b) / (1.0 / (a * a * a) - 1.0 / (b * b * b));
+    if (oneSize(c)) return c.lower * c.lower * c.lower;
+    return 1.0 / lawOf(law_).massMeanOfInversePower(granulationClass(c), 3);
+}
+
+double SieveSampler::classMeanSquare(const SizeClass& c) const
+{
+    if (oneSize(c)) return c.lower * c.lower;
+    const gran::WithinClassSizeLaw& law = lawOf(law_);
+    const gran::SizeClass g = granulationClass(c);
+    return law.massMeanOfInversePower(g, 1) / law.massMeanOfInversePower(g, 3);
 }
 
 SieveSampler::SieveSampler(std::vector<SizeClass> classes, WithinClass law)
@@ -35,7 +49,7 @@ SieveSampler::SieveSampler(std::vector<SizeClass> classes, WithinClass law)
     double total = 0;
     std::vector<double> w;
     for (const auto& c : classes_) {
-        w.push_back(c.massFraction / classMeanCube(c, law_)); // number weight
+        w.push_back(c.massFraction / classMeanCube(c)); // number weight
         total += w.back();
     }
     double acc = 0;
@@ -52,12 +66,10 @@ double SieveSampler::sampleDiameter(Rng& rng) const
     const double pick = u(rng);
     const std::size_t k = std::min<std::size_t>(
         classes_.size() - 1, std::upper_bound(cumulative_.begin(), cumulative_.end(), pick) - cumulative_.begin());
-    const SizeClass& c = classes_[k];
+    const gran::SizeClass c = granulationClass(classes_[k]);
     const double t = u(rng);
-    if (law_ == WithinClass::NumberLogUniform) return c.lower * std::pow(c.upper / c.lower, t);
-    // Inverse of the number CDF (a^-3 - d^-3) / (a^-3 - b^-3).
-    const double ia = 1.0 / (c.lower * c.lower * c.lower), ib = 1.0 / (c.upper * c.upper * c.upper);
-    return std::cbrt(1.0 / (ia - t * (ia - ib)));
+    if (law_ == WithinClass::NumberLogUniform) return kNumberLogUniform.sizeAtNumberQuantile(c, t);
+    return kMassLogUniform.sizeAtNumberQuantile(c, t);
 }
 
 double SieveSampler::minDiameter() const
@@ -76,18 +88,18 @@ double SieveSampler::maxDiameter() const
     return m;
 }
 
-double SieveSampler::numberMean(double (*classMean)(const SizeClass&, WithinClass)) const
+double SieveSampler::numberMean(double (SieveSampler::*classMean)(const SizeClass&) const) const
 {
     double prev = 0, acc = 0;
     for (std::size_t k = 0; k < classes_.size(); ++k) {
-        acc += (cumulative_[k] - prev) * classMean(classes_[k], law_);
+        acc += (cumulative_[k] - prev) * (this->*classMean)(classes_[k]);
         prev = cumulative_[k];
     }
     return acc;
 }
 
-double SieveSampler::meanCube() const { return numberMean(classMeanCube); }
+double SieveSampler::meanCube() const { return numberMean(&SieveSampler::classMeanCube); }
 
-double SieveSampler::meanSquare() const { return numberMean(classMeanSquare); }
+double SieveSampler::meanSquare() const { return numberMean(&SieveSampler::classMeanSquare); }
 
 } // namespace sinterbed::dem

@@ -23,9 +23,12 @@ double LogUniformLaw::massFractionAbove(const SizeClass& c, double size_m) const
 }
 
 double LogUniformLaw::sampleByNumber(const SizeClass& c, RandomStream& random) const {
-  const double inverse_cube_lower = std::pow(c.lower_m, -3.0);
-  const double inverse_cube_upper = std::pow(c.upper_m, -3.0);
-  const double u = random.uniformOpen01();
+  return sizeAtNumberQuantile(c, random.uniformOpen01());
+}
+
+double LogUniformLaw::sizeAtNumberQuantile(const SizeClass& c, double u) const {
+  const double inverse_cube_lower = 1.0 / (c.lower_m * c.lower_m * c.lower_m);
+  const double inverse_cube_upper = 1.0 / (c.upper_m * c.upper_m * c.upper_m);
   const double d =
       std::cbrt(1.0 / (inverse_cube_lower - u * (inverse_cube_lower - inverse_cube_upper)));
   return std::clamp(d, c.lower_m, c.upper_m);  // rounding only

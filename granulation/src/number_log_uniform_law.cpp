@@ -29,7 +29,11 @@ double NumberLogUniformLaw::massFractionAbove(const SizeClass& c, double size_m)
 }
 
 double NumberLogUniformLaw::sampleByNumber(const SizeClass& c, RandomStream& random) const {
-  const double d = c.lower_m * std::pow(c.upper_m / c.lower_m, random.uniformOpen01());
+  return sizeAtNumberQuantile(c, random.uniformOpen01());
+}
+
+double NumberLogUniformLaw::sizeAtNumberQuantile(const SizeClass& c, double u) const {
+  const double d = c.lower_m * std::pow(c.upper_m / c.lower_m, u);
   return std::clamp(d, c.lower_m, c.upper_m);  // rounding only
 }
 

@@ -1,5 +1,6 @@
-// Particle diameters for the pour, drawn with a fixed seed. Kept behind an
-// interface so the granulation library's sampler can replace it later.
+// Particle diameters for the pour, drawn with the pour's seeded stream. The size laws within a
+// class are the granulation library's (number- and mass-log-uniform), so that `granulate` and
+// `pack` spread sizes with the same code.
 #pragma once
 #include <memory>
 #include <random>
@@ -54,14 +55,13 @@ public:
     double maxDiameter() const override;
     double meanCube() const override;
     double meanSquare() const override;
-    /// E[d^3] by number within one class.
-    static double classMeanCube(const SizeClass& c, WithinClass law);
-    /// E[d^2] by number within one class.
-    static double classMeanSquare(const SizeClass& c, WithinClass law);
 
 private:
+    /// E[d^3] and E[d^2] by number within one class, from the law's mass means of d^-3 and d^-1.
+    double classMeanCube(const SizeClass& c) const;
+    double classMeanSquare(const SizeClass& c) const;
     /// The number-mean over the classes of a per-class number-mean.
-    double numberMean(double (*classMean)(const SizeClass&, WithinClass)) const;
+    double numberMean(double (SieveSampler::*classMean)(const SizeClass&) const) const;
     std::vector<SizeClass> classes_;
     WithinClass law_;
     std::vector<double> cumulative_; // number probability, cumulative

@@ -19,6 +19,8 @@ class LogUniformLaw final : public WithinClassSizeLaw {
   double massFractionAbove(const SizeClass& size_class, double size_m) const override;
   // Inverse of the number CDF (lower^-3 - d^-3) / (lower^-3 - upper^-3).
   double sampleByNumber(const SizeClass& size_class, RandomStream& random) const override;
+  // The size below which a share u of the class's particles lie (that inverse at u).
+  double sizeAtNumberQuantile(const SizeClass& size_class, double u) const;
 };
 
 }  // namespace sinterbed::granulation

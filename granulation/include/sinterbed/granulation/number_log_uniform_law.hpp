@@ -20,6 +20,8 @@ class NumberLogUniformLaw final : public WithinClassSizeLaw {
   double massFractionAbove(const SizeClass& size_class, double size_m) const override;
   // lower (upper/lower)^u, u uniform in (0, 1)
   double sampleByNumber(const SizeClass& size_class, RandomStream& random) const override;
+  // The size below which a share u of the class's particles lie: lower (upper/lower)^u.
+  double sizeAtNumberQuantile(const SizeClass& size_class, double u) const;
 };
 
 }  // namespace sinterbed::granulation
