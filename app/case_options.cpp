@@ -116,12 +116,8 @@ void overrideFlowAndSolver(const CaseOptions& o, CaseSpec& c)
 // (sum d^3 / sum d^2: the bed's volume over its surface, as the drag takes it).
 double sauterDiameterInPot(const sinterbed::coupling::ParticleBed& bed, const std::string& file, double potDiameter)
 {
-    double d2 = 0, d3 = 0;
     for (std::size_t i = 0; i < bed.radius.size(); ++i) {
         const auto& x = bed.position[i];
-        const double d = 2 * bed.radius[i];
-        d2 += d * d;
-        d3 += d * d * d;
         // The bed's reader checks the pot the bed was packed in; this case's pot (--diameter-mm
         // or the case recipe) may be narrower, and a particle as wide as it blocks the pot.
         if (!(2 * bed.radius[i] < potDiameter))
@@ -137,7 +133,7 @@ double sauterDiameterInPot(const sinterbed::coupling::ParticleBed& bed, const st
                 "--bed-file: particle {} (radius {} m) at r = {} m does not fit the pot of diameter {} m",
                 i, bed.radius[i], std::hypot(x[0], x[1]), potDiameter));
     }
-    return d3 / d2;
+    return bed.sauterDiameter();
 }
 
 // With a DEM bed the porosity, the particle size and the wall's loosening come from its

@@ -9,7 +9,7 @@ target_include_directories(sinterbed_cfd_core INTERFACE
 
 # Reading DEM beds and writing particle forces (plain C++, HDF5 through the DEM's wrapper).
 add_library(sinterbed_particle_bed particles/particle_bed.cpp particles/particle_samples.cpp particles/live_bed.cpp)
-target_link_libraries(sinterbed_particle_bed PUBLIC sinterbed_cfd_core PRIVATE sinterbed_dem hdf5::hdf5)
+target_link_libraries(sinterbed_particle_bed PUBLIC sinterbed_cfd_core PRIVATE sinterbed_dem sinterbed_granulation hdf5::hdf5)
 
 # The coupled bed with its drag as a ParaView file (plain C++, the DEM's VTP writer).
 add_library(sinterbed_particle_drag_vtp functionObjects/particleDragVtp.cpp)

@@ -33,7 +33,7 @@ void Foam::sinterbed::bedMapping::measure
     // the arithmetic mean is set by the fines (1.5 mm against 3.9 mm for the
     // base case).
     const label n = label(bed.radius.size());
-    scalar volume = 0, area2 = 0;
+    scalar volume = 0;
     for (label i = 0; i < n; ++i)
     {
         const auto& x = bed.position[i];
@@ -47,10 +47,9 @@ void Foam::sinterbed::bedMapping::measure
                 << exit(FatalError);
         }
         volume += 4.0/3.0*M_PI*r*r*r;
-        area2 += 4*M_PI*r*r;
     }
     summary_.particles = n;
-    summary_.sauterDiameter = 6*volume/area2;
+    summary_.sauterDiameter = bed.sauterDiameter();
     summary_.solidParticles = volume;
 }
 

@@ -4,6 +4,7 @@
 #include "sinterbed/dem/io/bed_file.hpp"
 #include "sinterbed/dem/io/hdf5_file.hpp"
 #include "sinterbed/dem/shape/body_samples.hpp"
+#include "sinterbed/granulation/sauter_mean.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -27,6 +28,13 @@ std::vector<BodyShape> bodyShapes(const std::vector<dem::StoredShape>& stored)
         out.push_back(std::move(body));
     }
     return out;
+}
+
+double ParticleBed::sauterDiameter() const
+{
+    std::vector<double> diameter(radius.size());
+    for (std::size_t i = 0; i < radius.size(); ++i) diameter[i] = 2 * radius[i];
+    return granulation::sauterMeanOfSample(diameter);
 }
 
 ParticleBed readParticleBed(const std::string& path)

@@ -1,5 +1,7 @@
 #include "sinterbed/dem/bed_analysis.hpp"
 
+#include "sinterbed/granulation/sauter_mean.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -184,7 +186,7 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
     const std::size_t n = p.size();
     rep.particles = n;
     if (n == 0) return rep;
-    double rsum = 0, r2sum = 0, r3sum = 0;
+    double rsum = 0, r2sum = 0;
     // A shaped granule counts as its equal-volume sphere at its centroid: its volume and its
     // sieve size are exact, its spread over slabs and annuli smeared by its shape.
     BedGranules g{p, p.equalVolumeRadii(), std::vector<double>(n), z0};
@@ -192,13 +194,14 @@ BedReport analyseBed(const ParticleStore& p, double cx, double cy, double R, dou
         const double r = g.radius[i];
         rsum += r;
         r2sum += r * r;
-        r3sum += r * r * r;
         g.zmax = std::max(g.zmax, p.x[i].z() + r);
         g.rho[i] = std::hypot(p.x[i].x() - cx, p.x[i].y() - cy);
     }
     rep.meanDiameter = 2 * rsum / n;
     if (!(r2sum > 0)) return rep; // no particle of positive size: nothing to measure
-    rep.sauterDiameter = 2 * r3sum / r2sum;
+    std::vector<double> diameter(n);
+    for (std::size_t i = 0; i < n; ++i) diameter[i] = 2 * g.radius[i];
+    rep.sauterDiameter = granulation::sauterMeanOfSample(diameter);
     // Every length of the analysis (slab and annulus widths, the core's
     // margins, the profile's reach) is in units of d32, not of the number
     // mean: fines of little volume are most of a sinter bed's count and would

@@ -37,6 +37,9 @@ struct ParticleBed {
     std::vector<BodyShape> shapes;
 
     bool shaped() const { return !orientation.empty(); }
+    /// d32 = sum d^3 / sum d^2 of the (equal-volume) diameters: the bed's volume over its surface,
+    /// as the drag takes it (granulation's one Sauter mean of a sample).
+    double sauterDiameter() const;
 };
 
 // `count` (>= 1) points spread evenly through the body (each the same share of its volume),
