@@ -2,6 +2,7 @@
 // Markdown; docs/user-guide/recipe-reference.md is this output.
 #include "commands.hpp"
 #include "run_recipe_fields.hpp"
+#include "sinterbed/dem/recipe.hpp"
 #include "sinterbed/foamcase/case_fields.hpp"
 #include "sinterbed/granulation/file_fields.hpp"
 
@@ -35,6 +36,11 @@ void addReferenceCommand(CLI::App& app)
                    "[case.md](case.md)); every table and key is optional, and the command-line options override "
                    "them.\n{}",
                    sinterbed::config::markdownReference(sinterbed::foamcase::caseRecipeDocs()));
+        fmt::print("\n## Pack recipe\n\nRead by `sinterbed pack` (`run` writes one, `pack_recipe.toml`, from the run "
+                   "recipe). Values are SI (m, s, kg, Pa) without unit suffixes; the laws' formulas are in "
+                   "[../theory/README.md](../theory/README.md#contact-laws).\n");
+        for (const auto& t : sinterbed::dem::packRecipeDocs())
+            fmt::print("{}", sinterbed::config::markdownTable(t.heading, t.fields));
         namespace gran = sinterbed::granulation;
         fmt::print("\n## Blend file\n\nA sieve table (`granulation/blends/NAME.toml`, or any path a run recipe's "
                    "`granulation.blend` names); every key is required but `description`.\n");

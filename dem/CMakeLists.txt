@@ -48,6 +48,7 @@ add_library(sinterbed_dem
   src/io/pour_snapshots.cpp
   src/recipe/recipe.cpp
   src/recipe/recipe_materials.cpp
+  src/recipe/recipe_pot_particles.cpp
   src/recipe/recipe_walls.cpp
   src/recipe/recipe_interactions.cpp
   src/recipe/recipe_pour.cpp
@@ -69,10 +70,10 @@ target_link_libraries(sinterbed_dem_mesh PRIVATE CGAL::CGAL Eigen3::Eigen fmt::f
 target_sources(sinterbed_dem PRIVATE $<TARGET_OBJECTS:sinterbed_dem_mesh>)
 # the hull's exact predicates fall back to GMP and MPFR: their libraries, not CGAL's flags
 target_link_libraries(sinterbed_dem PRIVATE $<LINK_ONLY:CGAL::CGAL>)
-# sinterbed_config for messageText: recipe errors show a file's strings escaped and cut, as the
-# other recipe readers do.
-target_link_libraries(sinterbed_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
-                      PRIVATE PkgConfig::TOMLPP ${HDF5_C_LIBRARIES} sinterbed_config)
+# sinterbed_config: the pack recipe's tables are field tables, and its reference (recipe.hpp)
+# is made of their field docs. sinterbed_granulation: the size laws the pour samples with.
+target_link_libraries(sinterbed_dem PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt sinterbed_config
+                      PRIVATE PkgConfig::TOMLPP ${HDF5_C_LIBRARIES} sinterbed_granulation)
 target_include_directories(sinterbed_dem PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_compile_definitions(sinterbed_dem PRIVATE SINTERBED_DEM_VERSION="${PROJECT_VERSION}")
 # The commit the engine is built from, stored in every bed file beside the version. Taken at

@@ -26,6 +26,8 @@ std::string Range::text(const char* unit) const
     return (zeroToo ? "0 or " : "") + interval + u;
 }
 
+std::string dotted(const std::string& table, const std::string& key) { return table.empty() ? key : table + "." + key; }
+
 std::string numberText(double v)
 {
     if (std::isnan(v)) return "nan";
@@ -38,15 +40,15 @@ std::string quotedText(const std::string& v) { return "\"" + messageText(v) + "\
 void refuseField(const std::string& source, const std::string& table, const std::string& key,
                  const std::string& shownValue, const std::string& allowed)
 {
-    throw ConfigError(fmt::format("{}{}.{} = {}: allowed {}", source.empty() ? "" : source + ": ", table,
-                                  messageText(key), shownValue, allowed));
+    throw ConfigError(fmt::format("{}{} = {}: allowed {}", source.empty() ? "" : source + ": ",
+                                  dotted(table, messageText(key)), shownValue, allowed));
 }
 
 void refuseMissing(const std::string& source, const std::string& table, const std::string& key,
                    const std::string& allowed)
 {
-    throw ConfigError(fmt::format("{}{}.{} is missing: allowed {}", source.empty() ? "" : source + ": ", table, key,
-                                  allowed));
+    throw ConfigError(fmt::format("{}{} is missing: allowed {}", source.empty() ? "" : source + ": ",
+                                  dotted(table, key), allowed));
 }
 
 namespace {
@@ -66,8 +68,8 @@ std::string markdownTable(const std::string& heading, const std::vector<FieldDoc
     std::string out = fmt::format("\n### {}\n\n| key | unit | default | allowed | meaning |\n|---|---|---|---|---|\n",
                                   heading);
     for (const auto& f : fields)
-        out += fmt::format("| `{}.{}` | {} | {} | {} | {} |\n", f.table, f.key, cell(f.unit), cell(f.defaultValue),
-                           cell(f.allowed), cell(f.doc));
+        out += fmt::format("| `{}` | {} | {} | {} | {} |\n", dotted(f.table, f.key), cell(f.unit),
+                           cell(f.defaultValue), cell(f.allowed), cell(f.doc));
     return out;
 }
 

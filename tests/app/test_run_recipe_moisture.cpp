@@ -64,9 +64,9 @@ void expectCapillary(const dem::Recipe& pack, double sigma, double freeWater)
     ASSERT_EQ(pack.interactions.size(), 2u);
     for (const auto& it : pack.interactions) {
         EXPECT_EQ(it.spec.adhesion.name, "capillary");
-        EXPECT_NEAR(it.spec.adhesion.params.get("surface_tension", -1, -1, 1e9), sigma, 1e-12 * sigma);
-        EXPECT_EQ(it.spec.adhesion.params.get("contact_angle", -1, -1, 10), 0.0);
-        EXPECT_EQ(it.spec.adhesion.params.get("bridge_fraction", -1, -1, 10), 0.1);
+        EXPECT_NEAR(it.spec.adhesion.params.value("surface_tension"), sigma, 1e-12 * sigma);
+        EXPECT_EQ(it.spec.adhesion.params.value("contact_angle"), 0.0);
+        EXPECT_EQ(it.spec.adhesion.params.value("bridge_fraction"), 0.1);
     }
     EXPECT_EQ(pack.interactions[0].spec.kind, dem::PairKind::ParticleParticle);
     EXPECT_EQ(pack.interactions[1].spec.kind, dem::PairKind::ParticleWall); // the steel wall and grid
@@ -85,7 +85,7 @@ TEST(RunRecipeMoisture, BaseCaseKeepsTheStudysForceFractionUnlessTheRecipeAsksFo
     EXPECT_EQ(ff.materials[0].liquidFraction, 0.0);
     EXPECT_EQ(ff.safetyRayleigh, 0.15);
     const dem::Recipe explicitFf = packOf(runRecipe("adhesion = \"force-fraction\"\nforce_fraction = 0.2"));
-    EXPECT_EQ(explicitFf.interactions[0].spec.adhesion.params.get("force_fraction", -1, -1, 10), 0.2);
+    EXPECT_EQ(explicitFf.interactions[0].spec.adhesion.params.value("force_fraction"), 0.2);
     expectCapillary(packOf(runRecipe("adhesion = \"capillary\"")), 0.072, kFreeWater);
 }
 

@@ -31,6 +31,6 @@ add_executable(sinterbed_dem_tests
   test_bed_file.cpp
   test_lammps_engine.cpp
 )
-target_link_libraries(sinterbed_dem_tests PRIVATE sinterbed_dem GTest::gtest_main)
+target_link_libraries(sinterbed_dem_tests PRIVATE sinterbed_dem PkgConfig::TOMLPP GTest::gtest_main)
 target_include_directories(sinterbed_dem_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_C_INCLUDE_DIRS})
 gtest_discover_tests(sinterbed_dem_tests PROPERTIES LABELS dem ENVIRONMENT OMP_NUM_THREADS=2)

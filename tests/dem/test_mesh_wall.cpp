@@ -340,10 +340,10 @@ TEST_F(MeshWallRecipe, FieldsAreValidated)
     EXPECT_EQ(ok.meshWalls[0].mesh->facets.size(), 2u);
     refused("[[walls]]\nmaterial = \"glass\"\n", "walls[0].file", "missing");
     refused("[[walls]]\nfile = \"" + tempPath("nowhere.stl") + "\"\n", "walls[0].file", "cannot be opened");
-    refused("[[walls]]\nfile = \"" + plate + "\"\nscale = 0\n", "walls[0].scale", "must be in");
-    refused("[[walls]]\nfile = \"" + plate + "\"\nsides = \"inside\"\n", "walls[0].sides", "both, normal-side");
+    refused("[[walls]]\nfile = \"" + plate + "\"\nscale = 0\n", "walls[0].scale", "allowed [1e-09, 1000]");
+    refused("[[walls]]\nfile = \"" + plate + "\"\nsides = \"inside\"\n", "walls[0].sides", "\"both\", \"normal-side\"");
     refused("[[walls]]\nfile = \"" + plate + "\"\nmaterial = \"steel\"\n", "walls[0].material", "glass");
-    refused("[[walls]]\nfile = \"" + plate + "\"\ncolour = 1\n", "walls[0].colour", "unknown field");
+    refused("[[walls]]\nfile = \"" + plate + "\"\ncolour = 1\n", "walls[0].colour", "unknown key");
     // the plate lies in the pot in metres; read as mm-in-metres (x 1000) it does not
     refused("[[walls]]\nfile = \"" + plate + "\"\nscale = 1000\n", "walls[0].file", "no facet lies inside the pot");
 }

@@ -3,11 +3,13 @@
 #include "sinterbed/dem/recipe.hpp"
 
 #include <gtest/gtest.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 using namespace sinterbed::dem;
 
@@ -203,12 +205,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"rolling_friction = 0.0", "rolling_friction = 0.0\n[interactions.normal_params]\nstiffnes = 5", "normal_params.stiffnes"},
         Case{"[pot]", "[pot\n", "TOML syntax error"},
         // a step of 1e-300 s: a pack that never ends (a nanosecond is the shortest)
-        Case{"fixed = 0.0", "fixed = 1e-300", "time_step.fixed = 1e-300: must be 0 or in [1e-09, 1] s"},
+        Case{"fixed = 0.0", "fixed = 1e-300", "time_step.fixed = 1e-300: allowed 0 or [1e-09, 1] s"},
         Case{"fixed = 0.0", "fixed = 5e-10", "time_step.fixed"},
         // a checkpoint or a snapshot at every step of the pack
-        Case{"checkpoint_interval = 0.0", "checkpoint_interval = 1e-300", "output.checkpoint_interval = 1e-300: must be 0 or"},
+        Case{"checkpoint_interval = 0.0", "checkpoint_interval = 1e-300", "output.checkpoint_interval = 1e-300: allowed 0 or"},
         Case{"checkpoint_interval = 0.0", "checkpoint_interval = 1e300", "output.checkpoint_interval"},
-        Case{"vtp = true", "vtp = true\nsnapshot_interval = 1e-6", "output.snapshot_interval = 1e-06: must be 0 or"},
+        Case{"vtp = true", "vtp = true\nsnapshot_interval = 1e-6", "output.snapshot_interval = 1e-06: allowed 0 or"},
         // targets the pot (70 x 200 mm, 0.77 l) cannot hold, even as solid glass: a pour that never ends
         Case{"target_count = 1000", "target_count = 100000000", "pour.target_count = 100000000: 100000000 particles of at least 3 mm"},
         Case{"target_count = 1000", "target_mass = 100.0", "pour.target_mass = 100 kg"},
@@ -283,7 +285,7 @@ TEST(Recipe, StringValuesInMessagesAreEscapedAndCut)
         return std::none_of(m.begin(), m.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
     };
     const std::string escaped = message(edit(kValid, "normal = \"hertz\"", "normal = \"a\\u001b[31mred\\u0000tail\""));
-    EXPECT_NE(escaped.find("interactions[0].normal = \"a\\u001b[31mred\\u0000tail\": must be one of"), std::string::npos)
+    EXPECT_NE(escaped.find("interactions[0].normal = \"a\\u001b[31mred\\u0000tail\": allowed `hertz`"), std::string::npos)
         << escaped;
     EXPECT_TRUE(noControl(escaped)) << escaped;
 
@@ -297,10 +299,10 @@ TEST(Recipe, StringValuesInMessagesAreEscapedAndCut)
     // a material's name comes back in the list of names allowed, and an unknown key as its field
     const std::string names = message(edit(edit(kValid, "name = \"glass\"", "name = \"gl\\u001bass\""),
                                            "materials = [\"glass\", \"glass\"]", "materials = [\"glass\", \"sand\"]"));
-    EXPECT_NE(names.find("must be one of gl\\u001bass"), std::string::npos) << names;
+    EXPECT_NE(names.find("allowed one of \"gl\\u001bass\""), std::string::npos) << names;
     EXPECT_TRUE(noControl(names)) << names;
     const std::string key = message(edit(kValid, "skin = 0.25", "skin = 0.25\n\"sk\\u001b[2J\" = 1"));
-    EXPECT_NE(key.find("neighbor.sk\\u001b[2J = 1: unknown field"), std::string::npos) << key;
+    EXPECT_NE(key.find("unknown key neighbor.sk\\u001b[2J: allowed skin"), std::string::npos) << key;
     // an array holding a long string is cut too
     const std::string array = message(edit(kValid, "vtp = true", "vtp = [\"" + longValue + "\"]"));
     EXPECT_LT(array.size(), 400u) << array.substr(0, 400);
@@ -338,4 +340,100 @@ TEST(Recipe, MessagesStartWithTheFile)
     } catch (const RecipeError& e) {
         EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
     }
+}
+
+// The reference and the parser are one declaration: every key the reference lists for a table
+// is read, and refuses a value of the wrong type naming that very field, and a key it does not
+// list is refused as unknown.
+TEST(Recipe, EveryKeyTheReferenceListsIsReadAndCheckedByTheParser)
+{
+    toml::table valid = toml::parse(kValid);
+    valid.insert("engine", toml::table{});
+    // A table's entry in the file, and the path its messages name.
+    auto entry = [&](toml::table& root, const std::string& table, std::string& shown) -> toml::table* {
+        shown = table;
+        if (table == "materials" || table == "interactions") {
+            shown = table + "[0]";
+            return root[table][0].as_table();
+        }
+        if (table == "materials.shape") {
+            shown = "materials[0].shape";
+            auto* m = root["materials"][0].as_table();
+            m->insert_or_assign("shape", toml::table{{"kind", "polyhedron"}, {"corners", 8}});
+            return m->get("shape")->as_table();
+        }
+        return root[table].as_table();
+    };
+    // The top level, the sieve's inline tables, the law parameters and the STL walls (which need
+    // a mesh file) have tests of their own.
+    auto skipped = [](const std::string& table) {
+        return table.empty() || table == "particles.sieve" || table == "walls" || table.find("_params") != std::string::npos;
+    };
+    int checked = 0;
+    for (const auto& doc : packRecipeDocs()) {
+        for (const auto& f : doc.fields) {
+            if (skipped(f.table)) continue;
+            toml::table root = valid;
+            std::string shown;
+            toml::table* t = entry(root, f.table, shown);
+            ASSERT_NE(t, nullptr) << f.table;
+            // the wrong type for each field: a string where a table is allowed, else a table
+            const bool takesTable = f.allowed.find("table") != std::string::npos;
+            if (takesTable) t->insert_or_assign(f.key, "not a table");
+            else t->insert_or_assign(f.key, toml::table{{"a", 1}});
+            std::ostringstream text;
+            text << root;
+            try {
+                parseRecipe(text.str());
+                ADD_FAILURE() << shown << "." << f.key << " took a value of the wrong type";
+            } catch (const RecipeError& e) {
+                const std::string m = e.what();
+                EXPECT_NE(m.find(shown + "." + f.key + " = "), std::string::npos) << m;
+                EXPECT_EQ(m.find("unknown key"), std::string::npos) << m;
+            }
+            ++checked;
+        }
+        if (doc.fields.empty() || skipped(doc.fields.front().table)) continue;
+        toml::table root = valid;
+        std::string shown;
+        entry(root, doc.fields.front().table, shown)->insert_or_assign("undocumented_key", 1);
+        std::ostringstream text;
+        text << root;
+        try {
+            parseRecipe(text.str());
+            ADD_FAILURE() << shown << ".undocumented_key accepted";
+        } catch (const RecipeError& e) {
+            EXPECT_NE(std::string(e.what()).find("unknown key " + shown + ".undocumented_key"), std::string::npos)
+                << e.what();
+        }
+    }
+    EXPECT_GT(checked, 60);
+}
+
+// Each law's parameters are its declared ones: the reference lists them, a value outside the
+// declared range is refused naming it, and an absent one takes the declared default.
+TEST(Recipe, LawParametersAreTheDeclaredOnes)
+{
+    bool listed = false;
+    for (const auto& doc : packRecipeDocs())
+        if (doc.heading == "[interactions.adhesion_params] with adhesion = \"linear-cohesion\"") {
+            listed = true;
+            ASSERT_EQ(doc.fields.size(), 2u);
+            EXPECT_EQ(doc.fields[0].key, "pull_off_force");
+            EXPECT_EQ(doc.fields[0].unit, "N");
+        }
+    EXPECT_TRUE(listed);
+    const std::string law = "adhesion = \"linear-cohesion\"\nadhesion_params = { pull_off_force = 2e6, pull_off_distance = 1e-4 }";
+    try {
+        parseRecipe(edit(kValid, "adhesion = \"none\"", law));
+        FAIL() << "a pull-off force of 2 MN accepted";
+    } catch (const RecipeError& e) {
+        EXPECT_NE(std::string(e.what()).find("interactions[0].adhesion_params.pull_off_force = 2e+06: allowed [1e-15, 1e+06] N"),
+                  std::string::npos)
+            << e.what();
+    }
+    const Recipe r = parseRecipe(edit(kValid, "normal = \"hertz\"", "normal = \"linear\""));
+    DemSystem sys;
+    buildSystem(r, sys);
+    EXPECT_DOUBLE_EQ(sys.interactions[0].spec().normal.params.value("tangential_ratio"), 2.0 / 7.0);
 }

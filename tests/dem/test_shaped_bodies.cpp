@@ -348,7 +348,7 @@ TEST(ShapedBodies, BadShapeTablesAreRefusedBeforeAnyWork)
     refused("kind = \"platonic\"\nsolid = \"cube\"\nrounding = 0", "materials[0].shape.rounding = 0");
     refused("kind = \"vertices\"\nvertices = [[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0]]",
             "materials[0].shape.vertices: the 4 points lie in one plane");
-    refused("kind = \"platonic\"\nsolid = \"cube\"\ncorners = 5", "materials[0].shape.corners = 5: unknown field");
+    refused("kind = \"platonic\"\nsolid = \"cube\"\ncorners = 5", "materials[0].shape.corners = 5: allowed not with kind = \"platonic\"");
 }
 
 TEST(ShapedBodies, PourBedTopCountsEachGranulesOwnVolume)

@@ -42,12 +42,9 @@ public:
     AdhesionCapillarySoulie(const PairProperties&, const LawParams& q)
         // up to 1e3 N/m: a calibrated or coarse-grained sigma (the impact-plate study calibrated
         // 0-20 N/m; coarse graining scales it with the particle size) is far above water's 0.072
-        : sigma_(q.require("surface_tension", 0.0, 1e3)),
-          theta_(q.get("contact_angle", 0.0, 0.0, 1.5707963267948966)),
-          fraction_(q.get("bridge_fraction", 0.1, 0.0, 0.5)),
-          vmax_(q.require("max_bridge_volume", 1e-30, 1.0)), cosTheta_(std::cos(theta_))
+        : sigma_(q.value("surface_tension")), theta_(q.value("contact_angle")), fraction_(q.value("bridge_fraction")),
+          vmax_(q.value("max_bridge_volume")), cosTheta_(std::cos(theta_))
     {
-        q.rejectUnused();
     }
     HistoryLayout history() const override { return {1, {false}}; }
     double reach() const override { return ruptureDistance(vmax_); }
@@ -105,6 +102,15 @@ private:
 
 } // namespace
 
-void registerAdhesionCapillarySoulie() { registerLaw<AdhesionLaw, AdhesionCapillarySoulie>("capillary"); }
+void registerAdhesionCapillarySoulie()
+{
+    registerLaw<AdhesionLaw, AdhesionCapillarySoulie>(
+        "capillary",
+        {{"surface_tension", "N/m", 0.0, 1e3, std::nullopt, "the liquid's surface tension (water: 0.072)"},
+         {"contact_angle", "rad", 0.0, 1.5707963267948966, 0.0, "the liquid's contact angle on the solid"},
+         {"bridge_fraction", "", 0.0, 0.5, 0.1, "the share of each particle's free liquid a new bridge takes"},
+         {"max_bridge_volume", "m3", 1e-30, 1.0, std::nullopt, "the largest bridge",
+          "two bridges of the wettest, largest particles"}});
+}
 
 } // namespace sinterbed::dem

@@ -5,7 +5,6 @@
 // particle's own mass (a wall has no mass to take the minimum with).
 // g is standard gravity 9.81 m/s2 (a property of the law, not of the run's
 // gravity vector, so that a test without gravity still sees adhesion).
-// Parameters: force_fraction (0..10), distance (m, >= 0).
 #include "sinterbed/dem/contact/contact_law.hpp"
 #include "sinterbed/dem/contact/contact_family.hpp"
 
@@ -19,7 +18,6 @@ public:
     AdhesionForceFraction(const PairProperties&, const LawParams& q)
         : a_(ForceFractionAdhesion::of(q))
     {
-        q.rejectUnused();
     }
     double reach() const override { return a_.distance; }
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
@@ -33,7 +31,7 @@ private:
 
 class NoAdhesion final : public AdhesionLaw {
 public:
-    NoAdhesion(const PairProperties&, const LawParams& q) { q.rejectUnused(); }
+    NoAdhesion(const PairProperties&, const LawParams&) {}
     void apply(ContactBatch&, std::size_t, std::size_t, int, const LawContext&) const override {}
 };
 
@@ -41,8 +39,8 @@ public:
 
 void registerAdhesionForceFraction()
 {
-    registerLaw<AdhesionLaw, AdhesionForceFraction>("force-fraction");
-    registerLaw<AdhesionLaw, NoAdhesion>("none");
+    registerLaw<AdhesionLaw, AdhesionForceFraction>("force-fraction", ForceFractionAdhesion::params());
+    registerLaw<AdhesionLaw, NoAdhesion>("none", {});
 }
 
 } // namespace sinterbed::dem

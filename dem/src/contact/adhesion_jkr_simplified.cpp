@@ -18,9 +18,8 @@ namespace {
 class AdhesionJkrSimplified final : public AdhesionLaw {
 public:
     AdhesionJkrSimplified(const PairProperties&, const LawParams& q)
-        : omega_(q.require("cohesion_energy_density", 0.0, 1e12))
+        : omega_(q.value("cohesion_energy_density"))
     {
-        q.rejectUnused();
     }
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
     {
@@ -47,6 +46,10 @@ private:
 
 } // namespace
 
-void registerAdhesionJkrSimplified() { registerLaw<AdhesionLaw, AdhesionJkrSimplified>("jkr-simplified"); }
+void registerAdhesionJkrSimplified()
+{
+    registerLaw<AdhesionLaw, AdhesionJkrSimplified>(
+        "jkr-simplified", {{"cohesion_energy_density", "J/m3", 0.0, 1e12, std::nullopt, "the cohesion energy density"}});
+}
 
 } // namespace sinterbed::dem

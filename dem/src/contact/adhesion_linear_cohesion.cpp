@@ -6,7 +6,6 @@
 //   F_adh = 0                   gap >= D0.
 // So F0 is the force needed to pull a touching pair apart and D0 the distance
 // over which it must be applied (work of separation F0 D0 / 2).
-// Parameters: pull_off_force (N, > 0), pull_off_distance (m, > 0).
 #include "sinterbed/dem/contact/contact_law.hpp"
 
 namespace sinterbed::dem {
@@ -15,9 +14,8 @@ namespace {
 class AdhesionLinearCohesion final : public AdhesionLaw {
 public:
     AdhesionLinearCohesion(const PairProperties&, const LawParams& q)
-        : f0_(q.require("pull_off_force", 1e-15, 1e6)), d0_(q.require("pull_off_distance", 1e-12, 1.0))
+        : f0_(q.value("pull_off_force")), d0_(q.value("pull_off_distance"))
     {
-        q.rejectUnused();
     }
     double reach() const override { return d0_; }
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
@@ -34,6 +32,11 @@ private:
 
 } // namespace
 
-void registerAdhesionLinearCohesion() { registerLaw<AdhesionLaw, AdhesionLinearCohesion>("linear-cohesion"); }
+void registerAdhesionLinearCohesion()
+{
+    registerLaw<AdhesionLaw, AdhesionLinearCohesion>(
+        "linear-cohesion", {{"pull_off_force", "N", 1e-15, 1e6, std::nullopt, "the attraction at contact"},
+                            {"pull_off_distance", "m", 1e-12, 1.0, std::nullopt, "the gap at which it falls to 0"}});
+}
 
 } // namespace sinterbed::dem

@@ -44,7 +44,9 @@ std::unique_ptr<Law> LawRegistry<Law>::create(const std::string& name, const Pai
     if (it == creators_.end())
         throw RecipeError(fmt::format("{} = \"{}\": unknown law; allowed: {}", q.path(), name,
                                       fmt::join(names(), ", ")));
-    return it->second(p, q);
+    LawParams checked = q;
+    checked.check(params(name));
+    return it->second(p, checked);
 }
 
 template class LawRegistry<NormalLaw>;

@@ -24,7 +24,6 @@ public:
         : E_(HertzHistoryCoefficients::of(p).E), G_(HertzHistoryCoefficients::of(p).G),
           damp_(HertzHistoryCoefficients::of(p).damp), shearRatio_(HertzHistoryCoefficients::of(p).shearRatio)
     {
-        q.rejectUnused();
     }
 
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
@@ -60,6 +59,6 @@ private:
 
 } // namespace
 
-void registerHertzMindlin() { registerLaw<NormalLaw, HertzMindlin>("hertz"); }
+void registerHertzMindlin() { registerLaw<NormalLaw, HertzMindlin>("hertz", {}); }
 
 } // namespace sinterbed::dem

@@ -6,13 +6,28 @@
 
 namespace sinterbed::dem {
 
+namespace {
+
+// The law of one slot; its parameters in the spec are checked (defaults filled) too, for
+// whatever reads them from the spec (the engine's fused loops).
+template <class Law>
+std::unique_ptr<Law> createLaw(LawChoice& choice, const PairProperties& props)
+{
+    const auto& registry = LawRegistry<Law>::instance();
+    std::unique_ptr<Law> law = registry.create(choice.name, props, choice.params);
+    choice.params.check(registry.params(choice.name));
+    return law;
+}
+
+} // namespace
+
 Interaction::Interaction(const InteractionSpec& spec) : spec_(spec)
 {
     registerBuiltinLaws();
-    normal_ = LawRegistry<NormalLaw>::instance().create(spec.normal.name, spec.props, spec.normal.params);
-    tangential_ = LawRegistry<TangentialLaw>::instance().create(spec.tangential.name, spec.props, spec.tangential.params);
-    rolling_ = LawRegistry<RollingLaw>::instance().create(spec.rolling.name, spec.props, spec.rolling.params);
-    adhesion_ = LawRegistry<AdhesionLaw>::instance().create(spec.adhesion.name, spec.props, spec.adhesion.params);
+    normal_ = createLaw<NormalLaw>(spec_.normal, spec.props);
+    tangential_ = createLaw<TangentialLaw>(spec_.tangential, spec.props);
+    rolling_ = createLaw<RollingLaw>(spec_.rolling, spec.props);
+    adhesion_ = createLaw<AdhesionLaw>(spec_.adhesion, spec.props);
     if (spec.kind == PairKind::ParticleWall && !adhesion_->allowsWalls())
         throw RecipeError(fmt::format("{} = \"{}\": not allowed for particle-wall pairs", spec.adhesion.params.path(),
                                       spec.adhesion.name));

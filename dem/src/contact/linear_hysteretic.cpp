@@ -33,7 +33,6 @@ public:
     LinearHysteretic(const PairProperties& p, const LawParams& q)
         : stiffening_(hystereticStiffening(p.restitution, q.path())), c_(hystereticLoadingSpring(p, q))
     {
-        q.rejectUnused();
     }
 
     HistoryLayout history() const override { return {1, {false}}; }
@@ -70,7 +69,7 @@ private:
 
 void registerLinearHysteretic()
 {
-    registerLaw<NormalLaw, LinearHysteretic>("linear-hysteretic");
+    registerLaw<NormalLaw, LinearHysteretic>("linear-hysteretic", LinearCoefficients::params(true));
 }
 
 } // namespace sinterbed::dem

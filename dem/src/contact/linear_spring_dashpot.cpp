@@ -35,7 +35,6 @@ public:
     LinearSpringDashpot(const PairProperties& p, const LawParams& q)
         : c_(LinearCoefficients::of(p, q, From == StiffnessFrom::ParticleSize))
     {
-        q.rejectUnused();
     }
 
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
@@ -76,8 +75,9 @@ private:
 
 void registerLinearSpringDashpot()
 {
-    registerLaw<NormalLaw, LinearSpringDashpot<StiffnessFrom::HertzOverlap>>("linear");
-    registerLaw<NormalLaw, LinearSpringDashpot<StiffnessFrom::ParticleSize>>("linear-size");
+    registerLaw<NormalLaw, LinearSpringDashpot<StiffnessFrom::HertzOverlap>>("linear", LinearCoefficients::params(false));
+    registerLaw<NormalLaw, LinearSpringDashpot<StiffnessFrom::ParticleSize>>("linear-size",
+                                                                             LinearCoefficients::params(true));
 }
 
 } // namespace sinterbed::dem

@@ -16,7 +16,6 @@ class RollingConstantTorque final : public RollingLaw {
 public:
     RollingConstantTorque(const PairProperties& p, const LawParams& q) : mur_(p.rollingFriction)
     {
-        q.rejectUnused();
     }
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
     {
@@ -32,7 +31,7 @@ private:
 
 class NoRolling final : public RollingLaw {
 public:
-    NoRolling(const PairProperties&, const LawParams& q) { q.rejectUnused(); }
+    NoRolling(const PairProperties&, const LawParams&) {}
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
     {
         for (std::size_t c = begin; c < end; ++c) b.mr[c].setZero();
@@ -43,8 +42,8 @@ public:
 
 void registerRollingConstantTorque()
 {
-    registerLaw<RollingLaw, RollingConstantTorque>("constant-torque");
-    registerLaw<RollingLaw, NoRolling>("none");
+    registerLaw<RollingLaw, RollingConstantTorque>("constant-torque", {});
+    registerLaw<RollingLaw, NoRolling>("none", {});
 }
 
 } // namespace sinterbed::dem

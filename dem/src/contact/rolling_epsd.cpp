@@ -18,7 +18,6 @@ public:
     RollingEpsd(const PairProperties& p, const LawParams& q)
         : mur_(p.rollingFriction), damping_(elasticPlasticRollingDamping(q))
     {
-        q.rejectUnused();
     }
     HistoryLayout history() const override { return {3, {true, true, true}}; }
 
@@ -42,6 +41,6 @@ private:
 
 } // namespace
 
-void registerRollingEpsd() { registerLaw<RollingLaw, RollingEpsd>("elastic-plastic"); }
+void registerRollingEpsd() { registerLaw<RollingLaw, RollingEpsd>("elastic-plastic", elasticPlasticRollingParams()); }
 
 } // namespace sinterbed::dem

@@ -16,7 +16,7 @@ namespace {
 
 class TangentialHistory final : public TangentialLaw {
 public:
-    TangentialHistory(const PairProperties& p, const LawParams& q) : mu_(p.friction) { q.rejectUnused(); }
+    TangentialHistory(const PairProperties& p, const LawParams& q) : mu_(p.friction) {}
 
     HistoryLayout history() const override { return {3, {true, true, true}}; }
 
@@ -40,7 +40,7 @@ private:
 // Frictionless contact: no tangential force, no history.
 class NoTangential final : public TangentialLaw {
 public:
-    NoTangential(const PairProperties&, const LawParams& q) { q.rejectUnused(); }
+    NoTangential(const PairProperties&, const LawParams&) {}
     void apply(ContactBatch& b, std::size_t begin, std::size_t end, int, const LawContext&) const override
     {
         for (std::size_t c = begin; c < end; ++c) b.ft[c].setZero();
@@ -51,8 +51,8 @@ public:
 
 void registerTangentialHistory()
 {
-    registerLaw<TangentialLaw, TangentialHistory>("history");
-    registerLaw<TangentialLaw, NoTangential>("none");
+    registerLaw<TangentialLaw, TangentialHistory>("history", {});
+    registerLaw<TangentialLaw, NoTangential>("none", {});
 }
 
 } // namespace sinterbed::dem

@@ -19,64 +19,51 @@ namespace {
 
 using namespace recipe_detail;
 
-// [pot]: the cylinder, its grid and lid, and their materials.
-void readPot(Section& top, Recipe& r)
+// A table field of the top level: `node` must be a TOML table.
+std::function<bool(const toml::node&, RecipeRoot&)> tableAt(const toml::table* RecipeRoot::*member)
 {
-    Section pot = top.sub("pot", true);
-    r.potDiameter = pot.number("diameter", kMinPotDiameter, kMaxPotDiameter, std::nullopt, "m");
-    r.potHeight = pot.number("height", kMinPotHeight, kMaxPotHeight, std::nullopt, "m");
-    r.wallMaterial = materialIndex(r, pot, "wall_material", r.materials[0].name);
-    r.gridMaterial = materialIndex(r, pot, "grid_material", r.materials[0].name);
-    r.topPlane = pot.boolean("top_plane", false);
-    r.topMaterial = materialIndex(r, pot, "top_material", r.materials[0].name);
-    pot.finish();
+    return [member](const toml::node& n, RecipeRoot& root) { return (root.*member = n.as_table()) != nullptr; };
 }
 
-// [particles]: one diameter or a sieve table, and the particles' material.
-void readParticles(Section& top, Recipe& r)
+// An array-of-tables field of the top level ([[materials]]).
+std::function<bool(const toml::node&, RecipeRoot&)> tablesAt(const toml::array* RecipeRoot::*member)
 {
-    Section part = top.sub("particles", true);
-    r.particleMaterial = materialIndex(r, part, "material", r.materials[0].name);
-    const toml::array* sieve = part.array("sieve");
-    if (part.has("diameter") == (sieve != nullptr))
-        throw RecipeError("particles: give exactly one of particles.diameter (m) or particles.sieve (table)");
-    if (part.has("diameter")) r.diameter = part.number("diameter", 1e-6, 0.5 * r.potDiameter, std::nullopt, "m");
-    if (sieve) {
-        double total = 0;
-        for (std::size_t k = 0; k < sieve->size(); ++k) {
-            const std::string path = fmt::format("particles.sieve[{}]", k);
-            if (!(*sieve)[k].as_table()) throw RecipeError(fmt::format("{}: must be an inline table", path));
-            Section c((*sieve)[k].as_table(), path);
-            SieveSampler::SizeClass sc;
-            sc.lower = c.number("lower", 1e-6, 0.5 * r.potDiameter, std::nullopt, "m");
-            sc.upper = c.number("upper", sc.lower, 0.5 * r.potDiameter, std::nullopt, "m (>= lower)");
-            sc.massFraction = c.number("mass_fraction", 0.0, 1.0, std::nullopt);
-            c.finish();
-            total += sc.massFraction;
-            r.sieve.push_back(sc);
-        }
-        if (r.sieve.empty() || std::abs(total - 1.0) > 1e-3)
-            throw RecipeError(fmt::format("particles.sieve: mass fractions sum to {}, must sum to 1 (within 0.001)", total));
-        const std::string law =
-            part.text("within_class", {"number-log-uniform", "mass-log-uniform"}, "number-log-uniform");
-        r.withinClass = law == "mass-log-uniform" ? SieveSampler::WithinClass::MassLogUniform
-                                                  : SieveSampler::WithinClass::NumberLogUniform;
-    }
-    part.finish();
+    return [member](const toml::node& n, RecipeRoot& root) {
+        std::vector<const toml::table*> entries;
+        if (!tablesOf(n, entries)) return false;
+        root.*member = n.as_array();
+        return true;
+    };
 }
 
-// The film of each surface-split material, from the size distribution.
-void setLiquidFilms(Recipe& r)
+const FieldTable<RecipeRoot>& rootTable()
 {
-    // Surface split: one film thickness h on every particle, chosen so that the pour's liquid,
-    // h x (its surface), is liquid_fraction x (its volume) in expectation over the size
-    // distribution: h = liquid_fraction E[d^3] / (6 E[d^2]) (liquid_fraction d32 / 6).
-    {
-        const auto sampler = r.sampler();
-        const double volumeOverSurface = sampler->meanCube() / (6.0 * sampler->meanSquare());
-        for (Material& m : r.materials)
-            if (m.liquidSplit == LiquidSplit::Surface) m.liquidFilm = m.liquidFraction * volumeOverSurface;
-    }
+    static const FieldTable<RecipeRoot> t = [] {
+        FieldTable<RecipeRoot> t("", "the recipe's top level");
+        t.whole("seed", &RecipeRoot::seed, Range{0, 9.2e18}, std::uint64_t{1},
+                "seed of the pour's random placement (the same seed gives the same bed)");
+        const char* table = "a table";
+        const char* tables = "a non-empty array of tables";
+        t.parsed("materials", tablesAt(&RecipeRoot::materials), "", tables, "required",
+                 "[[materials]]: the materials of the particles and walls").required();
+        t.parsed("pot", tableAt(&RecipeRoot::pot), "", table, "required", "[pot]: the cylinder and its grid").required();
+        t.parsed("particles", tableAt(&RecipeRoot::particles), "", table, "required",
+                 "[particles]: their sizes and material").required();
+        t.parsed("walls", tablesAt(&RecipeRoot::walls), "", tables, "none", "[[walls]]: STL walls besides the pot's");
+        t.parsed("interactions", tablesAt(&RecipeRoot::interactions), "", tables, "required",
+                 "[[interactions]]: the contact laws of each material pair").required();
+        t.parsed("pour", tableAt(&RecipeRoot::pour), "", table, "required", "[pour]: how the pot is filled").required();
+        t.parsed("settle", tableAt(&RecipeRoot::settle), "", table, "the defaults", "[settle]: when the bed is at rest");
+        t.parsed("time_step", tableAt(&RecipeRoot::timeStep), "", table, "the defaults", "[time_step]: the step");
+        t.parsed("neighbor", tableAt(&RecipeRoot::neighbor), "", table, "the defaults", "[neighbor]: the list skin");
+        t.parsed("output", tableAt(&RecipeRoot::output), "", table, "the defaults", "[output]: checkpoints and files");
+        t.parsed("embedding", tableAt(&RecipeRoot::embedding), "", table, "off",
+                 "[embedding]: fines that join much larger granules");
+        t.parsed("checks", tableAt(&RecipeRoot::checks), "", table, "the defaults", "[checks]: the blow-up limits");
+        t.parsed("engine", tableAt(&RecipeRoot::engine), "", table, "this engine", "[engine]: which engine packs");
+        return t;
+    }();
+    return t;
 }
 
 Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
@@ -84,25 +71,24 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
     Recipe r;
     r.text = tomlText;
     r.source = source;
-    toml::table root;
+    toml::table file;
     try {
-        root = toml::parse(tomlText, source);
+        file = toml::parse(tomlText, source);
     } catch (const toml::parse_error& e) {
         throw RecipeError(fmt::format("TOML syntax error at line {}: {}", e.source().begin.line,
                                       e.description()));
     }
-    Section top(&root, "");
-    r.seed = top.integer("seed", 0, std::numeric_limits<std::int64_t>::max(), 1);
-    // In this order: the pot and the particles give the defaults of what follows.
-    readMaterials(top, r);
-    readPot(top, r);
-    readParticles(top, r);
-    setLiquidFilms(r);
-    readMeshWalls(top, r, source);
-    readInteractions(top, r);
-    readPour(top, r);
-    readRunControls(top, r);
-    top.finish();
+    RecipeRoot root;
+    rootTable().applyDefaults(root);
+    rootTable().read(&file, root, "");
+    r.seed = root.seed;
+    // In this order: the materials, the pot and the particles give the defaults of what follows.
+    readMaterials(root, r);
+    readPotAndParticles(root, r);
+    readMeshWalls(root, r, source);
+    readInteractions(root, r);
+    readPour(root, r);
+    readRunControls(root, r);
     return r;
 }
 
@@ -113,6 +99,8 @@ Recipe parseRecipe(const std::string& tomlText, const std::string& source)
     try {
         return parseRecipeFields(tomlText, source);
     } catch (const RecipeError& e) {
+        throw RecipeError(fmt::format("{}: {}", source, e.what()));
+    } catch (const config::ConfigError& e) {
         throw RecipeError(fmt::format("{}: {}", source, e.what()));
     }
 }
@@ -134,6 +122,14 @@ bool sameRecipeInputs(const std::string& a, const std::string& b)
     } catch (const toml::parse_error&) {
         return false;
     }
+}
+
+std::vector<config::TableDoc> packRecipeDocs()
+{
+    std::vector<config::TableDoc> docs{{"top level", rootTable().docs()}};
+    for (auto part : {materialDocs, potAndParticleDocs, meshWallDocs, interactionDocs, pourDocs, runControlDocs})
+        for (auto& d : part()) docs.push_back(std::move(d));
+    return docs;
 }
 
 std::shared_ptr<const SizeSampler> Recipe::sampler() const

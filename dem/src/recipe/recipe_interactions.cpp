@@ -12,24 +12,106 @@
 namespace sinterbed::dem::recipe_detail {
 namespace {
 
-// interactions[k].materials: the indices of its two materials.
-std::array<std::size_t, 2> materialPair(Section& s, const Recipe& r, const std::string& path)
+struct InteractionFields {
+    std::array<std::string, 2> materials;
+    std::string pairs = "both";
+    double restitution = 0, friction = 0, rollingFriction = 0;
+    std::string normal, tangential, rolling, adhesion;
+    const toml::table* normalParams = nullptr;
+    const toml::table* tangentialParams = nullptr;
+    const toml::table* rollingParams = nullptr;
+    const toml::table* adhesionParams = nullptr;
+};
+
+bool readMaterialPair(const toml::node& n, InteractionFields& f)
 {
-    const toml::array* pair = s.array("materials");
-    std::vector<std::string> names;
-    for (const auto& m : r.materials) names.push_back(m.name);
-    if (!pair || pair->size() != 2 || !(*pair)[0].as_string() || !(*pair)[1].as_string())
-        throw RecipeError(fmt::format("{}.materials: must be two material names, e.g. [\"glass\", \"glass\"]", path));
-    std::array<std::size_t, 2> ab{};
-    for (int q = 0; q < 2; ++q) {
-        const std::string nm = (*pair)[q].as_string()->get();
-        auto it = std::find(names.begin(), names.end(), nm);
-        if (it == names.end())
-            throw RecipeError(fmt::format("{}.materials[{}] = {}: must be one of {}", path, q, quotedText(nm),
-                                          quotedList(names)));
-        ab[q] = it - names.begin();
-    }
-    return ab;
+    const toml::array* pair = n.as_array();
+    if (!pair || pair->size() != 2 || !(*pair)[0].as_string() || !(*pair)[1].as_string()) return false;
+    for (std::size_t q = 0; q < 2; ++q) f.materials[q] = (*pair)[q].as_string()->get();
+    return true;
+}
+
+// A law's parameter table: numbers only, which the law itself checks by name and range.
+std::function<bool(const toml::node&, InteractionFields&)> paramsAt(const toml::table* InteractionFields::*member)
+{
+    return [member](const toml::node& n, InteractionFields& f) {
+        const toml::table* t = n.as_table();
+        if (!t) return false;
+        for (const auto& kv : *t)
+            if (!kv.second.is_number()) return false;
+        f.*member = t;
+        return true;
+    };
+}
+
+// The registered laws of one kind, as the reference and the messages list them.
+template <class Law>
+const char* lawNames()
+{
+    static const std::string names = [] {
+        registerBuiltinLaws();
+        std::string s;
+        for (const auto& n : LawRegistry<Law>::instance().names()) s += (s.empty() ? "`" : ", `") + n + "`";
+        return s;
+    }();
+    return names.c_str();
+}
+
+template <class Law>
+bool isLaw(const std::string& name)
+{
+    registerBuiltinLaws();
+    const auto names = LawRegistry<Law>::instance().names();
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+const FieldTable<InteractionFields>& interactionTable()
+{
+    using F = InteractionFields;
+    static const FieldTable<F> t = [] {
+        FieldTable<F> t("interactions", "the contact laws of one pair of materials");
+        t.parsed("materials", readMaterialPair, "", "two names of [[materials]], e.g. [\"glass\", \"glass\"]",
+                 "required", "the pair's materials").required();
+        t.choice("pairs", &F::pairs,
+                 {{"particle-particle", std::string("particle-particle")},
+                  {"particle-wall", std::string("particle-wall")},
+                  {"both", std::string("both")}},
+                 std::string("both"), "the contacts these laws govern");
+        t.number("restitution", &F::restitution, unit::none, Range{0.0, 1.0}, 0.0,
+                 "normal coefficient of restitution").required();
+        t.number("friction", &F::friction, unit::none, Range{0.0, 10.0}, 0.0, "Coulomb sliding friction coefficient")
+            .required();
+        t.number("rolling_friction", &F::rollingFriction, unit::none, Range{0.0, 10.0}, 0.0,
+                 "rolling friction coefficient (with a rolling law)");
+        const auto law = [&t](const char* key, std::string F::*member, const char* def, const char* allowed,
+                              bool (*valid)(const std::string&), const char* doc) {
+            t.text(key, member, def, allowed, doc, "", valid);
+        };
+        law("normal", &F::normal, "hertz", lawNames<NormalLaw>(), isLaw<NormalLaw>, "the normal force law");
+        t.parsed("normal_params", paramsAt(&F::normalParams), "", "a table of numbers", "none",
+                 "the normal law's parameters (each law's table below)");
+        law("tangential", &F::tangential, "history", lawNames<TangentialLaw>(), isLaw<TangentialLaw>,
+            "the tangential force law");
+        t.parsed("tangential_params", paramsAt(&F::tangentialParams), "", "a table of numbers", "none",
+                 "the tangential law's parameters");
+        law("rolling", &F::rolling, "none", lawNames<RollingLaw>(), isLaw<RollingLaw>, "the rolling resistance law");
+        t.parsed("rolling_params", paramsAt(&F::rollingParams), "", "a table of numbers", "none",
+                 "the rolling law's parameters");
+        law("adhesion", &F::adhesion, "none", lawNames<AdhesionLaw>(), isLaw<AdhesionLaw>, "the adhesion law");
+        t.parsed("adhesion_params", paramsAt(&F::adhesionParams), "", "a table of numbers", "none",
+                 "the adhesion law's parameters");
+        return t;
+    }();
+    return t;
+}
+
+// A law's parameters, named in its messages by `path`.
+LawParams paramsOf(const toml::table* table, const std::string& path)
+{
+    LawParams q(path);
+    if (table)
+        for (const auto& kv : *table) q.set(std::string(kv.first.str()), kv.second.value<double>().value());
+    return q;
 }
 
 // Largest bridge: two of the wettest, largest particles at the formation fraction (its
@@ -48,21 +130,20 @@ double largestBridgeVolume(const Recipe& r, const std::array<std::size_t, 2>& ab
 }
 
 // The pair's properties and its laws with their parameter tables.
-InteractionSpec readPairLaws(Section& s, const Recipe& r, const std::array<std::size_t, 2>& ab)
+InteractionSpec pairLaws(const InteractionFields& f, const Recipe& r, const std::array<std::size_t, 2>& ab,
+                         const std::string& path)
 {
     InteractionSpec spec;
     spec.props.youngsEff = effectiveYoungs(r.materials[ab[0]], r.materials[ab[1]]);
     spec.props.shearEff = effectiveShear(r.materials[ab[0]], r.materials[ab[1]]);
     spec.props.youngsSeries = 1.0 / (1.0 / r.materials[ab[0]].youngsModulus + 1.0 / r.materials[ab[1]].youngsModulus);
-    spec.props.restitution = s.number("restitution", 0.0, 1.0, std::nullopt);
-    spec.props.friction = s.number("friction", 0.0, 10.0, std::nullopt);
-    spec.props.rollingFriction = s.number("rolling_friction", 0.0, 10.0, 0.0);
-    spec.normal = {s.text("normal", LawRegistry<NormalLaw>::instance().names(), "hertz"), s.params("normal_params")};
-    spec.tangential = {s.text("tangential", LawRegistry<TangentialLaw>::instance().names(), "history"),
-                       s.params("tangential_params")};
-    spec.rolling = {s.text("rolling", LawRegistry<RollingLaw>::instance().names(), "none"), s.params("rolling_params")};
-    spec.adhesion = {s.text("adhesion", LawRegistry<AdhesionLaw>::instance().names(), "none"),
-                     s.params("adhesion_params")};
+    spec.props.restitution = f.restitution;
+    spec.props.friction = f.friction;
+    spec.props.rollingFriction = f.rollingFriction;
+    spec.normal = {f.normal, paramsOf(f.normalParams, path + ".normal_params")};
+    spec.tangential = {f.tangential, paramsOf(f.tangentialParams, path + ".tangential_params")};
+    spec.rolling = {f.rolling, paramsOf(f.rollingParams, path + ".rolling_params")};
+    spec.adhesion = {f.adhesion, paramsOf(f.adhesionParams, path + ".adhesion_params")};
     if (spec.adhesion.name == "capillary" && !spec.adhesion.params.has("max_bridge_volume"))
         spec.adhesion.params.set("max_bridge_volume", largestBridgeVolume(r, ab, spec.adhesion.params));
     return spec;
@@ -76,30 +157,63 @@ void addInteractions(Recipe& r, const std::array<std::size_t, 2>& ab, Interactio
         if (kinds == "particle-wall" && kind != PairKind::ParticleWall) continue;
         spec.kind = kind;
         spec.props.wall = kind == PairKind::ParticleWall;
-        // Build once here so that law parameter errors surface at parse time.
-        Interaction probe(spec);
-        (void)probe;
-        r.interactions.push_back({ab[0], ab[1], spec});
+        // Built once here, so that law parameter errors surface at parse time; the recipe keeps
+        // the parameters as checked, their defaults filled.
+        const Interaction probe(spec);
+        r.interactions.push_back({ab[0], ab[1], probe.spec()});
     }
 }
 
 } // namespace
 
-void readInteractions(Section& top, Recipe& r)
+void readInteractions(const RecipeRoot& root, Recipe& r)
 {
-    const toml::array* its = top.array("interactions");
-    if (!its || its->empty()) throw RecipeError("interactions is missing: required, an array of tables [[interactions]]");
-    registerBuiltinLaws();
-    for (std::size_t k = 0; k < its->size(); ++k) {
+    std::vector<const toml::table*> tables;
+    tablesOf(*root.interactions, tables);
+    for (std::size_t k = 0; k < tables.size(); ++k) {
         const std::string path = fmt::format("interactions[{}]", k);
-        if (!(*its)[k].as_table()) throw RecipeError(fmt::format("{}: must be a table", path));
-        Section s((*its)[k].as_table(), path);
-        const std::array<std::size_t, 2> ab = materialPair(s, r, path);
-        const std::string kinds = s.text("pairs", {"particle-particle", "particle-wall", "both"}, "both");
-        const InteractionSpec spec = readPairLaws(s, r, ab);
-        s.finish();
-        addInteractions(r, ab, spec, kinds);
+        InteractionFields f;
+        interactionTable().applyDefaults(f);
+        interactionTable().read(tables[k], f, "", path);
+        std::array<std::size_t, 2> ab{};
+        for (std::size_t q = 0; q < 2; ++q) {
+            if (f.materials[q].empty())
+                config::refuseField("", path, fmt::format("materials[{}]", q), "\"\"", "one of " + materialNames(r));
+            ab[q] = materialIndex(r, f.materials[q], path, fmt::format("materials[{}]", q));
+        }
+        addInteractions(r, ab, pairLaws(f, r, ab, path), f.pairs);
     }
+}
+
+namespace {
+
+// One table per law that takes parameters: its `slot`_params as the law declares them.
+template <class Law>
+void addLawDocs(std::vector<config::TableDoc>& docs, const std::string& slot)
+{
+    registerBuiltinLaws();
+    const auto& registry = LawRegistry<Law>::instance();
+    for (const std::string& name : registry.names()) {
+        const LawParamList& params = registry.params(name);
+        if (params.empty()) continue;
+        config::TableDoc d{fmt::format("[interactions.{}_params] with {} = \"{}\"", slot, slot, name), {}};
+        for (const LawParam& q : params)
+            d.fields.push_back({"interactions." + slot + "_params", q.key, q.unit, Range{q.lo, q.hi}.text(q.unit),
+                                q.def ? config::numberText(*q.def) : std::string(q.absent), q.doc});
+        docs.push_back(std::move(d));
+    }
+}
+
+} // namespace
+
+std::vector<config::TableDoc> interactionDocs()
+{
+    std::vector<config::TableDoc> docs{{"[[interactions]]", interactionTable().docs()}};
+    addLawDocs<NormalLaw>(docs, "normal");
+    addLawDocs<TangentialLaw>(docs, "tangential");
+    addLawDocs<RollingLaw>(docs, "rolling");
+    addLawDocs<AdhesionLaw>(docs, "adhesion");
+    return docs;
 }
 
 } // namespace sinterbed::dem::recipe_detail

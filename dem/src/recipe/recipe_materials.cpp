@@ -4,103 +4,167 @@
 #include "sinterbed/dem/shape/rounded_solid.hpp"
 
 #include <fmt/core.h>
-#include <toml++/toml.h>
 
-#include <algorithm>
-#include <limits>
+#include <map>
 #include <set>
 
 namespace sinterbed::dem::recipe_detail {
 namespace {
 
+constexpr Unit kPascal{"Pa", 1.0};
+constexpr Unit kKgPerM3{"kg/m3", 1.0};
+
 // [materials.shape] vertices: the core's points, each [x, y, z].
-std::vector<Vec3> readVertices(Section& s, const std::string& path)
+bool readVertices(const toml::node& n, ShapeSpec& s)
 {
-    const toml::array* a = s.array("vertices");
-    if (!a) throw RecipeError(fmt::format("{}.vertices is missing: required, an array of [x, y, z] points", path));
-    std::vector<Vec3> points;
-    for (std::size_t k = 0; k < a->size(); ++k) {
-        const toml::array* q = (*a)[k].as_array();
+    const toml::array* a = n.as_array();
+    if (!a || a->empty()) return false;
+    s.points.clear();
+    for (const auto& p : *a) {
+        const toml::array* q = p.as_array();
+        if (!q || q->size() != 3) return false;
         Vec3 v;
-        bool ok = q && q->size() == 3;
-        for (std::size_t c = 0; ok && c < 3; ++c) {
-            if (auto d = (*q)[c].as_floating_point()) v[c] = d->get();
-            else if (auto i = (*q)[c].as_integer()) v[c] = static_cast<double>(i->get());
-            else ok = false;
+        for (std::size_t c = 0; c < 3; ++c) {
+            if (!(*q)[c].is_number()) return false;
+            v[c] = (*q)[c].value<double>().value();
         }
-        if (!ok) throw RecipeError(fmt::format("{}.vertices[{}]: must be a point [x, y, z] of three numbers", path, k));
-        points.push_back(v);
+        s.points.push_back(v);
     }
-    return points;
+    return true;
+}
+
+// The shape's ranges are wide here; validateShapeSpec holds each field to what its kind takes
+// and says why.
+const FieldTable<ShapeSpec>& shapeTable()
+{
+    static const FieldTable<ShapeSpec> t = [] {
+        FieldTable<ShapeSpec> t("materials.shape", "the granules' shape: a convex core swept by a sphere");
+        t.choice("kind", &ShapeSpec::kind,
+                 {{"sphere", ShapeKind::Sphere},
+                  {"polyhedron", ShapeKind::Polyhedron},
+                  {"platonic", ShapeKind::Platonic},
+                  {"polygon", ShapeKind::Polygon},
+                  {"vertices", ShapeKind::Vertices}},
+                 ShapeKind::Sphere, "the kind of core");
+        t.number("rounding", &ShapeSpec::rounding, unit::none, Range{0.0, 1e3}, 0.2,
+                 "the rounding radius over the body's equal-volume radius, in (0, 1) (not for spheres)");
+        t.whole("corners", &ShapeSpec::corners, Range{0, 1000}, 0,
+                "polyhedron: corners of the random hull, 4 to 64; polygon: the polygon's corners, 3 to 64 "
+                "(required for both)");
+        t.number("elongation", &ShapeSpec::elongation, unit::none, Range{-1e3, 1e3}, 1.0,
+                 "polyhedron: intermediate over long axis, in (0, 1]");
+        t.number("flatness", &ShapeSpec::flatness, unit::none, Range{-1e3, 1e3}, 1.0,
+                 "polyhedron: short over intermediate axis, in (0, 1]");
+        t.whole("seed", &ShapeSpec::seed, Range{0, 9.2e18}, std::uint64_t{1},
+                "polyhedron: seed of the random corners");
+        t.text("solid", &ShapeSpec::platonic, "", "`tetrahedron`, `cube`, `octahedron`, `dodecahedron`, `icosahedron`",
+               "platonic: which solid (required)", "required for platonic");
+        t.number("thickness", &ShapeSpec::thickness, unit::none, Range{-1e3, 1e3}, 0.5,
+                 "polygon: the prism's thickness over the polygon's circumscribed diameter, in (0, 1]");
+        t.parsed("vertices", readVertices, "", "a non-empty array of points [x, y, z]", "required for vertices",
+                 "vertices: the core's points (any length unit: the body is scaled to its size)");
+        return t;
+    }();
+    return t;
+}
+
+// The keys each kind reads besides `kind`, and those it needs.
+struct KindKeys {
+    std::set<std::string> takes, needs;
+};
+
+const KindKeys& keysOf(ShapeKind kind)
+{
+    static const std::map<ShapeKind, KindKeys> keys{
+        {ShapeKind::Sphere, {{}, {}}},
+        {ShapeKind::Polyhedron, {{"rounding", "corners", "elongation", "flatness", "seed"}, {"corners"}}},
+        {ShapeKind::Platonic, {{"rounding", "solid"}, {"solid"}}},
+        {ShapeKind::Polygon, {{"rounding", "corners", "thickness"}, {"corners"}}},
+        {ShapeKind::Vertices, {{"rounding", "vertices"}, {"vertices"}}}};
+    return keys.at(kind);
 }
 
 // [materials.shape]: the granules' shape (rounded_solid.hpp); spheres when absent.
-ShapeSpec readShape(Section s, const std::string& path)
+ShapeSpec readShape(const toml::table* table, const std::string& path)
 {
     ShapeSpec spec;
+    shapeTable().applyDefaults(spec);
     spec.path = path;
-    if (!s.present()) return spec;
-    spec.kind = parseShapeKind(s.text("kind", {"sphere", "polyhedron", "platonic", "polygon", "vertices"}, "sphere"),
-                               spec.path);
-    if (spec.kind != ShapeKind::Sphere) spec.rounding = s.number("rounding", 0.0, 1e3, 0.2);
-    switch (spec.kind) {
-    case ShapeKind::Polyhedron:
-        spec.corners = static_cast<int>(s.integer("corners", 0, 1000, std::nullopt));
-        spec.elongation = s.number("elongation", -1e3, 1e3, 1.0);
-        spec.flatness = s.number("flatness", -1e3, 1e3, 1.0);
-        spec.seed = s.integer("seed", 0, std::numeric_limits<std::int64_t>::max(), 1);
-        break;
-    case ShapeKind::Platonic: spec.platonic = s.text("solid", {}, std::nullopt); break;
-    case ShapeKind::Polygon:
-        spec.corners = static_cast<int>(s.integer("corners", 0, 1000, std::nullopt));
-        spec.thickness = s.number("thickness", -1e3, 1e3, 0.5);
-        break;
-    case ShapeKind::Vertices: spec.points = readVertices(s, spec.path); break;
-    case ShapeKind::Sphere: break;
-    }
-    s.finish();
+    if (!table) return spec;
+    const config::GivenKeys given = shapeTable().read(table, spec, "", path);
+    const KindKeys& keys = keysOf(spec.kind);
+    const std::string kind = quotedText(shapeKindName(spec.kind));
+    std::string takes;
+    for (const std::string& key : keys.takes) takes += (takes.empty() ? "" : ", ") + key;
+    for (const std::string& key : given)
+        if (key != "kind" && !keys.takes.count(key))
+            config::refuseField("", path, key, shownValue(*table->get(key)),
+                                "not with kind = " + kind + " (it takes " + (takes.empty() ? "none" : takes) + ")");
+    for (const std::string& key : keys.needs)
+        if (!given.count(key)) config::refuseMissing("", path, key, "required with kind = " + kind);
     (void)makeRoundedSolid(spec); // the hull too: a flat set of points is refused here, before any work
     return spec;
 }
 
-} // namespace
+struct MaterialEntry : Material {
+    const toml::table* shape = nullptr;
+};
 
-std::size_t materialIndex(const Recipe& r, Section& s, const std::string& key, std::optional<std::string> fallback)
+// The ranges are what the contact laws can take: density from 1 kg/m3 (a particle lighter
+// than air does not pour); a Young's modulus from 1 kPa (softer than any gel) to 10 TPa;
+// Poisson below 0.5 (incompressible breaks Hertz); free liquid up to half the particle's volume.
+const FieldTable<MaterialEntry>& materialTable()
 {
-    std::vector<std::string> names;
-    for (const auto& m : r.materials) names.push_back(m.name);
-    const std::string name = s.text(key, names, fallback);
-    return std::find(names.begin(), names.end(), name) - names.begin();
+    static const FieldTable<MaterialEntry> t = [] {
+        FieldTable<MaterialEntry> t("materials", "one material of the particles or walls");
+        t.text("name", &MaterialEntry::name, "", "a non-empty name not used by another material",
+               "the name the other tables refer to it by").required();
+        // required: a default (glass, 2500) would silently give a sinter granule the wrong mass
+        t.number("density", &MaterialEntry::density, kKgPerM3, Range{1.0, 30000.0}, 0.0,
+                 "particle (not bulk) density").required();
+        t.number("youngs_modulus", &MaterialEntry::youngsModulus, kPascal, Range{1e3, 1e13}, 0.0,
+                 "Young's modulus").required();
+        t.number("poisson_ratio", &MaterialEntry::poissonRatio, unit::none, Range{0.0, 0.499}, 0.25,
+                 "Poisson's ratio");
+        t.number("liquid_fraction", &MaterialEntry::liquidFraction, unit::none, Range{0.0, 0.5}, 0.0,
+                 "free liquid volume over particle volume, over all the material's particles (capillary bridges)");
+        t.choice<LiquidSplit>("liquid_split", &MaterialEntry::liquidSplit,
+                 {{"surface", LiquidSplit::Surface}, {"mass", LiquidSplit::Mass}}, LiquidSplit::Surface,
+                 "how the liquid is shared between sizes: a film of one thickness (as d^2), or as the mass (d^3)");
+        t.parsed("shape", [](const toml::node& n, MaterialEntry& m) { return (m.shape = n.as_table()) != nullptr; },
+                 "", "a table [materials.shape]", "spheres", "the granules' shape");
+        return t;
+    }();
+    return t;
 }
 
+} // namespace
+
 // [[materials]]: each material's name (unique), density, stiffness and liquid.
-void readMaterials(Section& top, Recipe& r)
+void readMaterials(const RecipeRoot& root, Recipe& r)
 {
-    const toml::array* mats = top.array("materials");
-    if (!mats || mats->empty()) throw RecipeError("materials is missing: required, an array of tables [[materials]]");
+    std::vector<const toml::table*> tables;
+    tablesOf(*root.materials, tables);
     std::set<std::string> seen;
-    for (std::size_t k = 0; k < mats->size(); ++k) {
+    for (std::size_t k = 0; k < tables.size(); ++k) {
         const std::string path = fmt::format("materials[{}]", k);
-        if (!(*mats)[k].as_table()) throw RecipeError(fmt::format("{}: must be a table", path));
-        Section s((*mats)[k].as_table(), path);
-        Material m;
-        m.name = s.text("name", {}, std::nullopt);
-        if (m.name.empty() || seen.count(m.name))
-            throw RecipeError(fmt::format("{}.name = {}: must be a non-empty name not used before", path, quotedText(m.name)));
+        MaterialEntry m;
+        materialTable().applyDefaults(m);
+        materialTable().read(tables[k], m, "", path);
+        if (seen.count(m.name))
+            config::refuseField("", path, "name", quotedText(m.name), "a name not used by another material");
         seen.insert(m.name);
-        // required: a default (glass, 2500) would silently give a sinter granule the wrong mass
-        m.density = s.number("density", 1.0, 30000.0, std::nullopt, "kg/m3");
-        m.youngsModulus = s.number("youngs_modulus", 1e3, 1e13, std::nullopt, "Pa");
-        m.poissonRatio = s.number("poisson_ratio", 0.0, 0.499, 0.25);
-        m.liquidFraction = s.number("liquid_fraction", 0.0, 0.5, 0.0,
-                                    "(free liquid volume / particle volume, over all the material's particles)");
-        // The film of the surface split needs the size distribution: set below, after [particles].
-        m.liquidSplit = s.text("liquid_split", {"surface", "mass"}, "surface") == "mass" ? LiquidSplit::Mass
-                                                                                          : LiquidSplit::Surface;
-        r.shapes.push_back(readShape(s.sub("shape", false), path + ".shape"));
-        s.finish();
+        r.shapes.push_back(readShape(m.shape, path + ".shape"));
         r.materials.push_back(m);
     }
+}
+
+std::vector<config::TableDoc> materialDocs()
+{
+    return {{"[[materials]]", materialTable().docs()},
+            {"[materials.shape] (keys by kind: polyhedron takes corners, elongation, flatness and seed; platonic "
+             "solid; polygon corners and thickness; vertices vertices; all but sphere rounding)",
+             shapeTable().docs()}};
 }
 
 } // namespace sinterbed::dem::recipe_detail

@@ -39,21 +39,45 @@ void requireMeshInPot(const Recipe::MeshWallEntry& e, const Recipe& r, const std
         path, shownFile, -R, R, r.potHeight, lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z(), path, e.scale));
 }
 
+struct WallFields {
+    std::string file, material;
+    double scale = 1.0;
+    MeshWall::Sides sides = MeshWall::Sides::Both;
+};
+
+const FieldTable<WallFields>& wallTable()
+{
+    static const FieldTable<WallFields> t = [] {
+        FieldTable<WallFields> t("walls", "one wall from an STL file, besides the pot's grid, cylinder and lid");
+        t.text("file", &WallFields::file, "", "a non-empty path of an STL file (ASCII or binary)",
+               "the mesh; a relative path is taken from the recipe's folder").required();
+        t.text("material", &WallFields::material, "", "a name of [[materials]]", "the wall's material",
+               "the first material");
+        t.number("scale", &WallFields::scale, Unit{"m per STL unit", 1.0}, Range{1e-9, 1e3}, 1.0,
+                 "metres per STL unit (1e-3 for a file in mm)");
+        t.choice("sides", &WallFields::sides,
+                 {{"both", MeshWall::Sides::Both}, {"normal-side", MeshWall::Sides::NormalSide}},
+                 MeshWall::Sides::Both, "which sides of the facets push particles away");
+        return t;
+    }();
+    return t;
+}
+
 // One [[walls]] table; a relative file is taken from BASE (the recipe's folder, when known).
-Recipe::MeshWallEntry readMeshWall(Section& s, const Recipe& r, const std::string& path,
+Recipe::MeshWallEntry readMeshWall(const toml::table* table, const Recipe& r, const std::string& path,
                                    const std::filesystem::path& base)
 {
+    WallFields w;
+    wallTable().applyDefaults(w);
+    wallTable().read(table, w, "", path);
     Recipe::MeshWallEntry e;
-    e.file = s.text("file", {}, std::nullopt);
-    if (e.file.empty()) throw RecipeError(fmt::format("{}.file = \"\": must name an STL file", path));
+    e.file = w.file;
     const std::string shownFile = quotedText(e.file);
     const std::filesystem::path f(e.file);
     e.resolved = (f.is_absolute() || base.empty() ? f : base / f).string();
-    e.material = materialIndex(r, s, "material", r.materials[0].name);
-    e.scale = s.number("scale", 1e-9, 1e3, 1.0, "m per STL unit (1e-3 for a file in mm)");
-    const std::string sides = s.text("sides", {"both", "normal-side"}, "both");
-    e.sides = sides == "both" ? MeshWall::Sides::Both : MeshWall::Sides::NormalSide;
-    s.finish();
+    e.material = materialIndex(r, w.material, path, "material");
+    e.scale = w.scale;
+    e.sides = w.sides;
     loadMesh(e, path, shownFile);
     requireMeshInPot(e, r, path, shownFile);
     return e;
@@ -61,19 +85,18 @@ Recipe::MeshWallEntry readMeshWall(Section& s, const Recipe& r, const std::strin
 
 } // namespace
 
-void readMeshWalls(Section& top, Recipe& r, const std::string& source)
+void readMeshWalls(const RecipeRoot& root, Recipe& r, const std::string& source)
 {
-    const toml::array* ws = top.array("walls");
-    if (!ws) return;
+    if (!root.walls) return;
+    std::vector<const toml::table*> tables;
+    tablesOf(*root.walls, tables);
     const std::filesystem::path sourcePath(source);
     const std::filesystem::path base =
         std::filesystem::is_regular_file(sourcePath) ? sourcePath.parent_path() : std::filesystem::path();
-    for (std::size_t k = 0; k < ws->size(); ++k) {
-        const std::string path = fmt::format("walls[{}]", k);
-        if (!(*ws)[k].as_table()) throw RecipeError(fmt::format("{}: must be a table", path));
-        Section s((*ws)[k].as_table(), path);
-        r.meshWalls.push_back(readMeshWall(s, r, path, base));
-    }
+    for (std::size_t k = 0; k < tables.size(); ++k)
+        r.meshWalls.push_back(readMeshWall(tables[k], r, fmt::format("walls[{}]", k), base));
 }
+
+std::vector<config::TableDoc> meshWallDocs() { return {{"[[walls]]", wallTable().docs()}}; }
 
 } // namespace sinterbed::dem::recipe_detail

@@ -55,6 +55,15 @@ struct FieldDoc {
     std::string doc;          ///< what the field means
 };
 
+/// One table of a file as the reference lists it: a heading and its fields.
+struct TableDoc {
+    std::string heading;  ///< "[material]", "[[materials]]", "[adhesion] law = \"capillary_bridge\""
+    std::vector<FieldDoc> fields;
+};
+
+/// "table.key", or "key" for a field of the file's top level (an empty table name).
+std::string dotted(const std::string& table, const std::string& key);
+
 /// A number as a message or the reference shows it: "%g", with "inf" and "nan" spelt so.
 std::string numberText(double v);
 

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <set>
@@ -103,11 +104,7 @@ public:
     {
         Field f = numberField(key, unit::none, r, numberText(double(def)), doc);
         f.doc.allowed = "a whole number, " + f.doc.allowed;
-        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
-            const double x = readNumber(n, unit::none, r, refuse);
-            if (x != std::floor(x)) refuse(fileNumber(x), "a whole number, " + r.text(""));
-            v.*member = static_cast<I>(x);
-        };
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) { v.*member = readWhole<I>(n, r, refuse); };
         f.reset = [=](T& v) { v.*member = def; };
         f.value = [=](const T& v) { return std::optional<double>(double(v.*member)); };
         return add(std::move(f));
@@ -118,11 +115,7 @@ public:
     {
         Field f = numberField(key, unit::none, r, absent, doc);
         f.doc.allowed = "a whole number, " + f.doc.allowed;
-        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
-            const double x = readNumber(n, unit::none, r, refuse);
-            if (x != std::floor(x)) refuse(fileNumber(x), "a whole number, " + r.text(""));
-            v.*member = static_cast<I>(x);
-        };
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) { v.*member = readWhole<I>(n, r, refuse); };
         f.reset = [=](T& v) { v.*member = std::nullopt; };
         f.value = [=](const T& v) { return v.*member ? std::optional<double>(double(*(v.*member))) : std::nullopt; };
         return add(std::move(f));
@@ -188,6 +181,20 @@ public:
         return add(std::move(f));
     }
 
+    /// A value of any TOML type that `read` converts (an array of points, a sub-table): it
+    /// returns false for a value it cannot take, which is then refused with `allowed`. A
+    /// ConfigError `read` throws (a nested table's) goes out as it is.
+    FieldTable& parsed(const char* key, std::function<bool(const toml::node&, T&)> read, const char* unitName,
+                       const char* allowed, const char* absent, const char* doc)
+    {
+        Field f{{name_, key, unitName, allowed, absent, doc}, {}, {}, {}};
+        f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
+            if (!read(n, v)) refuse(shown(n), allowed);
+        };
+        f.reset = [](T&) {};
+        return add(std::move(f));
+    }
+
     /// Every field's default.
     void applyDefaults(T& v) const
     {
@@ -197,25 +204,28 @@ public:
     /// Reads the fields `t` holds over `v` (null: no table, nothing changes). A key the table
     /// does not declare, a value of the wrong type or out of its range is a ConfigError naming
     /// `source`, the field, the value and what is allowed. Returns the keys read.
-    GivenKeys read(const toml::table* t, T& v, const std::string& source) const
+    /// `shownName`, when given, is the table's name in the messages: one entry of an array of
+    /// tables ("materials[1]").
+    GivenKeys read(const toml::table* t, T& v, const std::string& source, const std::string& shownName = {}) const
     {
         GivenKeys given;
         if (!t) return given;
+        const std::string& table = shownName.empty() ? name_ : shownName;
         for (const auto& [k, node] : *t) {
             const std::string key(k.str());
             const Field* f = find(key);
-            if (!f) refuseUnknown(source, key);
+            if (!f) refuseUnknown(source, table, key);
             const Refuse refuse{[&](const std::string& value, const std::string& allowed) {
-                                    refuseField(source, name_, key, value, allowed);
+                                    refuseField(source, table, key, value, allowed);
                                 },
                                 [&](std::size_t i, const std::string& value, const std::string& allowed) {
-                                    refuseField(source, name_, key + "[" + std::to_string(i) + "]", value, allowed);
+                                    refuseField(source, table, key + "[" + std::to_string(i) + "]", value, allowed);
                                 }};
             f->read(node, v, refuse);
             given.insert(key);
         }
         for (const auto& f : fields_)
-            if (f.required && !given.count(f.doc.key)) refuseMissing(source, name_, f.doc.key, f.doc.allowed);
+            if (f.required && !given.count(f.doc.key)) refuseMissing(source, table, f.doc.key, f.doc.allowed);
         return given;
     }
 
@@ -286,11 +296,11 @@ private:
         return nullptr;
     }
 
-    [[noreturn]] void refuseUnknown(const std::string& source, const std::string& key) const
+    [[noreturn]] void refuseUnknown(const std::string& source, const std::string& table, const std::string& key) const
     {
         std::string keys;
         for (const auto& f : fields_) keys += (keys.empty() ? "" : ", ") + f.doc.key;
-        throw ConfigError((source.empty() ? "" : source + ": ") + "unknown key " + name_ + "." + messageText(key) +
+        throw ConfigError((source.empty() ? "" : source + ": ") + "unknown key " + dotted(table, messageText(key)) +
                           ": allowed " + keys);
     }
 
@@ -314,6 +324,21 @@ private:
         const double x = n.value<double>().value();
         if (!(std::isfinite(x) && r.contains(x))) refuse(fileNumber(x), r.text(u.name));
         return x * u.toSi;
+    }
+
+    // An integer is taken exactly (a seed above 2^53 keeps its last digits); a float only
+    // when it has no fraction.
+    template <class I>
+    static I readWhole(const toml::node& n, const Range& r, const Refuse& refuse)
+    {
+        if (const auto* i = n.as_integer()) {
+            const std::int64_t x = i->get();
+            if (!r.contains(double(x)) || (std::is_unsigned_v<I> && x < 0)) refuse(fileNumber(double(x)), r.text(""));
+            return static_cast<I>(x);
+        }
+        const double x = readNumber(n, unit::none, r, refuse);
+        if (x != std::floor(x)) refuse(fileNumber(x), "a whole number, " + r.text(""));
+        return static_cast<I>(x);
     }
 
     static std::string readText(const toml::node& n, const Refuse& refuse)

@@ -1,7 +1,8 @@
-// The pack recipe (TOML): every field is validated, and an error names the
-// field, the value and what is allowed. The layout is documented in
-// dem/README.md and in the example recipes of benchmarks/dem/.
+// The pack recipe (TOML): every field is declared once, in the table that reads it, and
+// an error names the field, the value and what is allowed. `sinterbed reference` lists the
+// fields (packRecipeDocs); benchmarks/dem/ holds example recipes.
 #pragma once
+#include "sinterbed/config/field.hpp"
 #include "sinterbed/dem/shape/shape_spec.hpp"
 #include "sinterbed/dem/contact/interaction.hpp"
 #include "sinterbed/dem/pour/pour_settle.hpp"
@@ -106,6 +107,9 @@ struct Recipe {
 Recipe parseRecipe(const std::string& tomlText, const std::string& source = "recipe");
 /// parseRecipe of the file at `path`, its messages starting with `path`.
 Recipe loadRecipe(const std::string& path);
+
+/// The pack recipe's tables, each field with its unit, range, default and meaning.
+std::vector<config::TableDoc> packRecipeDocs();
 
 /// Whether two recipe texts give the same run: equal once parsed, so comments, blank lines,
 /// key order and number spelling (1e5 or 100000.0) do not count. Texts that do not parse

@@ -30,16 +30,29 @@ struct LinearCoefficients {
     double beta = 0;         ///< |ln e| / sqrt(pi^2 + ln^2 e) >= 0
     bool fromSize = true;    ///< linear-size (true) or linear (Hertz-overlap stiffness)
 
+    /// The parameters of the linear laws; the Hertz-overlap stiffness (`linear`) also takes its
+    /// reference speed.
+    static LawParamList params(bool fromSize)
+    {
+        LawParamList l{{"stiffness", "N/m", 0.0, 1e15, 0.0, "a fixed normal stiffness (0: from the law's rule)"},
+                       {"tangential_ratio", "", 0.0, 10.0, 2.0 / 7.0, "tangential over normal stiffness"},
+                       {"tangential_damping", "", 0.0, 10.0, 1.0, "tangential over normal damping ratio"}};
+        if (!fromSize)
+            l.push_back({"reference_speed", "m/s", 1e-6, 1e3, 1.0,
+                         "the impact speed whose Hertz overlap sets the stiffness"});
+        return l;
+    }
+
     static LinearCoefficients of(const PairProperties& p, const LawParams& q, bool fromSize)
     {
         LinearCoefficients c;
         c.fromSize = fromSize;
         c.E = p.youngsEff;
         c.sizeModulus = (p.wall ? 2.0 : 4.0) * p.youngsSeries;
-        c.fixedK = q.get("stiffness", 0.0, 0.0, 1e15);
-        c.vRef = fromSize ? 1.0 : q.get("reference_speed", 1.0, 1e-6, 1e3);
-        c.ktRatio = q.get("tangential_ratio", 2.0 / 7.0, 0.0, 10.0);
-        c.tDamp = q.get("tangential_damping", 1.0, 0.0, 10.0);
+        c.fixedK = q.value("stiffness");
+        c.vRef = fromSize ? 1.0 : q.value("reference_speed");
+        c.ktRatio = q.value("tangential_ratio");
+        c.tDamp = q.value("tangential_damping");
         c.beta = -dampingRatioFromRestitution(p.restitution);
         return c;
     }
@@ -141,9 +154,11 @@ inline __attribute__((always_inline)) Vec3 elasticPlasticRollingTorque(double mu
 }
 
 /// The elastic-plastic rolling law's `damping` parameter (N m s, default 0).
-inline double elasticPlasticRollingDamping(const LawParams& q)
+inline double elasticPlasticRollingDamping(const LawParams& q) { return q.value("damping"); }
+
+inline LawParamList elasticPlasticRollingParams()
 {
-    return q.get("damping", 0.0, 0.0, 1e6);
+    return {{"damping", "N m s", 0.0, 1e6, 0.0, "the rolling dashpot's coefficient"}};
 }
 
 /// Constant force-fraction adhesion (see adhesion_force_fraction.cpp).
@@ -153,7 +168,12 @@ struct ForceFractionAdhesion {
 
     static ForceFractionAdhesion of(const LawParams& q)
     {
-        return {q.require("force_fraction", 0.0, 10.0), q.require("distance", 0.0, 1.0)};
+        return {q.value("force_fraction"), q.value("distance")};
+    }
+    static LawParamList params()
+    {
+        return {{"force_fraction", "", 0.0, 10.0, std::nullopt, "the attraction over the smaller particle's weight"},
+                {"distance", "m", 0.0, 1.0, std::nullopt, "the largest gap at which it acts"}};
     }
     /// The attraction at overlap delta (a gap is delta < 0); mj = 0 for a wall.
     double force(double delta, double mi, double mj) const

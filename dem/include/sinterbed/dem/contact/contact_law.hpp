@@ -69,30 +69,45 @@ public:
         static LawRegistry r;
         return r;
     }
-    void add(const std::string& name, Creator c) { creators_[name] = std::move(c); }
+    void add(const std::string& name, Creator c, LawParamList params)
+    {
+        creators_[name] = std::move(c);
+        params_[name] = std::move(params);
+    }
     bool has(const std::string& name) const { return creators_.count(name) != 0; }
+    /// The parameters law `name` declares (none for a name not registered).
+    const LawParamList& params(const std::string& name) const
+    {
+        static const LawParamList none;
+        const auto it = params_.find(name);
+        return it == params_.end() ? none : it->second;
+    }
     std::vector<std::string> names() const
     {
         std::vector<std::string> out;
         for (const auto& kv : creators_) out.push_back(kv.first);
         return out;
     }
+    /// Law `name` for the pair, its parameters checked against its declaration first.
     std::unique_ptr<Law> create(const std::string& name, const PairProperties& p, const LawParams& q) const;
 
 private:
     std::map<std::string, Creator> creators_;
+    std::map<std::string, LawParamList> params_;
 };
 
 /// Registers every built-in law (idempotent). Called by the interaction table.
 void registerBuiltinLaws();
 
-/// Helper used by each law file: `registerLaw<NormalLaw, HertzMindlin>("hertz")`.
+/// Helper used by each law file: `registerLaw<NormalLaw, HertzMindlin>("hertz", {})`, with the
+/// law's parameters.
 template <class Slot, class Law>
-void registerLaw(const std::string& name)
+void registerLaw(const std::string& name, LawParamList params)
 {
-    LawRegistry<Slot>::instance().add(name, [](const PairProperties& p, const LawParams& q) {
-        return std::unique_ptr<Slot>(std::make_unique<Law>(p, q));
-    });
+    LawRegistry<Slot>::instance().add(
+        name,
+        [](const PairProperties& p, const LawParams& q) { return std::unique_ptr<Slot>(std::make_unique<Law>(p, q)); },
+        std::move(params));
 }
 
 } // namespace sinterbed::dem
