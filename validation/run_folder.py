@@ -13,9 +13,9 @@ import math
 import os
 import tomllib
 
-import h5py
 import numpy as np
 
+from .bed_file import read_bed
 from .json_files import FolderError, read_json
 
 FLOW_SUMMARY = "case/postProcessing/potGrate/summary.json"
@@ -29,7 +29,6 @@ BED = "bed/bed.h5"
 # What the report needs from the flow case's summary (the solver's potGrateReport writes them).
 FLOW_KEYS = ("dp_bed_Pa", "dp_bed_mmH2O", "bed_height_m", "bed_bottom_m", "bed_top_m",
              "superficial_velocity_m_per_s", "flow_m3_per_min", "jpu", "mean_bed_porosity")
-REPORT_ATTRS = ("bed_height", "porosity_overall", "porosity_core", "mean_diameter")
 
 
 def read_axial_profile(path):
@@ -45,53 +44,6 @@ def read_axial_profile(path):
     if table.ndim != 2 or len(table) == 0:
         raise FolderError(path, "holds no rows")
     return table[:, 0], table[:, 1], table[:, 2]
-
-
-def _text(value):
-    if isinstance(value, np.ndarray):
-        value = value[()] if value.shape == () else value.item(0)
-    return value.decode() if isinstance(value, bytes) else str(value)
-
-
-def read_bed(path):
-    """The packed bed: radius, material index and names, pack recipe text, /report attributes,
-    radial and axial porosity profiles."""
-    if not os.path.exists(path):
-        raise FolderError(path, "missing")
-    try:
-        with h5py.File(path, "r") as f:
-            need = [n for n in ("/particles/radius", "/report", "/report/radial_porosity", "/report/axial_porosity")
-                    if n not in f]
-            if need:
-                raise FolderError(path, f"not a packed bed: no {', '.join(need)}")
-            rep = {k: v.item() if hasattr(v, "item") else v for k, v in f["/report"].attrs.items()}
-            missing = [k for k in REPORT_ATTRS if k not in rep]
-            if missing:
-                raise FolderError(path, f"/report lacks the attribute(s) {', '.join(missing)}")
-            # The pack recipe: the string dataset /metadata/recipe (no size limit), else the root
-            # attribute "recipe" of beds written before it moved there.
-            if "metadata/recipe" in f and isinstance(f["metadata/recipe"], h5py.Dataset):
-                recipe = _text(f["metadata/recipe"][()])
-            elif "recipe" in f.attrs:
-                recipe = _text(f.attrs["recipe"])
-            else:
-                raise FolderError(path, "holds no pack recipe (neither a /metadata/recipe dataset nor a recipe "
-                                        "attribute)")
-            radius = f["/particles/radius"][...]
-            material = f["/particles/material"][...] if "/particles/material" in f else np.zeros(len(radius), int)
-            if "metadata/material_names" in f:
-                names = [_text(n) for n in f["metadata/material_names"][()]]
-            else:
-                names = _text(f.attrs["material_names"]).split("\n") if "material_names" in f.attrs else None
-            # a shaped bed's granules' sphericity (the drag's), absent for spheres
-            sphericity = f["/particles/sphericity"][...] if "/particles/sphericity" in f else None
-            return dict(radius=radius, material=material, material_names=names, recipe_text=recipe, report=rep,
-                        radial=f["/report/radial_porosity"][...], axial=f["/report/axial_porosity"][...],
-                        sphericity=sphericity)
-    except FolderError:
-        raise
-    except (OSError, KeyError, ValueError, TypeError) as e:  # h5py: truncated, not HDF5, unreadable object
-        raise FolderError(path, f"cannot be read as a bed file ({e})") from None
 
 
 def parse_pack_recipe(text, where):

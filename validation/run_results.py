@@ -6,6 +6,7 @@ blend, the published numbers beside ours. Also the quantities whose spread over 
 of a `run --seeds N` folder gives."""
 import math
 
+from .bed_file import sauter_diameter
 from .correlations import AMBIENT_PA, ERGUN_CONSTANTS, air, eisfeld_schnitzlein_constants
 from .published import PUB, SET_POINT
 from .set_point import PA_PER_MM_H2O, ergun_split, jpu, set_point_air, set_point_of_law
@@ -127,7 +128,7 @@ def single_results(r):
     flow, run, bed, pack = r["flow"], r["run"], r["bed"], r["pack"]
     rep, radius = bed["report"], bed["radius"]
     d = 2 * radius
-    sauter = float(sum(d ** 3) / sum(d ** 2)) if len(d) else float("nan")
+    sauter = sauter_diameter(radius)
     D, h_bed = pack["pot"]["diameter"], float(rep["bed_height"])
     volume = math.pi * D * D / 4 * h_bed
     s = {

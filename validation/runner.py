@@ -22,6 +22,7 @@ import subprocess
 import sys
 import time
 
+from .bed_file import bed_summary
 from .json_files import FolderError, read_json
 from .run_log import open_run_log
 
@@ -50,29 +51,6 @@ def inputs_key(text):
         if not skipping:
             kept.append(line)
     return hashlib.sha256("\n".join(kept).encode()).hexdigest()[:16]
-
-
-def bed_summary(h5):
-    """What the suite reads of a packed bed: counts, porosities, height, Sauter diameter, profiles,
-    and what says how far the bed is from rigid spheres at rest (coordination, overlaps over the
-    mean diameter, whether the settle met its thresholds; None for a bed.h5 older than that)."""
-    import h5py
-    try:
-        with h5py.File(h5, "r") as f:
-            rep = dict(f["/report"].attrs)
-            r = f["/particles/radius"][...]
-            radial = f["/report/radial_porosity"][...]
-            axial = f["/report/axial_porosity"][...]
-    except (OSError, KeyError) as e:  # truncated, not HDF5, no /report: name the file
-        raise FolderError(h5, f"cannot be read as a bed file ({e})") from None
-    d32 = float(((2 * r) ** 3).sum() / ((2 * r) ** 2).sum()) if len(r) else 0
-    return {"particles": int(len(r)), "porosity": float(rep["porosity_overall"]),
-            "porosity_core": float(rep["porosity_core"]), "bed_height_m": float(rep["bed_height"]), "d32_m": d32,
-            "mean_diameter_m": float(rep["mean_diameter"]), "radial_porosity": radial.tolist(),
-            "axial_porosity": axial.tolist(), "coordination_number": float(rep["coordination_number"]),
-            "mean_overlap_of_d": float(rep["mean_overlap"] / rep["mean_diameter"]),
-            "max_overlap_of_d": float(rep["max_overlap"] / rep["mean_diameter"]),
-            "settled": int(rep["settled"]) if "settled" in rep else None}
 
 
 class Runner:

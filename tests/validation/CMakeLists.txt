@@ -140,3 +140,9 @@ set_tests_properties(validation.wet_packing PROPERTIES LABELS "validation" TIMEO
 add_test(NAME validation.sensitivity_blends
   COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_sensitivity_blends.py)
 set_tests_properties(validation.sensitivity_blends PROPERTIES LABELS "validation" TIMEOUT 60)
+
+# The Python side's bed reader: the packer's schema only, the report's attributes named (seconds).
+add_test(NAME validation.bed_file
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_SOURCE_DIR}
+          /usr/bin/python3 -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_bed_file.py)
+set_tests_properties(validation.bed_file PROPERTIES LABELS "app" TIMEOUT 120)

@@ -70,6 +70,7 @@ def write_run(folder, radii, materials, u, dp, eps, mu=1.8e-5, rho=1.19, recipe_
     os.makedirs(os.path.join(folder, "bed"), exist_ok=True)
     os.makedirs(os.path.join(folder, "case/postProcessing/potGrate"), exist_ok=True)
     with h5py.File(os.path.join(folder, "bed/bed.h5"), "w") as f:
+        f.attrs["schema"] = "sinterbed-bed/1"
         f["/particles/radius"] = np.asarray(radii, float)
         heavy = np.asarray(materials, bool)
         if recipe_as == "dataset":  # the layout of today's beds: string datasets under /metadata

@@ -140,6 +140,7 @@ def write_run(folder, run_sphericity, bed_sphericity, law=(A, C), laws=None):
     os.makedirs(os.path.join(folder, "bed"))
     os.makedirs(os.path.join(folder, "case/postProcessing/potGrate"))
     with h5py.File(os.path.join(folder, "bed/bed.h5"), "w") as f:
+        f.attrs["schema"] = "sinterbed-bed/1"
         f["/particles/radius"] = np.full(n, D32 / 2)
         f["/particles/material"] = np.zeros(n, np.uint16)
         if bed_sphericity is not None:
