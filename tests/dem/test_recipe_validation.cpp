@@ -437,3 +437,32 @@ TEST(Recipe, LawParametersAreTheDeclaredOnes)
     buildSystem(r, sys);
     EXPECT_DOUBLE_EQ(sys.interactions[0].spec().normal.params.value("tangential_ratio"), 2.0 / 7.0);
 }
+
+// The force loop is a recipe key: auto takes the fused loop where the laws allow it, the other
+// two words choose per-pair coefficients or the law-by-law path; LAMMPS has no such choice.
+TEST(Recipe, TheForceLoopIsChosenByTheEngineTable)
+{
+    struct Expect {
+        const char* word;
+        bool fused, uniform;
+        const char* loop;
+    };
+    for (const Expect& e : {Expect{"auto", true, true, "fused hertz-history"},
+                            Expect{"fused-per-pair", true, false, "fused hertz-history"},
+                            Expect{"generic", false, false, "generic"}}) {
+        const Recipe r = parseRecipe(kValid + "[engine]\nforce_loop = \"" + e.word + "\"\n");
+        DemSystem sys;
+        buildSystem(r, sys);
+        EXPECT_EQ(sys.fusedKernel, e.fused) << e.word;
+        EXPECT_EQ(sys.uniformFastPath, e.uniform) << e.word;
+        EXPECT_EQ(sys.forceLoop(), e.loop) << e.word;
+    }
+    try {
+        parseRecipe(kValid + "[engine]\nkind = \"lammps\"\nforce_loop = \"generic\"\n");
+        FAIL() << "a force loop for LAMMPS accepted";
+    } catch (const RecipeError& e) {
+        EXPECT_NE(std::string(e.what()).find("engine.force_loop = \"generic\": allowed only with kind = \"sinterbed\""),
+                  std::string::npos)
+            << e.what();
+    }
+}

@@ -162,6 +162,8 @@ std::string buildSystem(const Recipe& r, DemSystem& sys)
     sys.domainLo = Vec3(-R - dmax, -R - dmax, -dmax);
     sys.domainHi = Vec3(R + dmax, R + dmax, r.potHeight + dmax);
     sys.skin = r.skinFraction * dmin;
+    sys.fusedKernel = r.engine.forceLoop != Recipe::Engine::ForceLoop::Generic;
+    sys.uniformFastPath = r.engine.forceLoop == Recipe::Engine::ForceLoop::Auto;
     sys.limits.maxOverlapRatio = r.maxOverlapRatio;
     sys.embedding = r.embedding;
     sys.limits.maxSpeed = r.maxSpeed > 0 ? r.maxSpeed : 5.0 * std::max(1.0, r.impactSpeed);

@@ -122,6 +122,13 @@ const FieldTable<Recipe::Engine>& engineTable()
                  std::string("sinterbed"),
                  "this engine, or LAMMPS (the recipe written as a LAMMPS deck, for the laws both engines have)");
         t.whole("ranks", &E::ranks, Range{1, 4096}, 1, "MPI ranks (lammps only; this engine runs on threads)");
+        t.choice("force_loop", &E::forceLoop,
+                 {{"auto", E::ForceLoop::Auto}, {"fused-per-pair", E::ForceLoop::FusedPerPair},
+                  {"generic", E::ForceLoop::Generic}},
+                 E::ForceLoop::Auto,
+                 "this engine's force loop: the fused loop where the interactions allow it (one-size beds with "
+                 "constant coefficients), the fused loop with per-pair coefficients, or the law-by-law path; "
+                 "all give the same forces to rounding");
         return t;
     }();
     return t;
@@ -151,7 +158,10 @@ void readTimeStep(const RecipeRoot& root, Recipe& r)
 void readEngine(const RecipeRoot& root, Recipe& r)
 {
     engineTable().applyDefaults(r.engine);
-    engineTable().read(root.engine, r.engine, "");
+    const config::GivenKeys given = engineTable().read(root.engine, r.engine, "");
+    if (r.engine.kind == "lammps" && given.count("force_loop"))
+        config::refuseField("", "engine", "force_loop", shownValue(*root.engine->get("force_loop")),
+                            "only with kind = \"sinterbed\" (LAMMPS runs its own pair style)");
     if (r.engine.kind == "sinterbed" && r.engine.ranks != 1)
         throw RecipeError(fmt::format("engine.ranks = {}: MPI ranks are for engine.kind = \"lammps\"; this engine "
                                       "runs on threads (sinterbed pack --threads N)",

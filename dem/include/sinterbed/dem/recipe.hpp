@@ -96,6 +96,11 @@ struct Recipe {
     struct Engine {
         std::string kind = "sinterbed";
         int ranks = 1;
+        /// This engine's force loop: Auto takes the fused loop where the interactions allow it
+        /// (with constant coefficients for a bed of one size), FusedPerPair the fused loop with
+        /// per-pair coefficients, Generic the law-by-law path (DemSystem::fusedKernel,
+        /// uniformFastPath).
+        enum class ForceLoop { Auto, FusedPerPair, Generic } forceLoop = ForceLoop::Auto;
     } engine;
 
     std::shared_ptr<const SizeSampler> sampler() const;
