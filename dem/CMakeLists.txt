@@ -31,6 +31,7 @@ add_library(sinterbed_dem
   src/shape/rounded_mass_properties.cpp
   src/shape/rounded_solid.cpp
   src/shape/rounded_shapes.cpp
+  src/shape/mesh_body_contact.cpp
   src/shape/body_samples.cpp
   src/shape/shape_statistics.cpp
   src/shape/surface_mesh.cpp

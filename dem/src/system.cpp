@@ -183,9 +183,9 @@ void DemSystem::selectFusedLoops()
 void DemSystem::checkShapedBed() const
 {
     for (const auto& w : walls)
-        if (w->kind() != "plane" && w->kind() != "cylinder")
-            throw DemError(fmt::format("a {} wall with shaped granules: only plane and cylinder walls (convex on "
-                                       "the particles' side, so a body is nearest them at a corner) take shapes",
+        if (w->kind() != "plane" && w->kind() != "cylinder" && w->kind() != "mesh")
+            throw DemError(fmt::format("a {} wall with shaped granules: only plane, cylinder and STL walls take "
+                                       "shapes",
                                        w->kind()));
     if (embedding.enabled) throw DemError("embedded fines with shaped granules: embedding merges spheres only");
     for (const Material& m : materials)
@@ -202,7 +202,9 @@ void DemSystem::prepareWallTables()
         std::size_t corners = 1;
         for (std::size_t m = 0; m < materials.size(); ++m)
             corners = std::max(corners, shape->solid(static_cast<std::uint16_t>(m))->core.vertices.size());
-        wallStride_ = stride_ * static_cast<int>(corners);
+        // with STL walls, one record more: a mesh feature that meets the core before a corner
+        const bool mesh = std::any_of(walls.begin(), walls.end(), [](const auto& w) { return w->kind() == "mesh"; });
+        wallStride_ = stride_ * static_cast<int>(corners + (mesh ? 1 : 0));
     }
     wallGeom_.assign(walls.size(), WallGeom{});
     for (std::size_t w = 0; w < walls.size(); ++w) {

@@ -15,6 +15,7 @@ add_executable(sinterbed_dem_tests
   test_shape_statistics.cpp
   test_surface_mesh.cpp
   test_shaped_bodies.cpp
+  test_shaped_mesh_wall.cpp
   test_rigid_rotation.cpp
   test_history_rotation.cpp
   test_packing.cpp

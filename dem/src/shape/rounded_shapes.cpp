@@ -1,5 +1,7 @@
 #include "sinterbed/dem/shape/rounded_shapes.hpp"
 
+#include "mesh_body_contact.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -61,7 +63,15 @@ double RoundedShapes::wallOverlap(const ParticleStore& p, std::size_t i, const W
     std::vector<Vec3> corner, normal;
     std::vector<double> overlap;
     const RoundedSolid& A = solids_[p.material[i]];
-    cornerOverlaps(A, p, i, bodyToWorld(p, i), p.scale[i] * A.rounding, w, corner, overlap, normal);
+    const double ra = p.scale[i] * A.rounding;
+    if (const auto* mesh = dynamic_cast<const MeshWall*>(&w)) {
+        // Facets within the bounding radius of the body's surface; none: a gap of at least that.
+        std::vector<std::size_t> scratch;
+        const OrientedCore core(A.core, {p.x[i], p.orientation[i], p.scale[i]});
+        const MeshBodyContact c = meshBodyContact(core, ra, p.x[i], p.radius[i], p.radius[i], *mesh, scratch);
+        return c.near && !c.coresIntersect ? c.overlap : -p.radius[i];
+    }
+    cornerOverlaps(A, p, i, bodyToWorld(p, i), ra, w, corner, overlap, normal);
     return *std::max_element(overlap.begin(), overlap.end());
 }
 
@@ -130,6 +140,45 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
     out.done();
 }
 
+namespace {
+
+// A corner-by-corner wall contact misses a mesh feature that reaches a face or an edge of the
+// core before any corner (the edge of a fin under a face): the core's distance to the mesh
+// (mesh_body_contact.hpp) then falls below every corner's, and that nearest point is one
+// more contact, in the record after the corners'. A flat facet under a face gives the
+// corners' distance, and no extra contact.
+struct ExtraContact {
+    bool present = false;
+    double overlap = 0;
+    Vec3 normal, point;
+};
+
+template <class Note>
+ExtraContact meshFeatureContact(const RoundedSolid& A, const ParticleStore& p, std::uint32_t i, std::size_t w,
+                                const MeshWall& mesh, double reach, const std::vector<double>& cornerOverlap,
+                                std::vector<std::size_t>& scratch, Note note)
+{
+    ExtraContact e;
+    const double ra = p.scale[i] * A.rounding;
+    const OrientedCore core(A.core, {p.x[i], p.orientation[i], p.scale[i]});
+    const MeshBodyContact c = meshBodyContact(core, ra, p.x[i], p.radius[i], reach, mesh, scratch);
+    if (c.coresIntersect || c.behind) {
+        note(fmt::format("particle {} {} STL wall {} ({:.4g} m rounding): it has passed through the mesh; a "
+                         "stiffer contact law or a larger rounding keeps it outside",
+                         p.id[i], c.coresIntersect ? "crosses a facet of" : "lies behind the facets of", w, ra));
+        return e;
+    }
+    const double corners = *std::max_element(cornerOverlap.begin(), cornerOverlap.end());
+    if (!c.near || c.overlap <= corners + 1e-9 * ra) return e;
+    e.present = true;
+    e.overlap = c.overlap;
+    e.normal = c.normal;
+    e.point = c.point;
+    return e;
+}
+
+} // namespace
+
 void RoundedShapes::detectWalls(const ParticleStore& p, const DetectionTables& t, std::uint32_t begin,
                                 std::uint32_t end, ContactBatch& b) const
 {
@@ -138,6 +187,7 @@ void RoundedShapes::detectWalls(const ParticleStore& p, const DetectionTables& t
     ContactBatch::Appender out(b);
     std::vector<double> overlap;
     std::vector<Vec3> corner, normal;
+    std::vector<std::size_t> scratch;
     for (std::uint32_t i = begin; i < end; ++i) {
         const RoundedSolid& A = solids_[p.material[i]];
         const double ra = p.scale[i] * A.rounding;
@@ -154,22 +204,34 @@ void RoundedShapes::detectWalls(const ParticleStore& p, const DetectionTables& t
             // flat on n corners acts as one contact of the whole mass (the input restitution)
             // and a corner's share grows from zero as it comes into contact.
             cornerOverlaps(A, p, i, R, ra, *walls[w], corner, overlap, normal);
-            double total = 0;
-            bool any = false;
+            ExtraContact extra;
+            if (const auto* mesh = dynamic_cast<const MeshWall*>(walls[w].get()))
+                extra = meshFeatureContact(A, p, i, w, *mesh, reach, overlap, scratch,
+                                           [&](std::string message) { noteError(std::move(message)); });
+            double total = extra.present && extra.overlap > 0.0 ? extra.overlap : 0.0;
+            bool any = extra.present;
             for (std::size_t k = 0; k < nv; ++k) {
                 if (overlap[k] > 0.0) total += overlap[k];
                 any = any || overlap[k] > -reach;
             }
+            const double contacts = static_cast<double>(nv + (extra.present ? 1 : 0));
+            auto share = [&](double delta) { return delta > 0.0 ? delta / total : 1.0 / contacts; };
             for (std::size_t k = 0; k < nv; ++k) {
                 double* h = slot + k * t.stride;
                 if (overlap[k] <= -reach) {
                     std::fill_n(h, t.stride, 0.0); // this corner's contact has ended
                     continue;
                 }
-                const double share = overlap[k] > 0.0 ? overlap[k] / total : 1.0 / nv;
                 const Vec3 branch = corner[k] - p.x[i] + (ra - 0.5 * overlap[k]) * normal[k];
                 out.push(i, -1 - static_cast<std::int64_t>(w), ws, it, h, normal[k], branch, Vec3::Zero(), overlap[k],
-                         ra, 0.0, share * p.mass[i], 0.0);
+                         ra, 0.0, share(overlap[k]) * p.mass[i], 0.0);
+            }
+            if (t.wallStride > static_cast<int>(nv) * t.stride) { // a bed with STL walls: the feature's record
+                double* h = slot + nv * t.stride;
+                if (!extra.present) std::fill_n(h, t.stride, 0.0);
+                else
+                    out.push(i, -1 - static_cast<std::int64_t>(w), ws, it, h, extra.normal, extra.point - p.x[i],
+                             Vec3::Zero(), extra.overlap, ra, 0.0, share(extra.overlap) * p.mass[i], 0.0);
             }
             if (!any && t.wallActive[ws]) t.wallActive[ws] = 0;
         }

@@ -151,6 +151,14 @@ double MeshWall::distance(const Vec3& p, Vec3& towardsWall) const
 
 void MeshWall::bound(Vec3&, Vec3&) const {}
 
+void MeshWall::facetsNear(const Vec3& centre, double radius, std::vector<std::size_t>& out) const
+{
+    const Vec3 lo = centre - Vec3::Constant(radius), hi = centre + Vec3::Constant(radius);
+    std::vector<AabbTree::Primitive_id> hits;
+    tree_->tree.all_intersected_primitives(Kernel::Iso_cuboid_3(toCgal(lo), toCgal(hi)), std::back_inserter(hits));
+    for (const auto& h : hits) out.push_back(static_cast<std::size_t>(h - tree_->triangles.cbegin()));
+}
+
 bool anyFacetMeetsBox(const std::vector<Triangle>& facets, const Vec3& lo, const Vec3& hi)
 {
     const CGAL::Bbox_3 box(lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());

@@ -46,6 +46,12 @@ public:
     double distance(const Vec3& p, Vec3& towardsWall) const override;
     void bound(Vec3& lo, Vec3& hi) const override; ///< a mesh does not bound the domain
     std::string signature() const override { return signature_; } ///< facet count and a digest of the vertices
+    /// The facets whose bounding boxes meet the ball (centre, radius), appended to `out`: a
+    /// shaped granule's candidates (through the same tree; thread-safe, as distance is).
+    void facetsNear(const Vec3& centre, double radius, std::vector<std::size_t>& out) const;
+    const Triangle& facet(std::size_t f) const { return facets_[f]; }
+    const Vec3& facetNormal(std::size_t f) const { return normals_[f]; }
+    Sides sides() const { return sides_; }
 
 private:
     struct Tree;
