@@ -3,6 +3,7 @@
 #include "commands.hpp"
 #include "run_recipe_fields.hpp"
 #include "sinterbed/dem/recipe.hpp"
+#include "sinterbed/dem/recipe_shape.hpp"
 #include "sinterbed/foamcase/case_fields.hpp"
 #include "sinterbed/granulation/file_fields.hpp"
 
@@ -32,6 +33,9 @@ void addReferenceCommand(CLI::App& app)
         fmt::print("{}\n## Run recipe\n\nRead by `sinterbed run`, `calibrate` and `predict`; only `[granulation]` is "
                    "required.\n{}",
                    kIntro, sinterbed::config::markdownReference(run));
+        fmt::print("{}", sinterbed::config::markdownTable(
+                             "[shape] (the granules' shape: the pack recipe's [materials.shape]; spheres when absent)",
+                             sinterbed::dem::shapeTableDocs("shape")));
         fmt::print("\n## Case recipe\n\nRead by `sinterbed case` and `sinterbed flow` (the pot-grate OpenFOAM case, "
                    "[case.md](case.md)); every table and key is optional, and the command-line options override "
                    "them.\n{}",

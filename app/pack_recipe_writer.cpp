@@ -2,6 +2,8 @@
 // every choice it makes for the pour explained in a comment of the written file.
 #include "run_recipe.hpp"
 
+#include "sinterbed/dem/recipe_shape.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -39,7 +41,7 @@ name = "{mat}"
 density = {rho}
 youngs_modulus = {E}
 poisson_ratio = {nu}
-{liquid}
+{liquid}{shape}
 [[materials]]
 name = "steel"
 density = 7850.0
@@ -226,7 +228,11 @@ std::string packRecipeToml(const RunRecipe& r, const PreparedGranules& g)
         fmt::arg("alpha", r.coarseGraining), fmt::arg("sfull", g.sauterFull / kMm), fmt::arg("sused", g.sauterUsed / kMm),
         fmt::arg("wallMu", wallMu), fmt::arg("wallNote", r.wallFriction ? "" : " (not published: the granules' own)"),
         fmt::arg("seed", r.seed), fmt::arg("snapshot", r.snapshotInterval), fmt::arg("within", r.withinClass), fmt::arg("rho", m.density_kg_m3), fmt::arg("E", m.young_modulus_pa),
-        fmt::arg("nu", m.poisson_ratio), fmt::arg("liquid", adh.liquid), fmt::arg("timeStep", adh.timeStep), fmt::arg("interactions", interactions), fmt::arg("D", r.potDiameter),
+        fmt::arg("nu", m.poisson_ratio), fmt::arg("liquid", adh.liquid),
+        fmt::arg("shape", r.shape.kind == dem::ShapeKind::Sphere
+                              ? std::string()
+                              : "# the run recipe's [shape]: each granule a rounded solid, its sieve size the\n"
+                                "# equal-volume diameter\n[materials.shape]\n" + dem::shapeTableToml(r.shape)), fmt::arg("timeStep", adh.timeStep), fmt::arg("interactions", interactions), fmt::arg("D", r.potDiameter),
         fmt::arg("H", potHeight), fmt::arg("sieve", sieve), fmt::arg("zr", R - 0.6 * dmax),
         fmt::arg("zb", potHeight - r.dropHeight), fmt::arg("zt", potHeight - 0.6 * dmax), fmt::arg("rate", r.pourRate),
         fmt::arg("hbed", r.bedHeight), fmt::arg("gap", 1e3 * kFollowGap), fmt::arg("gapm", kFollowGap), fmt::arg("tsettle", r.settleTime),
@@ -242,7 +248,7 @@ std::string packRecipeToml(const RunRecipe& r, const PreparedGranules& g)
         fmt::arg("engine", r.engine == "lammps" ? fmt::format("[engine]\n# dem.engine: the pack runs as a LAMMPS deck (lammps/in.pack beside the bed)\n"
                                                         "kind = \"lammps\"\nranks = {}\n\n", r.ranks)
                                             : std::string()),
-        fmt::arg("embedding", r.embedFines ? "[embedding]\n"
+        fmt::arg("embedding", r.embedFines && r.shape.kind == dem::ShapeKind::Sphere ? "[embedding]\n"
                                              "# A fine whose centre a granule 4x its size or more has reached joins it (the\n"
                                              "# moist adhering layer; dem/README.md \"Embedded fines\"): a spring E d cannot\n"
                                              "# hold a 0.125 mm fine between two soft 10 mm granules. dem.embed_fines = false\n"

@@ -2,6 +2,7 @@
 
 #include "run_recipe_fields.hpp"
 #include "sinterbed/config/message_text.hpp"
+#include "sinterbed/dem/recipe_shape.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -51,6 +52,22 @@ void checkCombinations(const RunRecipe& r, const Given& g)
                                          src, r.freeboard / kMm, r.dropHeight / kMm));
 }
 
+// Shaped granules take no embedded fines (embed_fines then defaults to false), and the LAMMPS
+// engine packs spheres: refused in the run recipe's own keys before any work.
+void checkShape(const RunRecipe& r, const Given& g)
+{
+    if (r.shape.kind == dem::ShapeKind::Sphere) return;
+    const std::string kind = config::quotedText(dem::shapeKindName(r.shape.kind));
+    if (given(g, "dem", "embed_fines") && r.embedFines)
+        demTable().refuse(r.source, "embed_fines", "true", "false with shape.kind = " + kind + " (embedding merges spheres only)");
+    if (r.engine == "lammps")
+        demTable().refuse(r.source, "engine", "\"lammps\"", "\"sinterbed\" with shape.kind = " + kind +
+                                                               " (the LAMMPS engine packs spheres)");
+    if (r.sphericity)
+        flowTable().refuse(r.source, "sphericity", numberText(*r.sphericity),
+                           "absent with shape.kind = " + kind + " (each cell takes its granules' own)");
+}
+
 toml::table parseToml(const std::string& tomlText, const std::string& source)
 {
     try {
@@ -70,9 +87,9 @@ RunRecipe parseRunRecipe(const std::string& tomlText, const std::string& source)
     for (const RunRecipeTable* t : runRecipeTables()) tables[t->name()] = t;
     for (const auto& [k, node] : root) {
         const std::string key(k.str());
-        if (!tables.count(key))
-            throw RunRecipeError(fmt::format("{}: unknown table [{}]: allowed [granulation], [pot], [dem], [flow]", source,
-                                             config::messageText(key)));
+        if (!tables.count(key) && key != "shape")
+            throw RunRecipeError(fmt::format("{}: unknown table [{}]: allowed [granulation], [pot], [dem], [flow], [shape]",
+                                             source, config::messageText(key)));
         if (!node.is_table())
             throw RunRecipeError(fmt::format("{}: {} must be a table ([{}]), not a value", source, key, key));
     }
@@ -85,9 +102,13 @@ RunRecipe parseRunRecipe(const std::string& tomlText, const std::string& source)
     try {
         for (const RunRecipeTable* t : runRecipeTables()) g[t->name()] = t->read(root[t->name()].as_table(), r, source);
         checkCombinations(r, g);
+        r.shape = dem::readShapeTable(root["shape"].as_table(), "shape");
     } catch (const config::ConfigError& e) {
         throw RunRecipeError(e.what());
+    } catch (const dem::RecipeError& e) {
+        throw RunRecipeError(fmt::format("{}: {}", source, e.what()));
     }
+    checkShape(r, g);
     return r;
 }
 

@@ -9,6 +9,7 @@
 // the recipe.
 #pragma once
 
+#include "sinterbed/dem/shape/shape_spec.hpp"
 #include "sinterbed/granulation/material_set.hpp"
 #include "sinterbed/granulation/size_distribution.hpp"
 
@@ -56,6 +57,8 @@ struct RunRecipe {
     bool twoWay;               // coupling = "two-way"
     std::optional<double> demTimePerExchange;
     std::optional<int> maxExchanges;
+    // [shape]: the granules' shape, the pack recipe's [materials.shape] (spheres when absent)
+    dem::ShapeSpec shape;
 };
 
 /// Parse and validate; errors name the file, the key, the value and what is allowed.

@@ -90,7 +90,8 @@ void addDemPour(RunRecipeTable& t)
              "share of the bed's mass allowed above 0.5 m/s when the settle ends: lets free fines of a full "
              "distribution fall on after the bed has stopped");
     t.flag("embed_fines", &RunRecipe::embedFines, true,
-           "a fine whose centre a granule 4 times its size has reached joins it (docs/theory)");
+           "a fine whose centre a granule 4 times its size has reached joins it (docs/theory); spheres only: "
+           "with a [shape] it is off");
     t.number("snapshot_interval_s", &RunRecipe::snapshotInterval, unit::second, Range{0, 100}, 0.0,
              "simulated time between pour snapshots, a ParaView time series in `bed/pour/`; 0: none");
 }

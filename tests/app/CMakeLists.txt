@@ -75,7 +75,7 @@ set_tests_properties(app.predict PROPERTIES LABELS "app" TIMEOUT 900
 # granule-wall), the force fraction kept available, mismatches refused (app/run_recipe.cpp and the
 # two files it hands on to, compiled in here; the pack recipe it writes is read back by the DEM's
 # parser; milliseconds); a cut inside a sieve class split by the law the DEM samples it with.
-add_executable(sinterbed_run_recipe_tests test_run_recipe_moisture.cpp test_prepare_granules.cpp
+add_executable(sinterbed_run_recipe_tests test_run_recipe_moisture.cpp test_run_recipe_shape.cpp test_prepare_granules.cpp
   ${PROJECT_SOURCE_DIR}/app/run_recipe.cpp
   ${PROJECT_SOURCE_DIR}/app/run_recipe_fields.cpp
   ${PROJECT_SOURCE_DIR}/app/prepare_granules.cpp ${PROJECT_SOURCE_DIR}/app/pack_recipe_writer.cpp)

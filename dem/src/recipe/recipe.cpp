@@ -66,6 +66,20 @@ const FieldTable<RecipeRoot>& rootTable()
     return t;
 }
 
+// What shaped granules cannot take, refused before any work (the engine holds a system built
+// in code to the same rules): embedding merges spheres, and liquid bridges join spheres.
+void requireShapesAllowed(const Recipe& r)
+{
+    if (!r.shaped()) return;
+    if (r.embedding.enabled)
+        config::refuseField("", "embedding", "enabled", "true", "false with shaped granules (embedding merges spheres only)");
+    for (std::size_t k = 0; k < r.materials.size(); ++k)
+        if (r.materials[k].liquidFraction > 0.0)
+            config::refuseField("", fmt::format("materials[{}]", k), "liquid_fraction",
+                                config::numberText(r.materials[k].liquidFraction),
+                                "0 with shaped granules (liquid bridges join spheres only)");
+}
+
 Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
 {
     Recipe r;
@@ -89,6 +103,7 @@ Recipe parseRecipeFields(const std::string& tomlText, const std::string& source)
     readInteractions(root, r);
     readPour(root, r);
     readRunControls(root, r);
+    requireShapesAllowed(r);
     return r;
 }
 

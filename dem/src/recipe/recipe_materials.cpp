@@ -1,6 +1,8 @@
 // [[materials]]: each material's name, density, stiffness, liquid and granule shape.
 #include "recipe_readers.hpp"
 
+#include "sinterbed/dem/recipe_shape.hpp"
+
 #include "sinterbed/dem/shape/rounded_solid.hpp"
 
 #include <fmt/core.h>
@@ -84,27 +86,10 @@ const KindKeys& keysOf(ShapeKind kind)
     return keys.at(kind);
 }
 
-// [materials.shape]: the granules' shape (rounded_solid.hpp); spheres when absent.
-ShapeSpec readShape(const toml::table* table, const std::string& path)
-{
-    ShapeSpec spec;
-    shapeTable().applyDefaults(spec);
-    spec.path = path;
-    if (!table) return spec;
-    const config::GivenKeys given = shapeTable().read(table, spec, "", path);
-    const KindKeys& keys = keysOf(spec.kind);
-    const std::string kind = quotedText(shapeKindName(spec.kind));
-    std::string takes;
-    for (const std::string& key : keys.takes) takes += (takes.empty() ? "" : ", ") + key;
-    for (const std::string& key : given)
-        if (key != "kind" && !keys.takes.count(key))
-            config::refuseField("", path, key, shownValue(*table->get(key)),
-                                "not with kind = " + kind + " (it takes " + (takes.empty() ? "none" : takes) + ")");
-    for (const std::string& key : keys.needs)
-        if (!given.count(key)) config::refuseMissing("", path, key, "required with kind = " + kind);
-    (void)makeRoundedSolid(spec); // the hull too: a flat set of points is refused here, before any work
-    return spec;
-}
+} // namespace
+
+
+namespace {
 
 struct MaterialEntry : Material {
     const toml::table* shape = nullptr;
@@ -154,7 +139,7 @@ void readMaterials(const RecipeRoot& root, Recipe& r)
         if (seen.count(m.name))
             config::refuseField("", path, "name", quotedText(m.name), "a name not used by another material");
         seen.insert(m.name);
-        r.shapes.push_back(readShape(m.shape, path + ".shape"));
+        r.shapes.push_back(readShapeTable(m.shape, path + ".shape"));
         r.materials.push_back(m);
     }
 }
@@ -168,3 +153,62 @@ std::vector<config::TableDoc> materialDocs()
 }
 
 } // namespace sinterbed::dem::recipe_detail
+
+namespace sinterbed::dem {
+
+using namespace recipe_detail;
+
+// [materials.shape]: the granules' shape (rounded_solid.hpp); spheres when absent.
+ShapeSpec readShapeTable(const toml::table* table, const std::string& path)
+{
+    ShapeSpec spec;
+    recipe_detail::shapeTable().applyDefaults(spec);
+    spec.path = path;
+    if (!table) return spec;
+    const config::GivenKeys given = recipe_detail::shapeTable().read(table, spec, "", path);
+    const KindKeys& keys = recipe_detail::keysOf(spec.kind);
+    const std::string kind = quotedText(shapeKindName(spec.kind));
+    std::string takes;
+    for (const std::string& key : keys.takes) takes += (takes.empty() ? "" : ", ") + key;
+    for (const std::string& key : given)
+        if (key != "kind" && !keys.takes.count(key))
+            config::refuseField("", path, key, recipe_detail::shownValue(*table->get(key)),
+                                "not with kind = " + kind + " (it takes " + (takes.empty() ? "none" : takes) + ")");
+    for (const std::string& key : keys.needs)
+        if (!given.count(key)) config::refuseMissing("", path, key, "required with kind = " + kind);
+    (void)makeRoundedSolid(spec); // the hull too: a flat set of points is refused here, before any work
+    return spec;
+}
+
+std::vector<config::FieldDoc> shapeTableDocs(const std::string& table)
+{
+    std::vector<config::FieldDoc> docs = recipe_detail::shapeTable().docs();
+    for (auto& d : docs) d.table = table;
+    return docs;
+}
+
+std::string shapeTableToml(const ShapeSpec& spec)
+{
+    std::string out = fmt::format("kind = \"{}\"\n", shapeKindName(spec.kind));
+    if (spec.kind == ShapeKind::Sphere) return out;
+    out += fmt::format("rounding = {}\n", spec.rounding);
+    switch (spec.kind) {
+    case ShapeKind::Polyhedron:
+        out += fmt::format("corners = {}\nelongation = {}\nflatness = {}\nseed = {}\n", spec.corners, spec.elongation,
+                           spec.flatness, spec.seed);
+        break;
+    case ShapeKind::Platonic: out += fmt::format("solid = \"{}\"\n", spec.platonic); break;
+    case ShapeKind::Polygon: out += fmt::format("corners = {}\nthickness = {}\n", spec.corners, spec.thickness); break;
+    case ShapeKind::Vertices: {
+        std::string points;
+        for (const Vec3& v : spec.points)
+            points += fmt::format("{}[{}, {}, {}]", points.empty() ? "" : ", ", v.x(), v.y(), v.z());
+        out += "vertices = [" + points + "]\n";
+        break;
+    }
+    case ShapeKind::Sphere: break;
+    }
+    return out;
+}
+
+} // namespace sinterbed::dem
