@@ -128,9 +128,9 @@ AdhesionLines adhesionLines(const RunRecipe& r, const gran::MaterialSet& m)
         out.law = "linear-cohesion";
         out.params = fmt::format("adhesion_params = {{ pull_off_force = {}, pull_off_distance = {} }}",
                                      l->pull_off_force_n, l->pull_off_distance_m);
-        // The upscaling study's particle-wall values: F0_pw = 2 F0, D0_pw = 0.8 D0.
+        const gran::LinearCohesion wall = l->againstWall();
         out.wallParams = fmt::format("adhesion_params = {{ pull_off_force = {}, pull_off_distance = {} }}",
-                                         2 * l->pull_off_force_n, 0.8 * l->pull_off_distance_m);
+                                     wall.pull_off_force_n, wall.pull_off_distance_m);
     } else if (const auto* j = std::get_if<gran::JkrCohesion>(&m.adhesion)) {
         out.law = "jkr-simplified";
         out.params = fmt::format("adhesion_params = {{ cohesion_energy_density = {} }}", j->cohesion_energy_density_j_m3);

@@ -135,3 +135,21 @@ TEST(RunRecipeMoisture, MismatchesAreRefusedNamingTheKeyTheValueAndWhatIsAllowed
         for (const auto& n : c.needles) EXPECT_NE(message.find(n), std::string::npos) << n << " not in: " << message;
     }
 }
+
+// A material of the upscaling study's linear cohesion: the granules' pull-off force and
+// distance as the file gives them, and against the steel walls the study's own particle-wall
+// values, F0_pw = 2 F0 and D0_pw = 0.8 D0.
+TEST(RunRecipeAdhesion, LinearCohesionTakesTheStudysWallValues)
+{
+    const std::string path = materialFile(
+        "cohesive", "[adhesion]\nlaw = \"linear_cohesion\"\npull_off_force_n = 0.0095\npull_off_distance_mm = 1.4\n");
+    const dem::Recipe pack = packOf(runRecipe("", path));
+    ASSERT_EQ(pack.interactions.size(), 2u);
+    const auto& pp = pack.interactions[0].spec.adhesion, &pw = pack.interactions[1].spec.adhesion;
+    EXPECT_EQ(pp.name, "linear-cohesion");
+    EXPECT_DOUBLE_EQ(pp.params.value("pull_off_force"), 0.0095);
+    EXPECT_DOUBLE_EQ(pp.params.value("pull_off_distance"), 1.4e-3);
+    EXPECT_EQ(pack.interactions[1].spec.kind, dem::PairKind::ParticleWall);
+    EXPECT_DOUBLE_EQ(pw.params.value("pull_off_force"), 0.019);
+    EXPECT_DOUBLE_EQ(pw.params.value("pull_off_distance"), 1.12e-3);
+}

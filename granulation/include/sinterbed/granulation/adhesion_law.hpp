@@ -17,11 +17,12 @@ struct ConstantForceFraction {
 };
 
 // The upscaling study (PFC linear cohesion): pull-off force F0 reached at contact, falling
-// linearly to 0 at separation D0. Particle-particle values; the study's particle-wall ones are
-// F0_pw = 2 F0 and D0_pw = 0.8 D0 (applied by the DEM, not stored here).
+// linearly to 0 at separation D0. Particle-particle values; against a wall see againstWall().
 struct LinearCohesion {
   double pull_off_force_n = 0.0;   // F0
   double pull_off_distance_m = 0.0;  // D0
+  // The same study's particle-wall values: F0_pw = 2 F0, D0_pw = 0.8 D0.
+  LinearCohesion againstWall() const { return {2.0 * pull_off_force_n, 0.8 * pull_off_distance_m}; }
 };
 
 // The impact-plate study's simplified JKR (particle-wall): F = Fn + Omega A_contact,
