@@ -2,6 +2,7 @@
 // every choice it makes for the pour explained in a comment of the written file.
 #include "run_recipe.hpp"
 
+#include "sinterbed/dem/pour/soft_bed_limits.hpp"
 #include "sinterbed/dem/recipe_shape.hpp"
 
 #include <fmt/format.h>
@@ -221,6 +222,7 @@ std::string packRecipeToml(const RunRecipe& r, const PreparedGranules& g)
     const AdhesionLines adh = adhesionLines(r, m);
     const double wallMu = r.wallFriction.value_or(m.static_friction);
     const std::string sieve = sieveLines(g), interactions = interactionTables(r, m, adh, wallMu);
+    const dem::SoftBedLimits limits = dem::softBedLimits(smallestSizeWithMass(g.distribution), dmax);
     return fmt::format(
         kPackRecipeTemplate,
         fmt::arg("source", r.source), fmt::arg("blend", r.blend), fmt::arg("mat", m.name),
@@ -241,10 +243,9 @@ std::string packRecipeToml(const RunRecipe& r, const PreparedGranules& g)
                                                "# (up to this share of the mass) do not hold the settle back\n"
                                                "fast_mass_fraction = {:g}\n", r.settleFastMassFraction)
                                  : std::string()),
-        fmt::arg("overlapLimit", dmax / smallestSizeWithMass(g.distribution) > 10 ? 5.0 : 2.0),
-        // A squeezed fine granule (size ratio 80 in the full distribution) is shot out fast
-        // when the coarse ones around it shift: allow it rather than stop the pour.
-        fmt::arg("speedLimit", dmax / smallestSizeWithMass(g.distribution) > 25 ? "max_speed = 60.0\n" : ""), fmt::arg("skin", std::clamp(1.5e-3 / smallestSizeWithMass(g.distribution), 0.25, 10.0)), fmt::arg("tmax", std::max(1.0, 4 * r.settleTime)),
+        fmt::arg("overlapLimit", limits.maxOverlapRatio),
+        fmt::arg("speedLimit", limits.maxSpeed > 0 ? fmt::format("max_speed = {:.1f}\n", limits.maxSpeed) : std::string()),
+        fmt::arg("skin", limits.skinFraction), fmt::arg("tmax", std::max(1.0, 4 * r.settleTime)),
         fmt::arg("engine", r.engine == "lammps" ? fmt::format("[engine]\n# dem.engine: the pack runs as a LAMMPS deck (lammps/in.pack beside the bed)\n"
                                                         "kind = \"lammps\"\nranks = {}\n\n", r.ranks)
                                             : std::string()),
