@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -23,6 +22,7 @@ using config::Range;
 using config::Unit;
 using config::messageText;
 using config::quotedText;
+using config::shownValue;
 namespace unit = config::unit;
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -46,15 +46,6 @@ struct RecipeRoot {
     const toml::table* checks = nullptr;
     const toml::table* engine = nullptr;
 };
-
-/// A value of the file as a message shows it (a string quoted, escaped and cut).
-inline std::string shownValue(const toml::node& n)
-{
-    if (const auto* s = n.as_string()) return quotedText(s->get());
-    std::ostringstream o;
-    n.visit([&](const auto& v) { o << v; });
-    return messageText(o.str());
-}
 
 /// The entries of an array of tables, or nothing when `node` is no non-empty array of tables.
 inline bool tablesOf(const toml::node& node, std::vector<const toml::table*>& out)

@@ -172,7 +172,7 @@ ShapeSpec readShapeTable(const toml::table* table, const std::string& path)
     for (const std::string& key : keys.takes) takes += (takes.empty() ? "" : ", ") + key;
     for (const std::string& key : given)
         if (key != "kind" && !keys.takes.count(key))
-            config::refuseField("", path, key, recipe_detail::shownValue(*table->get(key)),
+            config::refuseField("", path, key, config::shownValue(*table->get(key)),
                                 "not with kind = " + kind + " (it takes " + (takes.empty() ? "none" : takes) + ")");
     for (const std::string& key : keys.needs)
         if (!given.count(key)) config::refuseMissing("", path, key, "required with kind = " + kind);

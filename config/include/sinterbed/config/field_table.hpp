@@ -23,6 +23,19 @@
 
 namespace sinterbed::config {
 
+/// A value of a file as a message shows it: a string quoted, escaped and cut; a table or an
+/// array by its kind; a float in its shortest round trip.
+inline std::string shownValue(const toml::node& n)
+{
+    if (const auto* s = n.as_string()) return quotedText(s->get());
+    if (n.is_table()) return "a table";
+    if (n.is_array()) return "an array";
+    if (const auto* f = n.as_floating_point()) return fmt::format("{}", f->get());
+    std::ostringstream o;
+    n.visit([&](const auto& x) { o << x; });
+    return messageText(o.str());
+}
+
 /// One allowed value of a choice field: the word the file writes and what it is stored as.
 template <class V>
 struct Option {
@@ -77,7 +90,7 @@ public:
         f.doc.allowed = "an array of numbers, each " + f.doc.allowed;
         f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
             const auto* array = n.as_array();
-            if (!array) refuse(shown(n), "an array of numbers, each " + r.text(u.name));
+            if (!array) refuse(shownValue(n), "an array of numbers, each " + r.text(u.name));
             std::vector<double> xs;
             for (std::size_t i = 0; i < array->size(); ++i) {
                 const Refuse element{[&](const std::string& value, const std::string& allowed) {
@@ -126,7 +139,7 @@ public:
         Field f{{name_, key, "", "`true`, `false`", def ? "true" : "false", doc}, {}, {}, {}};
         f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
             const auto* b = n.as_boolean();
-            if (!b) refuse(shown(n), "true or false");
+            if (!b) refuse(shownValue(n), "true or false");
             v.*member = b->get();
         };
         f.reset = [=](T& v) { v.*member = def; };
@@ -189,7 +202,7 @@ public:
     {
         Field f{{name_, key, unitName, allowed, absent, doc}, {}, {}, {}};
         f.read = [=](const toml::node& n, T& v, const Refuse& refuse) {
-            if (!read(n, v)) refuse(shown(n), allowed);
+            if (!read(n, v)) refuse(shownValue(n), allowed);
         };
         f.reset = [](T&) {};
         return add(std::move(f));
@@ -304,23 +317,12 @@ private:
                           ": allowed " + keys);
     }
 
-    static std::string shown(const toml::node& n)
-    {
-        if (const auto* s = n.as_string()) return quotedText(s->get());
-        if (n.is_table()) return "a table";
-        if (n.is_array()) return "an array";
-        if (const auto* f = n.as_floating_point()) return fmt::format("{}", f->get());  // shortest round trip
-        std::ostringstream o;
-        n.visit([&](const auto& x) { o << x; });
-        return messageText(o.str());
-    }
-
     // A number from the file as the file has it (shortest round trip: 2000000, not 2e+06).
     static std::string fileNumber(double x) { return std::isfinite(x) ? fmt::format("{}", x) : numberText(x); }
 
     static double readNumber(const toml::node& n, Unit u, const Range& r, const Refuse& refuse)
     {
-        if (!n.is_number()) refuse(shown(n), "a number, " + r.text(u.name));
+        if (!n.is_number()) refuse(shownValue(n), "a number, " + r.text(u.name));
         const double x = n.value<double>().value();
         if (!(std::isfinite(x) && r.contains(x))) refuse(fileNumber(x), r.text(u.name));
         return x * u.toSi;
@@ -344,7 +346,7 @@ private:
     static std::string readText(const toml::node& n, const Refuse& refuse)
     {
         const auto* s = n.as_string();
-        if (!s || s->get().empty()) refuse(shown(n), "a non-empty string");
+        if (!s || s->get().empty()) refuse(shownValue(n), "a non-empty string");
         return s->get();
     }
 
