@@ -168,6 +168,43 @@ TEST(ConvexCore, CubeRollingOverItsEdgeHasAContinuousOverlap)
     }
 }
 
+// The same roll, each search started from the simplex the one before it ended on (as a pair's
+// history carries it from step to step): the closed form still holds, the search ends in
+// fewer support points than one started along the last normal alone, and a cache naming
+// vertices the cores do not have is passed over.
+TEST(ConvexCore, ASearchFromTheLastSimplexGivesTheSameDistanceInFewerSteps)
+{
+    const ConvexCore slab = box(50, 50, 1), c1 = cube(1.0);
+    const Placement slabAt{Vec3(0, 0, -1)};
+    const int n = 2000;
+    SimplexCache cache;
+    Vec3 last = Vec3::Zero();
+    long warm = 0, cold = 0;
+    for (int k = 0; k <= n; ++k) {
+        const double t = 0.5 * M_PI * k / n;
+        const OrientedCore a(slab, slabAt), b(c1, {Vec3(0.3, -0.2, 1.5), Quat(Eigen::AngleAxisd(t, Vec3::UnitY()))});
+        const CoreDistance w = coreDistance(a, b, 1e-13, last, &cache);
+        const CoreDistance c = coreDistance(a, b, 1e-13, last);
+        ASSERT_FALSE(w.intersecting);
+        EXPECT_NEAR(w.distance, 1.5 - (std::cos(t) + std::sin(t)), 1e-12) << "t = " << t;
+        EXPECT_LT((w.normal - Vec3::UnitZ()).norm(), 1e-9);
+        EXPECT_GE(cache.size, 1);
+        warm += w.iterations;
+        cold += c.iterations;
+        last = w.normal;
+    }
+    EXPECT_LT(warm, 0.6 * cold) << "warm " << warm << " against cold " << cold << " iterations";
+
+    SimplexCache stale;
+    stale.size = 3;
+    stale.a = {0, 1, 999};
+    stale.b = {2, 3, 4};
+    const OrientedCore a(slab, slabAt), b(c1, {Vec3(0.3, -0.2, 1.5)});
+    const CoreDistance d = coreDistance(a, b, 1e-13, Vec3::Zero(), &stale);
+    EXPECT_NEAR(d.distance, 0.5, 1e-12);
+    EXPECT_GE(stale.size, 1);
+}
+
 TEST(ConvexCore, EmptyCoreIsAnError)
 {
     EXPECT_THROW(coreDistance(ConvexCore{}, {}, cube(1.0), {}), DemError);

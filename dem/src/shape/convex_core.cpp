@@ -31,9 +31,10 @@ Vec3 supportPoint(const ConvexCore& core, const Placement& at, const Vec3& dir)
 
 namespace {
 
-// One support point of A - B with the points of A and B it came from.
+// One support point of A - B with the points of A and B it came from, and their vertices.
 struct SupportPair {
     Vec3 w, a, b;
+    std::uint32_t ia = 0, ib = 0;
 };
 
 // The simplex, its size and the barycentric weights of its point nearest the origin.
@@ -170,30 +171,71 @@ CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const Convex
     return coreDistance(OrientedCore(a, pa), OrientedCore(b, pb), relTol);
 }
 
-CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double relTol, const Vec3& start)
+namespace {
+
+// The support pair of vertices ia of A and ib of B.
+SupportPair pairOf(const OrientedCore& ca, const OrientedCore& cb, std::uint32_t ia, std::uint32_t ib)
 {
-    auto support = [&](const Vec3& d) {
-        SupportPair s;
-        s.a = ca.support(-d);
-        s.b = cb.support(d);
-        s.w = s.a - s.b;
-        return s;
-    };
+    SupportPair s;
+    s.ia = ia;
+    s.ib = ib;
+    s.a = ca.vertex(ia);
+    s.b = cb.vertex(ib);
+    s.w = s.a - s.b;
+    return s;
+}
+
+// The cached simplex at the bodies' new places, reduced to its part nearest the origin; false
+// when there is none, it names a vertex the cores do not have, or it has become degenerate.
+bool seedFromCache(const OrientedCore& ca, const OrientedCore& cb, const SimplexCache& cache, Simplex& s)
+{
+    if (cache.size < 1 || cache.size > 3) return false;
+    const std::size_t na = ca.vertices->size(), nb = cb.vertices->size();
+    s.size = 0;
+    for (int k = 0; k < cache.size; ++k) {
+        if (cache.a[k] >= na || cache.b[k] >= nb) return false;
+        const SupportPair q = pairOf(ca, cb, cache.a[k], cache.b[k]);
+        bool repeated = false;
+        for (int m = 0; m < s.size; ++m) repeated = repeated || (s.p[m].w - q.w).squaredNorm() == 0.0;
+        if (!repeated) s.p[s.size++] = q;
+    }
+    if (s.size == 1) s.lambda[0] = 1.0;
+    else if (s.size == 2) nearestOnSegment(s);
+    else keepTriangle(s, nearestOnTriangle(s, 0, 1, 2));
+    return s.nearest().allFinite();
+}
+
+} // namespace
+
+CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double relTol, const Vec3& start,
+                          SimplexCache* cache)
+{
+    auto support = [&](const Vec3& d) { return pairOf(ca, cb, static_cast<std::uint32_t>(ca.supportIndex(-d)),
+                                                      static_cast<std::uint32_t>(cb.supportIndex(d))); };
     CoreDistance out;
     Simplex s;
-    Vec3 d = start.squaredNorm() > 0.0 ? start : Vec3(cb.position - ca.position);
-    if (d.squaredNorm() == 0.0) d = Vec3::UnitZ();
-    s.p[0] = support(-d);
-    s.lambda[0] = 1.0;
-    s.size = 1;
-    Vec3 v = s.p[0].w;
-    const double scale2 = std::max(v.squaredNorm(), 1e-300);
+    if (!cache || !seedFromCache(ca, cb, *cache, s)) {
+        Vec3 d = start.squaredNorm() > 0.0 ? start : Vec3(cb.position - ca.position);
+        if (d.squaredNorm() == 0.0) d = Vec3::UnitZ();
+        s.p[0] = support(-d);
+        s.lambda[0] = 1.0;
+        s.size = 1;
+    }
+    auto forget = [&] {
+        if (cache) cache->size = 0;
+    };
+    Vec3 v = s.nearest();
+    // The scale of the difference's points, for the test of the origin on the simplex.
+    double scale2 = 0.0;
+    for (int k = 0; k < s.size; ++k) scale2 = std::max(scale2, s.p[k].w.squaredNorm());
+    scale2 = std::max(scale2, 1e-300);
     constexpr int kMaxIterations = 128;
     for (out.iterations = 1; out.iterations <= kMaxIterations; ++out.iterations) {
         const double v2 = v.squaredNorm();
         // The origin on the simplex: the cores touch or overlap.
         if (v2 <= 1e-28 * scale2) {
             out.intersecting = true;
+            forget();
             return out;
         }
         const SupportPair w = support(v);
@@ -208,6 +250,7 @@ CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double
         else if (next.size == 3) keepTriangle(next, nearestOnTriangle(next, 0, 1, 2));
         else if (!nearestOnTetrahedron(next)) {
             out.intersecting = true;
+            forget();
             return out;
         }
         const Vec3 vNext = next.nearest();
@@ -224,6 +267,13 @@ CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double
     }
     out.distance = v.norm();
     out.normal = -v / out.distance;
+    if (cache) {
+        cache->size = s.size;
+        for (int k = 0; k < s.size; ++k) {
+            cache->a[k] = s.p[k].ia;
+            cache->b[k] = s.p[k].ib;
+        }
+    }
     return out;
 }
 
@@ -233,10 +283,11 @@ RoundedContact roundedContact(const ConvexCore& a, const Placement& pa, double r
     return roundedContact(OrientedCore(a, pa), ra, OrientedCore(b, pb), rb);
 }
 
-RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb, const Vec3& start)
+RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb, const Vec3& start,
+                              SimplexCache* cache)
 {
     RoundedContact c;
-    const CoreDistance d = coreDistance(a, b, 1e-13, start);
+    const CoreDistance d = coreDistance(a, b, 1e-13, start, cache);
     if (d.intersecting) {
         c.touching = c.coresIntersect = true;
         return c;

@@ -13,6 +13,29 @@
 namespace sinterbed::dem {
 
 namespace {
+// A simplex cache in a pair's history: its size, then each corner's two vertex indices as one
+// whole number below 2^40 (exact in a double).
+constexpr double kIndexBase = 1048576.0; // 2^20, above any core's vertex count
+
+SimplexCache readCache(const double* h)
+{
+    SimplexCache c;
+    c.size = static_cast<int>(h[0]);
+    if (c.size < 0 || c.size > 3) c.size = 0;
+    for (int k = 0; k < c.size; ++k) {
+        const double both = h[1 + k];
+        c.a[k] = static_cast<std::uint32_t>(std::floor(both / kIndexBase));
+        c.b[k] = static_cast<std::uint32_t>(both - c.a[k] * kIndexBase);
+    }
+    return c;
+}
+
+void writeCache(const SimplexCache& c, double* h)
+{
+    h[0] = c.size;
+    for (int k = 0; k < 3; ++k) h[1 + k] = k < c.size ? c.a[k] * kIndexBase + c.b[k] : 0.0;
+}
+
 // The core's turn and scale as one matrix (body to world).
 Eigen::Matrix3d bodyToWorld(const ParticleStore& p, std::size_t i)
 {
@@ -79,7 +102,7 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
                                 std::uint32_t begin, std::uint32_t end, ContactBatch& b) const
 {
     const int stride = nl.stride;
-    const int axisAt = stride - kAxisDoubles; // the shape's part, after the laws'
+    const int axisAt = stride - kAxisDoubles - kSimplexDoubles; // the shape's part, after the laws'
     ContactBatch::Appender out(b);
     for (std::uint32_t i = begin; i < end; ++i) {
         const RoundedSolid& A = solids_[p.material[i]];
@@ -120,7 +143,9 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
                 retire();
                 continue;
             }
-            const RoundedContact c = roundedContact(ca, ra, cb, rb, last);
+            SimplexCache cache = readCache(axis + kAxisDoubles);
+            const RoundedContact c = roundedContact(ca, ra, cb, rb, last, &cache);
+            writeCache(cache, axis + kAxisDoubles);
             if (c.coresIntersect) {
                 noteError(fmt::format("particles {} and {} overlap deeper than their rounding radii ({:.4g} and "
                                       "{:.4g} m), where a contact has no defined normal: a stiffer contact law or a "

@@ -9,6 +9,8 @@
 #pragma once
 #include "sinterbed/dem/types.hpp"
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 namespace sinterbed::dem {
@@ -44,8 +46,8 @@ struct OrientedCore {
           toBody(at.orientation.toRotationMatrix().transpose()), position(at.position)
     {
     }
-    /// The farthest point in world direction `dir` (any length > 0).
-    Vec3 support(const Vec3& dir) const
+    /// The index of the vertex farthest in world direction `dir` (any length > 0).
+    std::size_t supportIndex(const Vec3& dir) const
     {
         const Vec3 local = toBody * dir;
         const std::vector<Vec3>& v = *vertices;
@@ -58,8 +60,20 @@ struct OrientedCore {
                 best = k;
             }
         }
-        return position + toWorld * v[best];
+        return best;
     }
+    /// Vertex k in the world.
+    Vec3 vertex(std::size_t k) const { return position + toWorld * (*vertices)[k]; }
+    /// The farthest point in world direction `dir` (any length > 0).
+    Vec3 support(const Vec3& dir) const { return vertex(supportIndex(dir)); }
+};
+
+/// The vertices (of A and of B) behind the final simplex of a pair's last distance search. A
+/// pair's closest features change little from one step to the next, so a search that starts
+/// from them again ends in one or two support points instead of building the simplex anew.
+struct SimplexCache {
+    int size = 0;                       ///< 0: none (start from the direction given)
+    std::array<std::uint32_t, 3> a{}, b{}; ///< vertex indices in A and in B
 };
 
 /// The closest points of two cores.
@@ -78,8 +92,10 @@ struct CoreDistance {
 /// one step before is within a few support points of its answer now.
 CoreDistance coreDistance(const ConvexCore& a, const Placement& pa, const ConvexCore& b, const Placement& pb,
                           double relTol = 1e-13);
+/// With a cache, the search starts from the simplex it holds (when it has one) and leaves the
+/// final simplex in it (none when the cores intersect).
 CoreDistance coreDistance(const OrientedCore& a, const OrientedCore& b, double relTol = 1e-13,
-                          const Vec3& start = Vec3::Zero());
+                          const Vec3& start = Vec3::Zero(), SimplexCache* cache = nullptr);
 
 /// Two rounded bodies (cores swept by spheres of radius ra and rb): whether they touch,
 /// the overlap ra + rb - distance (> 0 when they do), the normal from a towards b and
@@ -94,7 +110,7 @@ struct RoundedContact {
 RoundedContact roundedContact(const ConvexCore& a, const Placement& pa, double ra, const ConvexCore& b,
                               const Placement& pb, double rb);
 RoundedContact roundedContact(const OrientedCore& a, double ra, const OrientedCore& b, double rb,
-                              const Vec3& start = Vec3::Zero());
+                              const Vec3& start = Vec3::Zero(), SimplexCache* cache = nullptr);
 
 /// The gap between two rounded bodies along the unit axis n (from a towards b): the
 /// distance between their supporting planes there, a lower bound on their true distance.

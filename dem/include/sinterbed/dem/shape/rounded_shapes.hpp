@@ -5,7 +5,8 @@
 // point and the normal between the cores' closest points, so every law works
 // unchanged. Each pair slot keeps the pair's last normal: most pairs whose bounding
 // balls meet are apart, and the axis that parted them one step before still parts
-// them, at the cost of two support points instead of a GJK search. A wall (a plane or the pot's cylinder, whose particle sides are
+// them, at the cost of two support points instead of a GJK search; and the vertices of
+// the last search's simplex, from which the next search starts. A wall (a plane or the pot's cylinder, whose particle sides are
 // convex) is nearest a body at one of its core's corners; the contact point is
 // the corners' mean weighted by their overlaps, so a face lying flat pushes at
 // its middle and the point moves smoothly as the body tilts.
@@ -24,9 +25,10 @@ public:
     std::string name() const override { return "rounded"; }
     bool oriented() const override { return true; }
     /// The pair's last normal (3 doubles): an axis that likely still separates a pair that was
-    /// apart, and GJK's start for one that touched.
-    int pairHistorySize() const override { return kAxisDoubles; }
+    /// apart; then the vertices of its last GJK simplex (4 doubles), the next search's start.
+    int pairHistorySize() const override { return kAxisDoubles + kSimplexDoubles; }
     static constexpr int kAxisDoubles = 3;
+    static constexpr int kSimplexDoubles = 4;
     const RoundedSolid* solid(std::uint16_t material) const override;
     // a sphere's, for the scalar callers (addParticle takes the solid's own)
     double volume(double r) const override { return sphereVolume(r); }
