@@ -158,9 +158,8 @@ AdhesionLines adhesionLines(const RunRecipe& r, const gran::MaterialSet& m)
         out.wallParams = out.params;
         // Bridges hold the contacts closed under 10-20 weights of a fine granule, where the
         // damped spring (e = 0.1, a damping ratio of 0.6) at 0.15 of its contact time is not
-        // stable for a fine with several contacts: a pour of 1 mm granules never settled at
-        // 0.15 (0.13 m/s mean speed after 1 s), settled at 0.075 with the porosity of a pour at
-        // 0.03 (0.5036 against 0.5033), and at 0.1 came out 0.04 looser.
+        // stable for a fine with several contacts; at half that step the pour settles as it does
+        // at a much finer one (the changelog has the pours).
         out.timeStep = "# half the force-fraction runs' 0.15 of the Rayleigh time and of the contact's duration:\n"
                    "# 13 steps per contact. Capillary bridges hold the contacts closed under forces of\n"
                    "# 10-20 weights of a fine, and the damped spring at 0.15 is not stable there.\n"
