@@ -134,14 +134,18 @@ void RoundedShapes::detectPairs(const ParticleStore& p, NeighborList& nl, const 
             // centres: apart, and GJK is spared (most neighbours whose bounding balls meet are
             // such pairs). Any axis gives a lower bound on the distance, so a stale one only
             // fails to spare the search.
-            if (last.squaredNorm() > 0.0 && gapAlong(ca, ra, cb, rb, last) >= reach) {
-                retire();
-                continue;
-            }
-            const double dist = d.norm();
-            if (dist > 0.0 && gapAlong(ca, ra, cb, rb, d / dist) >= reach) {
-                retire();
-                continue;
+            // A pair that touched one step before most likely still does: the axes would not
+            // part it, and its search starts next to the answer.
+            if (!nl.active[s]) {
+                if (last.squaredNorm() > 0.0 && gapAlong(ca, ra, cb, rb, last) >= reach) {
+                    retire();
+                    continue;
+                }
+                const double dist = d.norm();
+                if (dist > 0.0 && gapAlong(ca, ra, cb, rb, d / dist) >= reach) {
+                    retire();
+                    continue;
+                }
             }
             SimplexCache cache = readCache(axis + kAxisDoubles);
             const RoundedContact c = roundedContact(ca, ra, cb, rb, last, &cache);

@@ -46,6 +46,21 @@ struct RigidRotation {
     }
 
 private:
+    // cos x and sin x. A step turns a body by far less than 0.05 rad, where the Taylor series
+    // to x^10 and x^9 are exact to rounding (the next terms are below 1e-20 of the first) and
+    // cost a few multiplications instead of the library's argument reduction.
+    static void halfAngleCosSin(double x, double& c, double& s)
+    {
+        if (std::abs(x) >= 0.05) {
+            c = std::cos(x);
+            s = std::sin(x);
+            return;
+        }
+        const double x2 = x * x;
+        s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72))));
+        c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
+    }
+
     // The exact flow of the kinetic energy's part momentum_k^2 / (2 I_k) over time t: the
     // body turns by phi = t momentum_k / I_k about its axis k, its body-frame momentum by -phi.
     // One sine and cosine of phi/2 serve both turns (the quaternion takes the half angle, the
@@ -53,7 +68,8 @@ private:
     void turnAbout(int k, double t)
     {
         const double half = 0.5 * t * momentum[k] / inertia[k];
-        const double c2 = std::cos(half), s2 = std::sin(half);
+        double c2, s2;
+        halfAngleCosSin(half, c2, s2);
         const double c = c2 * c2 - s2 * s2, s = 2 * s2 * c2;
         const int i = (k + 1) % 3, j = (k + 2) % 3;
         const double mi = momentum[i], mj = momentum[j];
