@@ -156,7 +156,7 @@ def print_table(rows):
 
 def main():
     default = Pour()
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(description=" ".join(__doc__.split("\n\n")[0].split()))
     ap.add_argument("--sinterbed", default=os.path.join(ROOT, "build", "bin", "sinterbed"))
     ap.add_argument("--lmp", default="lmp")
     ap.add_argument("--N", type=int, default=default.n)
