@@ -5,7 +5,6 @@ LAMMPS runs in units of mm, mg and ms (its body contact has tolerances made for 
 about 1). Then a force of 1 mg mm/ms^2 is 1e-3 N, a stiffness of 1 mg/ms^2 is 1 N/m, a damping
 of 1 mg/ms is 1e-3 kg/s and an energy of 1 mg mm^2/ms^2 is 1e-6 J.
 """
-import math
 import os
 import random
 import re
@@ -15,7 +14,8 @@ import time
 
 import numpy as np
 
-from rounded_cube_pour import CUBE_E, CUBE_F, CUBE_V, batch_positions, random_rotation, solid_fractions
+from rounded_cube_pour import (CUBE_E, CUBE_F, CUBE_V, batch_positions, bounding_radius, random_rotation,
+                               solid_fractions)
 
 MM = 1e3  # mm per m
 
@@ -107,7 +107,7 @@ def run(pour, lmp, out_dir, h, r, inertia, c_n, c_t, steps_after, dt_divisor=1):
     steps_between, steps_after, dt = pour.steps_between * dt_divisor, steps_after * dt_divisor, pour.dt / dt_divisor
     os.makedirs(out_dir, exist_ok=True)
     rng = random.Random(11)
-    bound = h * math.sqrt(3) + r
+    bound = bounding_radius(h, r)
     names, left = [], pour.n
     while left > 0:
         k = min(pour.per_batch, left)

@@ -71,6 +71,11 @@ def cube_geometry(d, rounding):
     return 0.5 * lo, r
 
 
+def bounding_radius(h, r):
+    """The radius of the ball around a rounded cube of core half-edge h and rounding r."""
+    return h * math.sqrt(3) + r
+
+
 def cube_inertia(h, r, mass, n_grid=160):
     """The rounded cube's moment of inertia about an axis through its centre (isotropic by
     symmetry), from a grid of n_grid^3 points over its box."""
@@ -148,7 +153,7 @@ def solid_fractions(pour, centres, axes, h, r, voxel=1e-4):
     diameter above the floor to one below the top; the top is where the solid fraction of 0.4 mm
     slices first falls below half the median of the lower half."""
     L = pour.box / 2
-    reach = h * math.sqrt(3) + r
+    reach = bounding_radius(h, r)
     top = centres[:, 2].max() + reach
     nx, nz = int(round(pour.box / voxel)), int(math.ceil(top / voxel))
     solid = np.zeros((nx, nx, nz), dtype=bool)

@@ -43,6 +43,14 @@ struct Simplex {
     std::array<double, 4> lambda{};
     int size = 0;
 
+    // Whether the simplex already holds the point w of the difference.
+    bool holds(const Vec3& w) const
+    {
+        for (int k = 0; k < size; ++k)
+            if ((p[k].w - w).squaredNorm() == 0.0) return true;
+        return false;
+    }
+
     Vec3 nearest() const
     {
         Vec3 v = Vec3::Zero();
@@ -195,9 +203,7 @@ bool seedFromCache(const OrientedCore& ca, const OrientedCore& cb, const Simplex
     for (int k = 0; k < cache.size; ++k) {
         if (cache.a[k] >= na || cache.b[k] >= nb) return false;
         const SupportPair q = pairOf(ca, cb, cache.a[k], cache.b[k]);
-        bool repeated = false;
-        for (int m = 0; m < s.size; ++m) repeated = repeated || (s.p[m].w - q.w).squaredNorm() == 0.0;
-        if (!repeated) s.p[s.size++] = q;
+        if (!s.holds(q.w)) s.p[s.size++] = q;
     }
     if (s.size == 1) s.lambda[0] = 1.0;
     else if (s.size == 2) nearestOnSegment(s);
@@ -241,9 +247,7 @@ CoreDistance coreDistance(const OrientedCore& ca, const OrientedCore& cb, double
         const SupportPair w = support(v);
         // No nearer support point: v is the Minkowski difference's nearest point.
         if (v2 - v.dot(w.w) <= relTol * v2) break;
-        bool repeated = false;
-        for (int k = 0; k < s.size; ++k) repeated = repeated || (s.p[k].w - w.w).squaredNorm() == 0.0;
-        if (repeated) break;
+        if (s.holds(w.w)) break;
         Simplex next = s;
         next.p[next.size++] = w;
         if (next.size == 2) nearestOnSegment(next);
